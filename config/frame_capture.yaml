@@ -1,0 +1,34 @@
+# Parameters of the frame_capture nodelet / node (private namespace, ~name).
+# Every key, its meaning, unit and default. period, width and height can also be
+# changed at run time with dynamic_reconfigure (rosrun rqt_reconfigure, or
+# `rosrun dynamic_reconfigure dynparam set /bala/frame_capture period 0.2`).
+
+# Camera image topic to sample (sensor_msgs/Image). Default: Baxter's head camera.
+# On another robot, set this or remap it (for example to /camera/rgb/image_raw).
+image_topic: /cameras/head_camera/image
+
+# image_transport transport for the camera: raw, compressed, theora (if installed). Default: raw.
+image_transport: raw
+
+# Subscriber queue length for the camera, messages. 1 keeps latency lowest. Default: 1.
+queue_size: 1
+
+# Output topic, relative to the node's namespace (bala.launch puts it in /bala). Default: frame.
+output_topic: frame
+
+# Seconds between kept frames, by header stamp (the paper: one frame per 100 ms). Default: 0.1.
+period: 0.1
+
+# Output size in pixels; the camera image is centre-cropped to this aspect, then resized.
+# The CNN expects 227x227. Defaults: 227, 227.
+width: 227
+height: 227
+
+# Resize filter: "area" (anti-aliased, best when shrinking) or "linear". Default: area.
+interpolation: area
+
+# Subscribe to the camera only while the output has subscribers (true), or always (false). Default: true.
+lazy: true
+
+# Minimum seconds between two warnings about rejected images. Default: 5.0.
+warn_throttle: 5.0

@@ -1,0 +1,13 @@
+# What q_learner believes about the current window, published once per frame.
+std_msgs/Header header      # stamp of the window's newest frame
+string[] scenes             # learned scene names (the Q matrix's columns)
+float32[] confidences       # per-scene confidence in [0, 1], parallel to scenes
+string decision             # the recognised scene, or "" when none is confident
+float32 decision_confidence # confidence of the decision, in [0, 1]
+float32 novelty             # in [0, 1]: how strongly the window looks like none of the learned scenes
+uint8 WAITING_NOTHING=0
+uint8 WAITING_ANSWER=1      # a question to the human is outstanding
+uint8 WAITING_COOLDOWN=2    # asked recently; not asking again yet
+uint8 WAITING_WINDOW=3      # the bag-of-words window is still filling
+uint8 waiting_for
+uint32 interactions         # questions asked since the memory was created

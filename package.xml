@@ -1,0 +1,44 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>bala</name>
+  <version>0.1.0</version>
+  <description>
+    Brain-inspired Active Learning Architecture (BALA) for a Baxter robot: a CNN
+    (visual pathway), an LSTM (hippocampus pathway), a bag-of-words knowledge graph
+    (prefrontal cortex) and a dynamic Q matrix (basal ganglia) that recognise
+    procedural scenes in a camera stream, notice new ones, ask a human Yes/No and
+    learn them incrementally. Ships a Bullet-physics stand-in for Baxter.
+  </description>
+  <maintainer email="bala@example.org">bala developers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>image_transport</depend>
+  <depend>dynamic_reconfigure</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>libopencv-dev</depend>
+
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
+</package>

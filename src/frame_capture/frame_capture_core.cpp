@@ -1,0 +1,61 @@
+#include "bala/frame_capture/frame_capture_core.h"
+
+#include <sstream>
+
+namespace bala {
+
+std::uint64_t FrameCaptureCounters::rejectedTotal() const {
+  std::uint64_t total = 0;
+  for (auto count : rejected) total += count;
+  return total;
+}
+
+FrameCaptureCore::FrameCaptureCore(const FrameCaptureSettings& config)
+    : config_(config), cadence_(config.period_s), normalizer_(config.normalizer) {}
+
+void FrameCaptureCore::configure(const FrameCaptureSettings& config) {
+  if (config.period_s != config_.period_s) cadence_.setPeriod(config.period_s);
+  normalizer_.setConfig(config.normalizer);
+  config_ = config;
+}
+
+void FrameCaptureCore::resetTime() {
+  have_last_stamp_ = false;
+  cadence_.reset();
+}
+
+FrameResult FrameCaptureCore::process(const ImageView& image, double stamp_s, cv::Mat* rgb_out) {
+  FrameResult result;
+  ++counters_.received;
+  auto reject = [&](RejectReason reason, const std::string& detail) {
+    ++counters_.rejected[static_cast<int>(reason)];
+    result.outcome = FrameOutcome::kRejected;
+    result.reason = reason;
+    result.detail = detail;
+    return result;
+  };
+
+  std::string detail;
+  RejectReason reason;
+  if (!validateImage(image, &reason, &detail)) return reject(reason, detail);
+  if (have_last_stamp_ && !(stamp_s > last_stamp_s_)) {
+    std::ostringstream why;
+    why.precision(9);
+    why << std::fixed << "stamp " << stamp_s << " s is not after the previous " << last_stamp_s_ << " s";
+    return reject(RejectReason::kStampBackwards, why.str());
+  }
+  have_last_stamp_ = true;
+  last_stamp_s_ = stamp_s;
+
+  if (!cadence_.keep(stamp_s)) {
+    ++counters_.skipped;
+    result.outcome = FrameOutcome::kSkipped;
+    return result;
+  }
+  if (!normalizer_.normalize(image, rgb_out, &reason, &detail)) return reject(reason, detail);
+  ++counters_.published;
+  result.outcome = FrameOutcome::kPublished;
+  return result;
+}
+
+}  // namespace bala
