@@ -45,7 +45,7 @@ test: build
 	bash tools/run_tests.sh $(WS)
 
 bench: build
-	source $(DEVEL_SETUP) && $(PYTHON) scripts/bench --out results/bench.json
+	source $(DEVEL_SETUP) && $(PYTHON) tools/bench.py --out results/bench.json $(if $(ONLY),--only $(ONLY))
 
 clean:
 	rm -rf $(WS)
