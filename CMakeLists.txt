@@ -30,14 +30,17 @@ add_message_files(FILES
   FrameCaptureStats.msg
   SceneBelief.msg
   SceneWords.msg
+  StandinScene.msg
   WordCandidates.msg
 )
 add_service_files(FILES
   AskHuman.srv
+  Demonstrate.srv
   Forget.srv
   Label.srv
   ListScenes.srv
   Reset.srv
+  SetScene.srv
 )
 generate_messages(DEPENDENCIES sensor_msgs std_msgs)
 generate_dynamic_reconfigure_options(cfg/FrameCapture.cfg)
@@ -77,6 +80,14 @@ add_executable(bench_frame_capture test/bench/bench_frame_capture.cpp)
 target_compile_options(bench_frame_capture PRIVATE ${BALA_WARNINGS})
 target_link_libraries(bench_frame_capture ${PROJECT_NAME}_frame_capture_core)
 
+# ---------------------------------------------------------------- teachers (rospy)
+catkin_install_python(PROGRAMS
+  scripts/baxter_face
+  scripts/console_teacher
+  scripts/simulated_cooperator
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+
 # ---------------------------------------------------------------- install
 install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -102,6 +113,8 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest(test/rostest/frame_capture.test DEPENDENCIES frame_capture ${PROJECT_NAME}_frame_capture_nodelet
     ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg)
+
+  add_rostest(test/rostest/teachers.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
 
   # pytest under Debian's /usr/bin/python3, with results in catkin's test_results folder.
   function(add_pytest_suite name path)
