@@ -10,6 +10,14 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(BALA_WARNINGS -Wall -Wextra -Werror)
 
+# Everything ROS runs on Debian's /usr/bin/python3; a pyenv python3 first on PATH has no ROS
+# modules. catkin takes PYTHON_EXECUTABLE (pass -DPYTHON_EXECUTABLE=/usr/bin/python3); the
+# ament helpers that Debian's pluginlib pulls in look for Python3_EXECUTABLE.
+if(NOT PYTHON_EXECUTABLE)
+  set(PYTHON_EXECUTABLE /usr/bin/python3)
+endif()
+set(Python3_EXECUTABLE ${PYTHON_EXECUTABLE} CACHE FILEPATH "Python used by CMake's FindPython3 (ament helpers)")
+
 find_package(catkin REQUIRED COMPONENTS
   dynamic_reconfigure
   image_transport
