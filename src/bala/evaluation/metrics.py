@@ -1,0 +1,162 @@
+"""Metrics of the paper's protocol (Eq. 4) and of what it did not measure.
+
+Definitions (documented here once, used by the harness, the report and the tests):
+
+* Per-clip decision (AccN): a clip is classified as the scene with the highest mean
+  confidence over its frames once the learner's window has filled (``clip_decision``);
+  a clip whose confidences are all missing counts as wrong.
+* AccN (paper Eq. 4, first line): the mean over the N learned scenes of the accuracy on
+  that scene's held-out test clips, measured after all N scenes are learned.
+* CostN (paper Eq. 4, second line): the mean over the N new scenes of the maximum
+  interaction count of that scene, i.e. the number of interactions (questions to the
+  human, each one interaction, whatever the answer) spent on the scene until it was
+  recognised stably (``interactions_until_stable``).
+* Stable recognition: the scene is decided correctly on ``stable_windows`` consecutive
+  decision windows of that scene with no question asked in them.
+* Accuracy matrix A[k, j]: accuracy on scene j (in order of introduction) after the k-th
+  scene was learned (j <= k; NaN above the diagonal).
+* Forgetting (Chaudhry et al. 2018): mean over scenes j < N of
+  max_{k < N} A[k, j] - A[N, j]; 0 means nothing learned was lost.
+* Novelty detection: windows of not-yet-learned scenes are positives, windows of learned
+  scenes negatives, the learner's novelty score the detector; AUROC and the false-positive
+  rate at 95 % true-positive rate.
+"""
+import math
+
+import numpy as np
+
+
+def clip_decision(scene_names, confidences, skip_frames=0):
+    """Scene decided for one clip: argmax of the mean confidence over frames[skip_frames:].
+
+    confidences: array [frames, scenes] (NaN for missing values). Returns None when no
+    frame has a finite confidence."""
+    values = np.asarray(confidences, dtype=float)
+    if values.ndim != 2 or values.shape[1] != len(scene_names) or len(scene_names) == 0:
+        return None
+    values = values[skip_frames:]
+    if values.size == 0 or not np.isfinite(values).any():
+        return None
+    with np.errstate(invalid="ignore"):
+        mean = np.nanmean(np.where(np.isfinite(values), values, np.nan), axis=0)
+    if not np.isfinite(mean).any():
+        return None
+    return scene_names[int(np.nanargmax(mean))]
+
+
+def per_scene_accuracy(truths, decisions, scenes=None):
+    """{scene: fraction of its clips decided correctly} over the given scenes (default: all truths)."""
+    scenes = list(dict.fromkeys(truths)) if scenes is None else list(scenes)
+    result = {}
+    for scene in scenes:
+        idx = [i for i, t in enumerate(truths) if t == scene]
+        if idx:
+            result[scene] = sum(1 for i in idx if decisions[i] == scene) / float(len(idx))
+    return result
+
+
+def mean_accuracy(truths, decisions, scenes=None):
+    """AccN: the mean over scenes of per-scene accuracy (each scene weighs the same)."""
+    acc = per_scene_accuracy(truths, decisions, scenes)
+    return float(np.mean(list(acc.values()))) if acc else float("nan")
+
+
+def interactions_until_stable(events, scene, stable_windows=5):
+    """Interactions spent on a new scene until it is recognised stably.
+
+    events: the scene's decision windows in stream order, each a dict with
+      "asked" (bool, a question was asked in this window) and "correct" (bool, the
+      decision was the scene). Returns (interactions, stable) where stable is False when
+      the criterion was never met; interactions then counts every question asked."""
+    asked = 0
+    run = 0
+    for event in events:
+        if event["asked"]:
+            asked += 1
+            run = 0
+        elif event["correct"]:
+            run += 1
+            if run >= stable_windows:
+                return asked, True
+        else:
+            run = 0
+    return asked, False
+
+
+def cost(interactions_per_scene):
+    """CostN (Eq. 4): mean over new scenes of their (maximum) interaction count."""
+    values = list(interactions_per_scene.values()) if isinstance(interactions_per_scene, dict) \
+        else list(interactions_per_scene)
+    return float(np.mean(values)) if values else float("nan")
+
+
+def accuracy_matrix(rows):
+    """rows[k] = {scene: accuracy} after the k-th scene was learned -> (scenes, A) with
+    A[k, j] for scene j in order of introduction, NaN where j was not yet learned."""
+    order = []
+    for row in rows:
+        for scene in row:
+            if scene not in order:
+                order.append(scene)
+    matrix = np.full((len(rows), len(order)), np.nan)
+    for k, row in enumerate(rows):
+        for j, scene in enumerate(order):
+            if scene in row:
+                matrix[k, j] = row[scene]
+    return order, matrix
+
+
+def forgetting(matrix):
+    """Mean over scenes j < last of (best earlier accuracy - final accuracy); 0 if too few rows."""
+    matrix = np.asarray(matrix, dtype=float)
+    if matrix.shape[0] < 2:
+        return 0.0
+    final = matrix[-1]
+    drops = []
+    for j in range(matrix.shape[1]):
+        earlier = matrix[:-1, j]
+        earlier = earlier[np.isfinite(earlier)]
+        if earlier.size and np.isfinite(final[j]):
+            drops.append(float(earlier.max() - final[j]))
+    return float(np.mean(drops)) if drops else 0.0
+
+
+def auroc(positive_scores, negative_scores):
+    """Area under the ROC curve (Mann-Whitney U, ties count one half); NaN without both classes."""
+    pos = np.asarray(positive_scores, dtype=float)
+    neg = np.asarray(negative_scores, dtype=float)
+    if pos.size == 0 or neg.size == 0:
+        return float("nan")
+    scores = np.concatenate([pos, neg])
+    order = scores.argsort(kind="mergesort")
+    ranks = np.empty(len(scores))
+    sorted_scores = scores[order]
+    i = 0
+    while i < len(scores):  # average ranks over ties
+        j = i
+        while j + 1 < len(scores) and sorted_scores[j + 1] == sorted_scores[i]:
+            j += 1
+        ranks[order[i:j + 1]] = (i + j) / 2.0 + 1.0
+        i = j + 1
+    u = ranks[:pos.size].sum() - pos.size * (pos.size + 1) / 2.0
+    return float(u / (pos.size * neg.size))
+
+
+def fpr_at_tpr(positive_scores, negative_scores, tpr=0.95):
+    """False-positive rate at the threshold that detects at least tpr of the positives."""
+    pos = np.sort(np.asarray(positive_scores, dtype=float))
+    neg = np.asarray(negative_scores, dtype=float)
+    if pos.size == 0 or neg.size == 0:
+        return float("nan")
+    # the largest threshold with at least tpr of positives >= threshold
+    k = int(math.floor((1.0 - tpr) * pos.size + 1e-9))
+    threshold = pos[min(k, pos.size - 1)]
+    return float((neg >= threshold).mean())
+
+
+def mean_std(values):
+    """(mean, population std) of finite values, NaN when none."""
+    values = np.asarray([v for v in values if v is not None and np.isfinite(v)], dtype=float)
+    if values.size == 0:
+        return float("nan"), float("nan")
+    return float(values.mean()), float(values.std())
