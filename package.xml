@@ -33,6 +33,7 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-nltk</exec_depend>
+  <exec_depend>python3-torch</exec_depend>
   <exec_depend>wordnet-base</exec_depend>
 
   <test_depend>rostest</test_depend>
