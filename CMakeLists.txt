@@ -36,6 +36,7 @@ catkin_python_setup()
 add_message_files(FILES
   FeatureVector.msg
   FrameCaptureStats.msg
+  Interaction.msg
   SceneBelief.msg
   SceneWords.msg
   StandinScene.msg

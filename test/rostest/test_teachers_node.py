@@ -8,7 +8,7 @@ import unittest
 import rospy
 import rostest
 
-from bala.msg import StandinScene
+from bala.msg import Interaction, StandinScene
 from bala.srv import AskHuman
 from bala.teachers.console_node import ConsoleTeacherNode
 
@@ -47,6 +47,8 @@ class TestTeachers(unittest.TestCase):
         cls.standin.start()
         rospy.wait_for_service("/bala/ask_human", timeout=20)
         cls.ask = rospy.ServiceProxy("/bala/ask_human", AskHuman)
+        cls.logged = []
+        rospy.Subscriber("/bala/interactions", Interaction, cls.logged.append)
         time.sleep(1.0)
 
     def question(self, qid, proposed, stamp=None):
@@ -67,6 +69,10 @@ class TestTeachers(unittest.TestCase):
         # A question about an earlier frame is answered about that frame.
         reply = self.question(4, "wipe_table", early)
         self.assertEqual(reply.answer, 1)
+        time.sleep(0.5)
+        logged = [(i.question_id, i.answer, i.scene_name, i.teacher) for i in self.logged]
+        self.assertEqual(logged, [(1, 1, "", "simulated_cooperator"), (2, 2, "wipe_table", "simulated_cooperator"),
+                                  (3, 2, "open_door", "simulated_cooperator"), (4, 1, "", "simulated_cooperator")])
 
     def test_console_teacher_over_a_pipe(self):
         read_fd, write_fd = os.pipe()

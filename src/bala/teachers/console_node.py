@@ -7,8 +7,9 @@ import time
 
 import rospy
 
-from bala.srv import AskHuman, AskHumanResponse
+from bala.srv import AskHumanResponse
 from bala.teachers.console import HELP, parse_reply
+from bala.teachers.ros_common import TeacherService
 
 
 class ConsoleTeacherNode:
@@ -17,7 +18,7 @@ class ConsoleTeacherNode:
         self.stream_out = stream_out
         self.lock = threading.Lock()  # one question on the terminal at a time
         self._pending = b""
-        self.service = rospy.Service(service_name, AskHuman, self.on_question)
+        self.service = TeacherService("console_teacher", self.on_question, service_name)
         self.say("console_teacher: answering %s here. %s" % (self.service.resolved_name, HELP))
 
     def say(self, text):

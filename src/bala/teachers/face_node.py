@@ -8,9 +8,10 @@ from cv_bridge import CvBridge
 from sensor_msgs.msg import Image
 
 from baxter_core_msgs.msg import DigitalOutputCommand, NavigatorState
-from bala.srv import AskHuman, AskHumanResponse
+from bala.srv import AskHumanResponse
 from bala.teachers.answers import ANSWER_NAMES, UNKNOWN
 from bala.teachers.face import ButtonEdges, answer_for_press, render_idle, render_question
+from bala.teachers.ros_common import TeacherService
 
 DEFAULT_NAVIGATORS = ["left_navigator", "right_navigator", "torso_left_navigator", "torso_right_navigator"]
 DEFAULT_LIGHTS = ["left_inner_light", "right_inner_light", "torso_left_inner_light", "torso_right_inner_light"]
@@ -35,7 +36,7 @@ class BaxterFaceNode:
             rospy.Subscriber(topic_format.format(name), NavigatorState, self.on_navigator, callback_args=name,
                              queue_size=10)
         self.show(render_idle(self.idle_message))
-        self.service = rospy.Service("ask_human", AskHuman, self.on_question)
+        self.service = TeacherService("baxter_face", self.on_question)
         rospy.loginfo("baxter_face: answering %s on the face screen; OK = yes, back = no", self.service.resolved_name)
 
     def show(self, bgr):

@@ -4,8 +4,9 @@ import threading
 import rospy
 
 from bala.msg import StandinScene
-from bala.srv import AskHuman, AskHumanResponse, Demonstrate
-from bala.teachers.answers import ANSWER_NAMES, Question
+from bala.srv import AskHumanResponse, Demonstrate
+from bala.teachers.answers import Question
+from bala.teachers.ros_common import TeacherService
 from bala.teachers.simulated import GroundTruthHistory, SimulatedCooperator
 
 
@@ -23,7 +24,7 @@ class SimulatedCooperatorNode:
         self.lock = threading.Lock()
         self.answered = 0
         rospy.Subscriber(ground_truth_topic, StandinScene, self.on_truth, queue_size=100)
-        self.service = rospy.Service("ask_human", AskHuman, self.on_question)
+        self.service = TeacherService("simulated_cooperator", self.on_question)
         rospy.loginfo("simulated_cooperator: answering %s from %s (error rate %.2f, refusal rate %.2f, delay %.1f s)",
                       self.service.resolved_name, ground_truth_topic, self.error_rate, self.refusal_rate, self.delay)
 
@@ -61,4 +62,3 @@ class SimulatedCooperatorNode:
         return result.success
 
 
-__all__ = ["SimulatedCooperatorNode", "ANSWER_NAMES"]
