@@ -93,6 +93,7 @@ target_link_libraries(bench_frame_capture ${PROJECT_NAME}_frame_capture_core)
 catkin_install_python(PROGRAMS
   scripts/baxter_face
   scripts/console_teacher
+  scripts/replay_teacher
   scripts/simulated_cooperator
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )

@@ -116,3 +116,18 @@ def test_face_buttons_count_rising_edges_only():
     assert edges.presses("left", [False, True, False]) == [1]
     assert edges.presses("right", [True, False, False]) == [0]  # navigators are independent
     assert (answer_for_press(0), answer_for_press(1), answer_for_press(2)) == (YES, NO, UNKNOWN)
+
+
+def test_replay_teacher_answers_from_recorded_labels():
+    from bala.teachers.replay import RecordedLabels
+    labels = RecordedLabels(tolerance_s=2.0)
+    assert labels.add(10.0, "wipe_table", YES, "")
+    assert labels.add(20.0, "wipe_table", NO, "open_door")
+    assert labels.add(30.0, "do_nothing", NO, "")
+    assert not labels.add(40.0, "x", UNKNOWN, "")
+    assert labels.answer(Question(1, 10.5, "?", "wipe_table")).answer == YES
+    reply = labels.answer(Question(2, 19.0, "?", ""))
+    assert (reply.answer, reply.scene_name) == (NO, "open_door")
+    assert labels.answer(Question(3, 30.2, "?", "do_nothing")).answer == NO
+    assert labels.answer(Question(4, 30.2, "?", "wipe_table")).answer == UNKNOWN
+    assert labels.answer(Question(5, 15.0, "?", "wipe_table")).answer == UNKNOWN  # nothing near

@@ -1,0 +1,68 @@
+"""A teacher that answers from a recording: the answers a human gave during a recorded run
+(bala/Interaction on `interactions`, replayed from a rosbag) become a timeline of what the
+scene was, and new questions about the same frames are answered from it. ROS-free.
+
+A recorded YES to "is this X?" says the scene was X at the question's frame; a recorded NO
+with a name says it was that name; a NO without a name only says it was not X. A new
+question about stamp t is answered from the nearest recorded label within tolerance_s."""
+import bisect
+
+from bala.teachers.answers import NO, UNKNOWN, YES, Answer
+
+
+class RecordedLabels:
+    def __init__(self, tolerance_s=3.0):
+        self.tolerance_s = tolerance_s
+        self._stamps = []
+        self._labels = []   # scene name, or None
+        self._not = []      # a scene it was not (from a NO without a name), or None
+
+    def add(self, question_stamp, proposed_scene, answer, scene_name):
+        if answer == YES and proposed_scene:
+            label, negative = proposed_scene, None
+        elif answer == NO and scene_name:
+            label, negative = scene_name, None
+        elif answer == NO and proposed_scene:
+            label, negative = None, proposed_scene
+        else:
+            return False  # UNKNOWN says nothing
+        i = bisect.bisect_right(self._stamps, question_stamp)
+        self._stamps.insert(i, question_stamp)
+        self._labels.insert(i, label)
+        self._not.insert(i, negative)
+        return True
+
+    def nearest(self, stamp):
+        """(label, not_label) recorded nearest to stamp within tolerance, or None."""
+        if not self._stamps:
+            return None
+        i = bisect.bisect_left(self._stamps, stamp)
+        best = None
+        for j in (i - 1, i):
+            if 0 <= j < len(self._stamps):
+                gap = abs(self._stamps[j] - stamp)
+                if gap <= self.tolerance_s and (best is None or gap < best[0]):
+                    best = (gap, j)
+        if best is None:
+            return None
+        return self._labels[best[1]], self._not[best[1]]
+
+    def __len__(self):
+        return len(self._stamps)
+
+    def answer(self, question):
+        reply = Answer(question.question_id)
+        found = self.nearest(question.stamp)
+        if found is None:
+            return reply
+        label, negative = found
+        if label is not None:
+            if question.proposed_scene == label:
+                reply.answer = YES
+            else:
+                reply.answer, reply.scene_name = NO, label
+        elif negative is not None and question.proposed_scene == negative:
+            reply.answer = NO
+        else:
+            reply.answer = UNKNOWN
+        return reply
