@@ -89,10 +89,11 @@ add_executable(bench_frame_capture test/bench/bench_frame_capture.cpp)
 target_compile_options(bench_frame_capture PRIVATE ${BALA_WARNINGS})
 target_link_libraries(bench_frame_capture ${PROJECT_NAME}_frame_capture_core)
 
-# ---------------------------------------------------------------- teachers (rospy)
+# ---------------------------------------------------------------- teachers and demo (rospy)
 catkin_install_python(PROGRAMS
   scripts/baxter_face
   scripts/console_teacher
+  scripts/demo_director
   scripts/replay_teacher
   scripts/simulated_cooperator
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

@@ -1,0 +1,31 @@
+# The live demo's story (the paper's Fig. 8 and Fig. 9), played by demo_director.
+# Each phase shows clips of the stand-in's scenes in rotation until its goal is met or
+# its time budget runs out. The learner decides by itself when to ask; the teacher answers.
+
+phases:
+  - title: "Learning wiping the table against doing nothing (paper Fig. 8, left)"
+    rotate: [do_nothing, wipe_table]   # clips shown in turn, one performance each
+    learn: [do_nothing, wipe_table]    # goal: these are learned ...
+    stable_clips: 1                    # ... and each then recognised this many times in a row
+    max_seconds: 100                   # time budget of the phase, seconds
+  - title: "Learning opening the door next (paper Fig. 8, right)"
+    rotate: [open_door, wipe_table, open_door, do_nothing]
+    learn: [open_door]
+    stable_clips: 1
+    max_seconds: 70
+  - title: "Meeting taking the phone, never learned (paper Fig. 9)"
+    rotate: [take_phone, do_nothing, take_phone, wipe_table]
+    learn: [take_phone]
+    expect_novel: take_phone           # report whether the learner flagged this scene as new
+    stable_clips: 1
+    max_seconds: 70
+  - title: "Final pass over all four scenes"
+    sequence: [do_nothing, wipe_table, open_door, take_phone]   # shown once each, in this order
+    final: true                        # accuracy of the summary is measured on these clips
+
+# Seconds after a clip starts before its frames count for its decision (the bag-of-words
+# window filling). Default: 3.0.
+skip_seconds: 3.0
+# A novelty score above this during an unlearned scene counts as "flagged as new", as does a
+# question proposing no scene. Default: 0.5.
+novelty_threshold: 0.5

@@ -1,0 +1,1 @@
+"""The live demo: the paper's story (Fig. 8 and 9) played on the stand-in."""

@@ -1,0 +1,186 @@
+"""demo_director: plays the demo's story on the stand-in and narrates it in the terminal.
+
+It reads what a spectator would (ground truth, the learner's beliefs, the questions and
+answers) and switches the stand-in's scenes; it never talks to the learner itself."""
+import json
+import os
+import sys
+import threading
+import time
+
+import rospy
+import yaml
+
+from bala.msg import Interaction, SceneBelief, StandinScene
+from bala.srv import ListScenes, SetScene
+from bala.demo.tracking import RunTracker
+
+ANSWER = {0: "no answer", 1: "YES", 2: "NO"}
+
+
+def say(text):
+    sys.stdout.write(text + "\n")
+    sys.stdout.flush()
+
+
+class DemoDirector:
+    def __init__(self):
+        story_file = rospy.get_param("~story", "")
+        with open(story_file) as f:
+            self.story = yaml.safe_load(f)
+        self.summary_file = rospy.get_param("~summary_file", "")
+        self.memory_dir = rospy.get_param("~memory_dir", "")
+        self.tracker = RunTracker(self.story.get("skip_seconds", 3.0))
+        self.novelty_threshold = self.story.get("novelty_threshold", 0.5)
+        self.lock = threading.RLock()
+        self.clip_closed = threading.Condition(self.lock)
+        self.last_truth = None
+        self.flagged_new = {}
+        self.start_wall = time.monotonic()
+        self.set_scene = rospy.ServiceProxy(rospy.get_param("~set_scene_service", "/standin/set_scene"), SetScene)
+        self.list_scenes = rospy.ServiceProxy(rospy.get_param("~list_scenes_service", "/bala/list_scenes"),
+                                              ListScenes)
+        rospy.Subscriber(rospy.get_param("~ground_truth_topic", "/standin/scene"), StandinScene, self.on_truth,
+                         queue_size=50)
+        rospy.Subscriber("belief", SceneBelief, self.on_belief, queue_size=50)
+        rospy.Subscriber("interactions", Interaction, self.on_interaction, queue_size=50)
+
+    # ------------------------------------------------------------------ callbacks
+    def on_truth(self, msg):
+        with self.lock:
+            self.last_truth = msg
+            closed = self.tracker.on_truth(msg.header.stamp.to_sec(), msg.scene, msg.clip_id, msg.phase)
+            if closed is not None:
+                self.report_clip(closed)
+                self.clip_closed.notify_all()
+
+    def on_belief(self, msg):
+        with self.lock:
+            known_before = list(self.tracker.learned)
+            self.tracker.on_belief(msg.header.stamp.to_sec(), list(msg.scenes), list(msg.confidences),
+                                   msg.novelty, msg.decision)
+            for scene in self.tracker.learned[len(known_before):]:
+                say("  >> learned a new scene: %s (%d scenes known, %d interactions so far)"
+                    % (scene, len(self.tracker.learned), msg.interactions))
+            truth = self.last_truth
+            if truth is not None and truth.scene not in known_before and msg.novelty >= self.novelty_threshold:
+                self.flagged_new.setdefault(truth.scene, "novelty %.2f" % msg.novelty)
+
+    def on_interaction(self, msg):
+        with self.lock:
+            self.tracker.on_interaction(msg.question_stamp.to_sec(), msg)
+            truth = self.tracker.truth_at(msg.question_stamp.to_sec())
+            if truth is not None and not msg.proposed_scene and truth[1] not in self.tracker.learned:
+                self.flagged_new.setdefault(truth[1], "asked 'what is it?'")
+        answer = ANSWER.get(msg.answer, "?")
+        if msg.scene_name:
+            answer += ", it is %s" % msg.scene_name
+        say("  [t=%5.1fs] robot asks: %-40s human: %s" % (self.elapsed(), msg.text, answer))
+
+    def report_clip(self, clip):
+        known = clip.scene in clip.learned_at_start
+        running = self.tracker.accuracy(self.tracker.known_clips())
+        say("  clip %-22s -> decided %-14s %s  running accuracy %s"
+            % (clip.scene, clip.decision or "(none)", ("ok" if clip.decision == clip.scene else "WRONG") if known
+               else "(not yet learned)", "%.2f" % running if running == running else "-"))
+
+    # ------------------------------------------------------------------ story
+    def elapsed(self):
+        return time.monotonic() - self.start_wall
+
+    def show(self, scene):
+        """Starts a performance of scene now and waits until it is over."""
+        try:
+            result = self.set_scene(scene=scene, seed=0)
+        except rospy.ServiceException as error:
+            raise RuntimeError("stand-in refused scene %s: %s" % (scene, error))
+        if not result.success:
+            raise RuntimeError("stand-in refused scene %s: %s" % (scene, result.message))
+        with self.lock:
+            closed_before = len(self.tracker.clips)
+            # wait for the clip to start, then for the stand-in's planned end
+            deadline = time.monotonic() + 60.0
+            while not rospy.is_shutdown() and time.monotonic() < deadline:
+                truth = self.last_truth
+                if truth is not None and truth.scene == scene and truth.phase != "transition" and \
+                        self.tracker.current is not None and self.tracker.current.scene == scene:
+                    break
+                self.clip_closed.wait(0.1)
+            end = self.last_truth.end.to_sec() if self.last_truth is not None else 0.0
+        while not rospy.is_shutdown() and rospy.get_time() < end and time.monotonic() < deadline:
+            rospy.sleep(0.1)
+        with self.lock:
+            closed = self.tracker.finish(rospy.get_time())
+            if closed is not None:
+                self.report_clip(closed)
+            return len(self.tracker.clips) > closed_before
+
+    def phase_done(self, phase):
+        learned = set(self.tracker.learned)
+        if not set(phase.get("learn", [])) <= learned:
+            return False
+        need = phase.get("stable_clips", 1)
+        for scene in set(phase.get("learn", [])) | set(phase.get("rotate", [])):
+            recent = [c for c in self.tracker.clips if c.scene == scene and scene in c.learned_at_start][-need:]
+            if len(recent) < need or any(c.decision != scene for c in recent):
+                return False
+        return True
+
+    def run(self):
+        rospy.wait_for_service(self.set_scene.resolved_name, timeout=60)
+        say("bala demo: the robot watches the stand-in's person and learns scenes by asking a human.")
+        final_clips = []
+        outcome = {"phases": []}
+        for phase in self.story["phases"]:
+            say("\n== %s" % phase["title"])
+            phase_start = self.elapsed()
+            if phase.get("sequence"):
+                for scene in phase["sequence"]:
+                    self.show(scene)
+                    final_clips.append(self.tracker.clips[-1])
+                outcome["phases"].append({"title": phase["title"], "seconds": self.elapsed() - phase_start})
+                continue
+            i = 0
+            while not rospy.is_shutdown() and self.elapsed() - phase_start < phase["max_seconds"]:
+                self.show(phase["rotate"][i % len(phase["rotate"])])
+                i += 1
+                with self.lock:
+                    if self.phase_done(phase):
+                        break
+            with self.lock:
+                done = self.phase_done(phase)
+            say("   phase %s after %.0f s" % ("complete" if done else "INCOMPLETE (time budget spent)",
+                                              self.elapsed() - phase_start))
+            outcome["phases"].append({"title": phase["title"], "complete": done,
+                                      "seconds": self.elapsed() - phase_start})
+        return self.summarize(final_clips, outcome)
+
+    def summarize(self, final_clips, outcome):
+        with self.lock:
+            per_scene = self.tracker.interactions_per_scene()
+            learned = list(self.tracker.learned)
+            accuracy = self.tracker.accuracy(final_clips)
+            flagged = dict(self.flagged_new)
+        say("\n== Summary")
+        say("  scenes learned:        %s" % ", ".join(learned))
+        for scene in learned:
+            say("  interactions %-14s %d" % (scene + ":", per_scene.get(scene, 0)))
+        if per_scene.get(None):
+            say("  interactions (between scenes): %d" % per_scene[None])
+        say("  total interactions:    %d" % sum(per_scene.values()))
+        for scene, how in flagged.items():
+            say("  flagged as new:        %s (%s)" % (scene, how))
+        say("  final pass accuracy:   %.2f (%d of %d clips)" % (accuracy, sum(c.decision == c.scene for c in final_clips),
+                                                                 len(final_clips)))
+        say("  wall time:             %.0f s" % self.elapsed())
+        if self.memory_dir:
+            say("  learned memory is in:  %s" % self.memory_dir)
+        outcome.update({"learned": learned, "interactions": {str(k): v for k, v in per_scene.items()},
+                        "flagged_new": flagged, "final_accuracy": accuracy,
+                        "final_clips": [{"scene": c.scene, "decision": c.decision} for c in final_clips],
+                        "wall_seconds": self.elapsed(), "memory_dir": self.memory_dir})
+        if self.summary_file:
+            os.makedirs(os.path.dirname(os.path.abspath(self.summary_file)), exist_ok=True)
+            with open(self.summary_file, "w") as f:
+                json.dump(outcome, f, indent=2)
+        return outcome
