@@ -1,0 +1,37 @@
+"""Run bookkeeping of the demo / online evaluation: clips, decisions, interactions."""
+from types import SimpleNamespace
+
+from bala.demo.tracking import RunTracker
+
+
+def feed_clip(tracker, clip_id, scene, t0, seconds, belief_fn):
+    for i in range(int(seconds * 10)):
+        t = t0 + i * 0.1
+        tracker.on_truth(t, scene, clip_id, "act")
+        scenes, conf = belief_fn(t)
+        tracker.on_belief(t, scenes, conf, 0.1, "")
+
+
+def test_clips_are_decided_by_mean_confidence_after_the_window():
+    tracker = RunTracker(skip_s=3.0)
+    # first 3 s look like "a", the rest like "b": the decision ignores the window-filling part
+    feed_clip(tracker, "b-1", "b", 0.0, 10.0,
+              lambda t: (["a", "b"], [0.9, 0.1] if t < 3.0 else [0.3, 0.7]))
+    feed_clip(tracker, "a-2", "a", 10.0, 10.0, lambda t: (["a", "b"], [0.8, 0.2]))
+    tracker.finish(20.0)
+    assert [(c.scene, c.decision) for c in tracker.clips] == [("b", "b"), ("a", "a")]
+    assert tracker.learned == ["a", "b"]
+    assert tracker.accuracy(tracker.clips) == 1.0
+    assert [c.scene for c in tracker.known_clips()] == ["a"]  # "b" was not yet learned at its start
+
+
+def test_transitions_do_not_open_clips_and_interactions_are_attributed_by_stamp():
+    tracker = RunTracker()
+    tracker.on_truth(0.0, "a", "a-1", "act")
+    tracker.on_truth(5.0, "a", "a-1", "transition")
+    tracker.on_truth(6.0, "b", "b-1", "act")
+    tracker.on_interaction(1.0, SimpleNamespace())
+    tracker.on_interaction(6.5, SimpleNamespace())
+    tracker.on_interaction(6.6, SimpleNamespace())
+    assert tracker.interactions_per_scene() == {"a": 1, "b": 2}
+    assert [c.clip_id for c in tracker.clips] == ["a-1"]
