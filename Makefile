@@ -1,6 +1,6 @@
 # bala: one-command setup, build, test and benchmarks.
 #   make test    installs the Debian packages, builds, runs every test, prints "N passed, N failed"
-#   make build   builds the catkin workspace kept in .ws/ (git-ignored)
+#   make build   builds into build/ (git-ignored; one catkin devel space build/devel)
 #   make bench   runs the benchmarks and writes results/bench.json
 #   make lint    catkin_lint -W2 on the package
 # Everything ROS runs on Debian's /usr/bin/python3; the pyenv python3 on PATH has no ROS.
@@ -10,42 +10,53 @@ export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
 export PYTHON := /usr/bin/python3
 export ROS_PYTHON_VERSION := 3
 # Tests and benchmarks keep ROS logs and learned memory inside the workspace, never in ~/.ros.
-export ROS_HOME := $(WS)/ros_home
+export ROS_HOME := $(CURDIR)/build/ros_home
 
-WS ?= $(CURDIR)/.ws
+# The build tree is kept inside the repository (git-ignored): each package is configured
+# with plain CMake into build/<package>, all sharing one catkin devel space build/devel
+# (as catkin_make_isolated --merge does). No workspace symlink points back into the
+# repository, so `rosrun bala ...` finds each executable once.
+BUILD ?= $(CURDIR)/build
+DEVEL := $(BUILD)/devel
 JOBS ?= 2
-DEVEL_SETUP := $(WS)/devel/setup.bash
-RESULTS := $(WS)/build/test_results
-CATKIN_ARGS := -DPYTHON_EXECUTABLE=$(PYTHON) -DCATKIN_ENABLE_TESTING=ON -DCMAKE_BUILD_TYPE=Release
+DEVEL_SETUP := $(DEVEL)/setup.bash
+CMAKE_ARGS := -DPYTHON_EXECUTABLE=$(PYTHON) -DCATKIN_ENABLE_TESTING=ON -DCMAKE_BUILD_TYPE=Release \
+	-DCATKIN_DEVEL_PREFIX=$(DEVEL) -DCMAKE_INSTALL_PREFIX=$(BUILD)/install
+# Drop CMake's and make's chatter from the build log shown in the terminal.
+QUIET := grep -v -E '^-- (Looking|Found|Detecting|Check|Performing|Using|catkin|BUILD_SHARED|Configuring|Generating|Build files|Success)|^make\[[0-9]+\]: (Entering|Leaving)'
 
-.PHONY: setup workspace build test lint bench clean
+.PHONY: setup build test lint bench clean
 
 setup:
 	@bash tools/setup
 
-# The workspace links this repository as its only source package (plus the
-# interface-compatible baxter_core_msgs when no other one is installed).
-workspace:
-	@mkdir -p $(WS)/src $(ROS_HOME)
-	@[ -L $(WS)/src/bala ] || ln -s $(CURDIR) $(WS)/src/bala
-	@if [ -d compat/baxter_core_msgs ]; then \
-	  if [ ! -L $(WS)/src/baxter_core_msgs ] && ! env -u ROS_PACKAGE_PATH catkin_find --first-only baxter_core_msgs >/dev/null 2>&1 \
-	     && [ ! -e /usr/share/baxter_core_msgs ]; then \
-	    ln -s $(CURDIR)/compat/baxter_core_msgs $(WS)/src/baxter_core_msgs; echo "build: using compat/baxter_core_msgs"; fi; fi
+# cmake_package NAME SOURCE_DIR: configure and build one catkin package into the shared devel space.
+define cmake_package
+	mkdir -p $(BUILD)/$(1) $(ROS_HOME)
+	{ [ ! -f $(DEVEL_SETUP) ] || source $(DEVEL_SETUP); } && cd $(BUILD)/$(1) && \
+	  cmake $(2) $(CMAKE_ARGS) 2>&1 | $(QUIET); exit $${PIPESTATUS[0]}
+	{ [ ! -f $(DEVEL_SETUP) ] || source $(DEVEL_SETUP); } && $(MAKE) --no-print-directory -C $(BUILD)/$(1) -j$(JOBS) 2>&1 | $(QUIET); exit $${PIPESTATUS[0]}
+endef
 
-build: setup workspace
-	cd $(WS) && catkin_make -j$(JOBS) $(CATKIN_ARGS) 2>&1 | grep -v -E '^-- (Looking|Found|Detecting|Check)|^make\[[0-9]+\]: (Entering|Leaving)' ; exit $${PIPESTATUS[0]}
+build: setup
+	@if [ -d compat/baxter_core_msgs ] && ! bash tools/have_package baxter_core_msgs; then \
+	  echo "build: no baxter_core_msgs installed; building the interface-compatible compat/baxter_core_msgs"; \
+	  $(MAKE) --no-print-directory build-compat; fi
+	$(call cmake_package,bala,$(CURDIR))
 
-lint: workspace
-	catkin_lint -W2 --strict $(WS)/src/bala
+build-compat:
+	$(call cmake_package,baxter_core_msgs,$(CURDIR)/compat/baxter_core_msgs)
+
+lint:
+	@$(PYTHON) tools/lint_to_junit.py $(CURDIR) $(BUILD)/catkin_lint.xml
 
 # Runs every test (gtest, rostest, pytest via catkin's run_tests, then catkin_lint),
 # collects the JUnit results and ends with one line "N passed, N failed, N skipped".
 test: build
-	bash tools/run_tests.sh $(WS)
+	bash tools/run_tests.sh $(BUILD)
 
 bench: build
 	source $(DEVEL_SETUP) && $(PYTHON) tools/bench.py --out results/bench.json $(if $(ONLY),--only $(ONLY))
 
 clean:
-	rm -rf $(WS)
+	rm -rf $(BUILD)
