@@ -34,8 +34,10 @@ add_message_files(FILES
 )
 add_service_files(FILES
   AskHuman.srv
+  Associate.srv
   Forget.srv
   Label.srv
+  LearnScene.srv
   ListScenes.srv
   Reset.srv
 )
