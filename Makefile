@@ -44,8 +44,12 @@ lint: workspace
 test: build
 	bash tools/run_tests.sh $(WS)
 
+# Benchmark commands: each prints one JSON object; tools/bench.py merges them into results/bench.json.
+BENCHMARKS := "$(WS)/devel/lib/bala/bench_frame_capture" \
+  "$(PYTHON) test/bench/bench_knowledge_graph.py"
+
 bench: build
-	source $(DEVEL_SETUP) && $(PYTHON) scripts/bench --out results/bench.json
+	source $(DEVEL_SETUP) && $(PYTHON) tools/bench.py --out results/bench.json $(BENCHMARKS)
 
 clean:
 	rm -rf $(WS)

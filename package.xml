@@ -35,6 +35,10 @@
   <exec_depend>python3-nltk</exec_depend>
   <exec_depend>wordnet-base</exec_depend>
 
+  <!-- knowledge_node (rospy): graph markers for rviz -->
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>
+
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>

@@ -234,17 +234,15 @@ class KnowledgeNode:
         response = AssociateResponse(success=True)
         if missing:
             response.message = "not in the knowledge graph: %s" % ", ".join(missing)
-        for node_id, weight in seeds:
-            node = self.graph.node(node_id)
-            response.seed_ids.append(node_id)
-            response.seed_names.append(node.name)
-            response.seed_kinds.append(node.kind)
-            response.seed_weights.append(weight)
-        for a in associations:
-            response.ids.append(a.id)
-            response.names.append(a.name)
-            response.kinds.append(a.kind)
-            response.weights.append(a.weight)
+        nodes = [self.graph.node(node_id) for node_id, _ in seeds]
+        response.seed_ids = [n.id for n in nodes]
+        response.seed_names = [n.name for n in nodes]
+        response.seed_kinds = [n.kind for n in nodes]  # uint8[]: assigned whole (rospy keeps bytes)
+        response.seed_weights = [w for _, w in seeds]
+        response.ids = [a.id for a in associations]
+        response.names = [a.name for a in associations]
+        response.kinds = [a.kind for a in associations]
+        response.weights = [a.weight for a in associations]
         return response
 
 

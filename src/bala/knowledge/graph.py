@@ -87,9 +87,11 @@ class KnowledgeGraph:
         edges = self.store.edges()
         if edges:
             e = np.array(edges, dtype=np.float64)
-            lookup = self._index
-            self._ea = np.fromiter((lookup[int(x)] for x in e[:, 0]), np.int64, len(e))
-            self._eb = np.fromiter((lookup[int(x)] for x in e[:, 1]), np.int64, len(e))
+            # ids are loaded sorted, so an id's index is its rank
+            self._ea = np.searchsorted(self._ids, e[:, 0].astype(np.int64))
+            self._eb = np.searchsorted(self._ids, e[:, 1].astype(np.int64))
+            if not (np.array_equal(self._ids[self._ea], e[:, 0]) and np.array_equal(self._ids[self._eb], e[:, 1])):
+                raise st.StoreError("%s: an edge refers to a node that does not exist" % self.store.path)
             self._erel = e[:, 2].astype(np.uint8)
             self._ew = e[:, 3]
         else:
