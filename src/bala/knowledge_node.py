@@ -5,7 +5,6 @@ Subscribes noun_candidates and verb_candidates (bala/WordCandidates), publishes 
 serves learn_scene (bala/LearnScene), forget_scene (bala/Forget) and associate
 (bala/Associate). Parameters: config/knowledge_node.yaml.
 """
-import os
 import threading
 import time
 
@@ -15,9 +14,9 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from bala.knowledge import build
-from bala.knowledge.graph import AssociationParams, KnowledgeGraph
+from bala.knowledge.graph import AssociationParams
 from bala.knowledge.scene_words import ASSOCIATED, BadInput, SceneWordsCore, SceneWordsParams, node_position
-from bala.knowledge.store import NOUN, SCENE, VERB, GraphStore, StoreError, default_database_path
+from bala.knowledge.store import NOUN, SCENE, VERB, StoreError, default_database_path
 from bala.msg import SceneWords, WordCandidates
 from bala.srv import Associate, AssociateResponse, Forget, ForgetResponse, LearnScene, LearnSceneResponse
 
@@ -26,29 +25,6 @@ _COLOURS = {NOUN: (0.2, 0.45, 1.0), VERB: (0.2, 0.8, 0.25), ASSOCIATED: (1.0, 0.
 
 def _param(name, default):
     return rospy.get_param("~" + name, default)
-
-
-def open_graph(path, initial_graph, build_params, association):
-    """Opens the graph database, seeding an empty one from initial_graph. Returns (graph, notes)."""
-    notes = []
-    graph_store = GraphStore(path)
-    if graph_store.recovered_from:
-        notes.append(("error", "knowledge graph database %s was corrupt: moved it aside to %s"
-                      % (path, graph_store.recovered_from)))
-    empty = not graph_store.nodes()
-    graph_store.close()
-    if empty and initial_graph:
-        os.remove(path)
-        for suffix in ("-wal", "-shm"):
-            if os.path.exists(path + suffix):
-                os.remove(path + suffix)
-        notes.append(("info", build.seed_database(path, initial_graph, build_params,
-                                                  log=lambda m: rospy.loginfo("knowledge_node: %s", m))))
-    graph = KnowledgeGraph.open(path, association)
-    if not len(graph):
-        notes.append(("warn", "the knowledge graph %s is empty: no associations until it is built "
-                      "(rosrun bala build_knowledge_graph CORPUS) or ~initial_graph is set" % path))
-    return graph, notes
 
 
 class KnowledgeNode:
@@ -72,7 +48,7 @@ class KnowledgeNode:
                                          max_group=int(_param("wordnet_max_group", 40)))
         path = _param("database", "") or default_database_path()
         started = time.monotonic()
-        self.graph, notes = open_graph(path, _param("initial_graph", ""), build_params, association)
+        self.graph, notes = build.open_graph(path, _param("initial_graph", ""), build_params, association)
         for level, note in notes:
             {"error": rospy.logerr, "warn": rospy.logwarn, "info": rospy.loginfo}[level]("knowledge_node: %s", note)
         counts = self.graph.counts()

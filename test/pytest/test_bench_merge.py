@@ -14,8 +14,6 @@ def run(*args):
 
 def test_merges_results_and_keeps_other_keys(tmp_path):
     out = str(tmp_path / "results" / "bench.json")
-    with open(str(tmp_path / "seed.json"), "w") as f:
-        f.write("{}")
     assert run("--out", out, "echo 'warming up'; echo '{\"a\": 1, \"b\": 2}'").returncode == 0
     assert run("--out", out, "echo '{\"b\": 3}'", "echo '{\"c\": 4.5}'").returncode == 0
     with open(out) as f:

@@ -310,3 +310,24 @@ def test_seed_database_copies_or_builds(built_db, tmp_path):
     assert a._by_name == b._by_name and a.edge_count == b.edge_count
     a.close()
     b.close()
+
+
+def test_open_graph_seeds_new_and_recovered_databases(tmp_path):
+    path = str(tmp_path / "bala" / "knowledge.db")
+    graph, notes = build.open_graph(path, FIXTURES, log=lambda m: None)
+    assert [level for level, _ in notes] == ["info"] and graph.lookup(VERB, "wipe")
+    scene_id, _ = graph.learn_scene("wipe_table", {graph.lookup(VERB, "wipe"): 1.0})
+    graph.close()
+    graph, notes = build.open_graph(path, FIXTURES, log=lambda m: None)  # not empty: not seeded again
+    assert notes == [] and graph.scenes() == {"wipe_table": scene_id}
+    graph.close()
+    with open(path, "r+b") as f:
+        f.write(b"garbage!" * 64)
+    graph, notes = build.open_graph(path, FIXTURES, log=lambda m: None)
+    assert [level for level, _ in notes] == ["error", "info"]
+    assert "moved it aside" in notes[0][1] and graph.lookup(VERB, "wipe") and graph.scenes() == {}
+    assert any(name.startswith("knowledge.db.corrupt-") for name in os.listdir(str(tmp_path / "bala")))
+    graph.close()
+    graph, notes = build.open_graph(str(tmp_path / "empty.db"))
+    assert [level for level, _ in notes] == ["warn"] and len(graph) == 0
+    graph.close()

@@ -346,3 +346,28 @@ def seed_database(path, initial_graph, params=None, log=print):
     finally:
         graph_store.close()
     return "built the graph from %s: %d nouns, %d verbs" % (initial_graph, summary["nouns"], summary["verbs"])
+
+
+def open_graph(path, initial_graph="", params=None, association=None, log=print):
+    """Opens the graph database at path; a new or empty one (also one that replaced a corrupt
+    file, which is moved aside) is first filled from initial_graph when that is set.
+
+    Returns (KnowledgeGraph, [(level, note)]) with level "error", "warn" or "info"."""
+    from .graph import KnowledgeGraph
+    notes = []
+    graph_store = st.GraphStore(path)
+    if graph_store.recovered_from:
+        notes.append(("error", "knowledge graph database %s was corrupt: moved it aside to %s"
+                      % (path, graph_store.recovered_from)))
+    empty = not graph_store.nodes()
+    graph_store.close()
+    if empty and initial_graph:
+        for suffix in ("", "-wal", "-shm"):
+            if os.path.exists(path + suffix):
+                os.remove(path + suffix)  # an empty schema only: nothing learned is lost
+        notes.append(("info", seed_database(path, initial_graph, params, log)))
+    graph = KnowledgeGraph.open(path, association)
+    if not len(graph):
+        notes.append(("warn", "the knowledge graph %s is empty: no associations until it is built "
+                      "(rosrun bala build_knowledge_graph CORPUS) or ~initial_graph is set" % path))
+    return graph, notes

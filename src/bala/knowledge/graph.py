@@ -134,15 +134,18 @@ class KnowledgeGraph:
 
     def lookup(self, kind, name):
         """The id of the node (kind, name), or None."""
-        return self._by_name.get((kind, name))
+        with self._lock:
+            return self._by_name.get((kind, name))
 
     def node(self, node_id):
         """Node(id, kind, name); KeyError for an unknown id."""
-        k = self._index[int(node_id)]
-        return Node(int(self._ids[k]), int(self._kinds[k]), self._names[k])
+        with self._lock:
+            k = self._index[int(node_id)]
+            return Node(int(self._ids[k]), int(self._kinds[k]), self._names[k])
 
     def has(self, node_id):
-        return int(node_id) in self._index
+        with self._lock:
+            return int(node_id) in self._index
 
     def scenes(self):
         """{scene name: id}."""
