@@ -10,6 +10,14 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(BALA_WARNINGS -Wall -Wextra -Werror)
 
+# Everything ROS runs on Debian's /usr/bin/python3; a pyenv python3 first on PATH has no ROS
+# modules. catkin takes PYTHON_EXECUTABLE (pass -DPYTHON_EXECUTABLE=/usr/bin/python3); the
+# ament helpers that Debian's pluginlib pulls in look for Python3_EXECUTABLE.
+if(NOT PYTHON_EXECUTABLE)
+  set(PYTHON_EXECUTABLE /usr/bin/python3)
+endif()
+set(Python3_EXECUTABLE ${PYTHON_EXECUTABLE} CACHE FILEPATH "Python used by CMake's FindPython3 (ament helpers)")
+
 find_package(catkin REQUIRED COMPONENTS
   dynamic_reconfigure
   image_transport
@@ -28,18 +36,22 @@ catkin_python_setup()
 add_message_files(FILES
   FeatureVector.msg
   FrameCaptureStats.msg
+  Interaction.msg
   SceneBelief.msg
   SceneWords.msg
+  StandinScene.msg
   WordCandidates.msg
 )
 add_service_files(FILES
   AskHuman.srv
   Associate.srv
+  Demonstrate.srv
   Forget.srv
   Label.srv
   LearnScene.srv
   ListScenes.srv
   Reset.srv
+  SetScene.srv
 )
 generate_messages(DEPENDENCIES sensor_msgs std_msgs)
 generate_dynamic_reconfigure_options(cfg/FrameCapture.cfg)
@@ -88,6 +100,16 @@ catkin_install_python(PROGRAMS
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
+# ---------------------------------------------------------------- teachers and demo (rospy)
+catkin_install_python(PROGRAMS
+  scripts/baxter_face
+  scripts/console_teacher
+  scripts/demo_director
+  scripts/replay_teacher
+  scripts/simulated_cooperator
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+
 # ---------------------------------------------------------------- install
 install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -115,6 +137,7 @@ if(CATKIN_ENABLE_TESTING)
     ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg)
 
   add_rostest(test/rostest/knowledge_node.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/rostest/teachers.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
 
   # pytest under Debian's /usr/bin/python3, with results in catkin's test_results folder.
   function(add_pytest_suite name path)

@@ -1,17 +1,30 @@
-#!/usr/bin/python3
-"""Runs benchmark commands and merges their JSON results into one file.
+"""Runs bala's benchmarks and merges their JSON outputs into one file.
 
-  tools/bench.py --out results/bench.json "CMD1" "CMD2" ...
+Each benchmark is a command that prints one JSON object (its last line that parses as a
+JSON object is used). Results are merged into --out (default results/bench.json): keys a
+run produces replace the old ones, other keys are kept, so benchmarks can be run alone
+(`--only NAME`). A table of the numbers is printed at the end.
 
-Each command runs under bash; the last line of its standard output that is a JSON object
-is its result. The results are merged key by key into --out (keys of earlier runs that no
-command reports again are kept), which is written atomically. A failing command is
-reported and the script exits 1 after running the others."""
+Usage: /usr/bin/python3 tools/bench.py [--out results/bench.json] [--only NAME ...]
+"""
 import argparse
 import json
 import os
+import platform
+import shlex
 import subprocess
 import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+# name -> command (run in the repository root, in the sourced workspace environment).
+# Keep each benchmark short (under a minute or two) on the 2-core reference machine.
+BENCHMARKS = {
+    "frame_capture": "rosrun bala bench_frame_capture 500",
+    "knowledge_graph": "/usr/bin/python3 test/bench/bench_knowledge_graph.py",
+}
 
 
 def last_json_object(text):
@@ -27,36 +40,58 @@ def last_json_object(text):
     return None
 
 
+def run(name, command):
+    start = time.time()
+    proc = subprocess.run(command, shell=True, cwd=ROOT, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True)
+    values = last_json_object(proc.stdout)
+    if proc.returncode != 0 or values is None:
+        sys.stdout.write(proc.stdout[-3000:])
+        raise SystemExit("bench: %s failed (exit %d, %s)" % (
+            name, proc.returncode, "no JSON output" if values is None else "see output above"))
+    print("bench: %-16s %5.1f s" % (name, time.time() - start))
+    return values
+
+
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--out", required=True, help="JSON file to merge the results into")
-    parser.add_argument("commands", nargs="+", help="benchmark commands (one shell command each)")
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--out", default=os.path.join(ROOT, "results", "bench.json"))
+    parser.add_argument("--only", nargs="*", default=None, help="benchmark names (default: all)")
     args = parser.parse_args(argv)
-    merged = {}
+    names = args.only or list(BENCHMARKS)
+    unknown = [n for n in names if n not in BENCHMARKS]
+    if unknown:
+        parser.error("unknown benchmark(s) %s; known: %s" % (", ".join(unknown), ", ".join(BENCHMARKS)))
+
+    results = {}
     if os.path.exists(args.out):
         with open(args.out) as f:
-            merged = json.load(f)
-    failures = 0
-    for command in args.commands:
-        print("bench: %s" % command, flush=True)
-        run = subprocess.run(["bash", "-c", command], stdout=subprocess.PIPE, universal_newlines=True)
-        result = last_json_object(run.stdout) if run.returncode == 0 else None
-        if result is None:
-            failures += 1
-            print("bench: FAILED (exit %d, no JSON object on stdout): %s" % (run.returncode, command),
-                  file=sys.stderr)
-            continue
-        print("bench: %s" % json.dumps(result, sort_keys=True), flush=True)
-        merged.update(result)
+            results = json.load(f)
+    for name in names:
+        results.update(run(name, BENCHMARKS[name]))
+    results["machine"] = {"cpu": _cpu_model(), "cores": os.cpu_count(), "python": platform.python_version(),
+                          "date": time.strftime("%Y-%m-%d")}
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    tmp = args.out + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(merged, f, indent=2, sort_keys=True)
+    with open(args.out, "w") as f:
+        json.dump(results, f, indent=2, sort_keys=True)
         f.write("\n")
-    os.replace(tmp, args.out)
-    print("bench: wrote %s (%d values)" % (args.out, len(merged)))
-    return 1 if failures else 0
+    width = max(len(k) for k in results)
+    for key in sorted(results):
+        if key != "machine":
+            print("%-*s  %s" % (width, key, results[key]))
+    print("bench: wrote %s" % os.path.relpath(args.out, os.getcwd()))
+
+
+def _cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor()
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()
