@@ -16,6 +16,8 @@ set(BALA_WARNINGS -Wall -Wextra -Werror)
 if(NOT PYTHON_EXECUTABLE)
   set(PYTHON_EXECUTABLE /usr/bin/python3)
 endif()
+# (FindPython3 reads this exact cache name, so it cannot carry the project prefix.)
+#catkin_lint: ignore_once global_var_collision
 set(Python3_EXECUTABLE ${PYTHON_EXECUTABLE} CACHE FILEPATH "Python used by CMake's FindPython3 (ament helpers)")
 
 find_package(catkin REQUIRED COMPONENTS
