@@ -23,6 +23,7 @@ ROOT = os.path.dirname(HERE)
 # Keep each benchmark short (under a minute or two) on the 2-core reference machine.
 BENCHMARKS = {
     "frame_capture": "rosrun bala bench_frame_capture 500",
+    "knowledge_graph": "/usr/bin/python3 test/bench/bench_knowledge_graph.py",
 }
 
 
