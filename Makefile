@@ -12,12 +12,12 @@ export ROS_PYTHON_VERSION := 3
 # Tests and benchmarks keep ROS logs and learned memory inside the workspace, never in ~/.ros.
 export ROS_HOME := $(CURDIR)/build/ros_home
 
-# The build tree is kept inside the repository (git-ignored): each package is configured
-# with plain CMake into build/<package>, all sharing one catkin devel space build/devel
-# (as catkin_make_isolated --merge does). No workspace symlink points back into the
-# repository, so `rosrun bala ...` finds each executable once.
+# The build is kept inside the repository (git-ignored), laid out like a catkin workspace's:
+# each package is configured with plain CMake into build/<package>, all sharing one catkin
+# devel space devel/ (as catkin_make_isolated --merge does). No workspace symlink points
+# back into the repository, and rosrun skips build/, so `rosrun bala X` finds X once.
 BUILD ?= $(CURDIR)/build
-DEVEL := $(BUILD)/devel
+DEVEL ?= $(CURDIR)/devel
 JOBS ?= 2
 DEVEL_SETUP := $(DEVEL)/setup.bash
 CMAKE_ARGS := -DPYTHON_EXECUTABLE=$(PYTHON) -DCATKIN_ENABLE_TESTING=ON -DCMAKE_BUILD_TYPE=Release \
@@ -43,6 +43,7 @@ build: setup
 	  echo "build: no baxter_core_msgs installed; building the interface-compatible compat/baxter_core_msgs"; \
 	  $(MAKE) --no-print-directory build-compat; fi
 	$(call cmake_package,bala,$(CURDIR))
+	@touch $(DEVEL)/CATKIN_IGNORE  # keeps catkin_lint (and catkin crawls) out of the devel space
 
 build-compat:
 	$(call cmake_package,baxter_core_msgs,$(CURDIR)/compat/baxter_core_msgs)
@@ -53,10 +54,10 @@ lint:
 # Runs every test (gtest, rostest, pytest via catkin's run_tests, then catkin_lint),
 # collects the JUnit results and ends with one line "N passed, N failed, N skipped".
 test: build
-	bash tools/run_tests.sh $(BUILD)
+	bash tools/run_tests.sh $(BUILD) $(DEVEL)
 
 bench: build
 	source $(DEVEL_SETUP) && $(PYTHON) tools/bench.py --out results/bench.json $(if $(ONLY),--only $(ONLY))
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(DEVEL)

@@ -1,13 +1,14 @@
 # Runs every test of the built package and prints the closing line.
-# Usage: bash tools/run_tests.sh BUILD_DIR   (called by `make test`)
+# Usage: bash tools/run_tests.sh BUILD_DIR DEVEL_DIR   (called by `make test`)
 # gtest, rostest and pytest run through catkin's run_tests target; catkin_lint is
 # recorded as one more JUnit result; tools/test_summary.py counts them all.
 build="$1"
+devel="$2"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 pkg_build="$build/bala"
 results="$pkg_build/test_results"
 # shellcheck disable=SC1091
-source "$build/devel/setup.bash"
+source "$devel/setup.bash"
 set -uo pipefail
 rm -rf "$results"
 mkdir -p "$results/bala"
