@@ -1,0 +1,96 @@
+// When q_learner asks the human, designed against two anchors:
+//  * active learning (uncertainty sampling with a threshold, plus a stopping criterion):
+//    ask when the best scene is not clearly ahead (its score below decision_threshold, or its
+//    margin over the second below decision_margin); ask to confirm a confident decision only
+//    until the scene is stable (stable_after_yes confident YES answers in a row), then stop;
+//  * open-set recognition: ask "what is this?" when the novelty score passes its threshold,
+//    instead of forcing the window onto a known scene.
+// Questions stay few: some trigger must hold for ask_after_frames frames in a row (a sliding
+// window between two known scenes is briefly uncertain; the question asked is the one of the
+// last frame, since doubt often alternates between "uncertain" and "novel"), never while a question is
+// outstanding, never within cooldown_s of the last one, never while the window is filling.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "bala/q_learner/q_store.h"
+
+namespace bala {
+
+// What the learner is waiting for (values match bala/SceneBelief's WAITING_* constants).
+enum class Waiting : std::uint8_t { kNothing = 0, kAnswer = 1, kCooldown = 2, kWindow = 3, kDemonstration = 4 };
+
+enum class QuestionKind : std::uint8_t {
+  kNone = 0,
+  kNovel,      // "I do not know this scene: what is it?" (proposed scene "")
+  kUncertain,  // "Is this X?" while X is not clearly ahead
+  kConfirm,    // "Is this X?" while X is decided but not yet stable
+};
+const char* questionKindName(QuestionKind kind);
+
+struct AskingSettings {
+  float decision_threshold = 0.5f;  // the best scene must score at least this to be decided
+  float decision_margin = 0.15f;    // ... and lead the second by at least this
+  float novelty_threshold = 0.4f;   // novelty at or above this: "none of the scenes I know"
+  int ask_after_frames = 10;        // a trigger must hold this many frames in a row
+  double cooldown_s = 2.0;          // seconds after a question is resolved before the next
+  int stable_after_yes = 2;         // confident YES answers in a row that make a scene stable
+  float stable_confidence = 0.6f;   // a YES counts toward stability only at or above this score
+  double min_window_s = 0.3;        // the bag-of-words window must span at least this (seconds)
+};
+
+// One frame as the policy sees it.
+struct PolicyFrame {
+  double now_s = 0.0;
+  bool window_ready = false;  // the window spans min_window_s and has activation
+  bool question_outstanding = false;
+  bool demonstrating = false;
+  float novelty = 0.0f;
+  int top = -1;            // column of the best scene, -1 without scenes
+  float top_score = 0.0f;
+  float margin = 0.0f;     // top score - second score (the top score when there is one scene)
+  bool top_stable = false;
+};
+
+struct PolicyDecision {
+  Waiting waiting = Waiting::kNothing;
+  QuestionKind trigger = QuestionKind::kNone;  // what would be asked now
+  int streak = 0;                              // frames in a row with some trigger
+  bool ask = false;                            // ask now
+};
+
+class AskingPolicy {
+ public:
+  explicit AskingPolicy(const AskingSettings& settings = AskingSettings()) : settings_(settings) {}
+  void configure(const AskingSettings& settings) { settings_ = settings; }
+  const AskingSettings& settings() const { return settings_; }
+
+  // The trigger this frame would raise, ignoring streaks and cool-down.
+  QuestionKind trigger(const PolicyFrame& frame) const;
+  // Advances the policy by one frame.
+  PolicyDecision step(const PolicyFrame& frame);
+  // A question was answered, refused or expired at now_s: the cool-down starts.
+  void questionResolved(double now_s);
+  // Starts over (the scenes changed under the policy).
+  void clearStreak() { streak_ = 0; }
+  double cooldownUntil() const { return cooldown_until_; }
+
+  // The stopping rule, applied to a scene's record after an answer about it:
+  // a YES while the scene scored >= stable_confidence extends its run (stable at
+  // stable_after_yes; a YES below it neither counts nor breaks the run). A NO to a confident
+  // proposal (score >= stable_confidence) breaks the run and the stability: stability claims
+  // that confident recognitions are right. A NO to an unsure proposal (a new scene that looks
+  // a bit like X) only pushes X down. Being named as the correction of another proposal means
+  // the scene was missed: that breaks its run too (recordMiss).
+  void recordYes(SceneRecord* scene, float score_when_asked) const;
+  void recordNo(SceneRecord* scene, float score_when_asked) const;
+  void recordMiss(SceneRecord* scene) const;
+
+ private:
+  AskingSettings settings_;
+  int streak_ = 0;
+  double cooldown_until_ = -1e300;
+};
+
+}  // namespace bala

@@ -1,0 +1,57 @@
+// Novelty score: "this window is none of the scenes I know", in [0, 1].
+// Three signals, each in [0, 1], combined as a weighted mean:
+//   unknown mass  the share of the window's activation on states that no learned scene
+//                 has weight on (open-set: evidence the learned columns cannot explain);
+//   low score     1 - the best scene's score (open-set's max-score rejection);
+//   instability   the paper's Fig. 9: on an unknown scene the learned scenes' confidence
+//                 lines keep crossing. Measured as the rate at which the top scene changes
+//                 over the last history_frames frames, relative to flip_rate_ref. A window
+//                 sliding from one known scene to another crosses once (a low rate); noise
+//                 on a known scene does not cross (its lead is a margin). Per-frame score
+//                 jitter is deliberately not counted: word weights are noisy on known scenes
+//                 too, and an early version that counted it flagged them as new.
+#pragma once
+
+#include <deque>
+#include <vector>
+
+#include "bala/q_learner/q_matrix.h"
+
+namespace bala {
+
+struct NoveltySettings {
+  float familiar_level = 0.25f;   // a state whose best Q value reaches this counts as known
+  int history_frames = 10;        // frames of score history for the instability signal
+  float flip_rate_ref = 0.3f;     // top-scene changes per frame that count as fully unstable
+  float weight_unknown = 0.5f;    // weights of the three signals (normalised by their sum)
+  float weight_low_score = 0.25f;
+  float weight_unstable = 0.25f;
+};
+
+struct NoveltyParts {
+  float unknown_mass = 0.0f;
+  float low_score = 0.0f;
+  float instability = 0.0f;
+  float score = 0.0f;  // the weighted mean of the three
+};
+
+class NoveltyMonitor {
+ public:
+  explicit NoveltyMonitor(const NoveltySettings& settings = NoveltySettings()) : settings_(settings) {}
+  void configure(const NoveltySettings& settings);
+
+  // Scores one frame and appends its scene scores to the history.
+  NoveltyParts update(const QMatrix& q, const std::vector<ActiveState>& window, const std::vector<float>& scores);
+  // Forgets the history (after the Q matrix changed: old scores no longer compare).
+  void clearHistory() { history_.clear(); }
+
+  // The pieces, exposed for tests.
+  float unknownMass(const QMatrix& q, const std::vector<ActiveState>& window) const;
+  float instability() const;
+
+ private:
+  NoveltySettings settings_;
+  std::deque<std::vector<float>> history_;
+};
+
+}  // namespace bala

@@ -1,0 +1,198 @@
+// The ROS-free heart of q_learner: a dynamic Q matrix over word states, a decision and a
+// novelty score every frame, the asking policy, reward updates from the human's answers,
+// labels, forgetting, and SQLite persistence (one transaction per update).
+//
+// Scores. For window activations a_i (SceneWords weight x kind factor) and column c:
+//   score_c = sum_i a_i Q[i][c] / sum_i a_i,   Q in [0, 1], so score_c in [0, 1].
+// The decision is the best scene when its score >= decision_threshold, it leads the second by
+// >= decision_margin and the novelty is below novelty_threshold; otherwise none ("").
+//
+// Update (Rescorla-Wagner / reward-prediction-error, the basal-ganglia reading of the paper):
+// a reward r in {0, 1} for column c on window a moves every active state's value by
+//   Q[i][c] <- clamp(Q[i][c] + rate * (a_i / max_j a_j) * (r - score_c), 0, 1)
+// so the whole window's prediction error is shared by its states in proportion to their
+// activation; states already predicting the scene (distinctive words) absorb the error
+// and shared background words are not over-credited.
+//   YES on X        r = 1 for X (learning_rate); every other scene scoring >= competitor_floor
+//                   on the window gets r = 0 (negative_learning_rate): scenes are exclusive.
+//   NO on X         r = 0 for X (negative_learning_rate); if the human names Y, r = 1 for Y
+//                   (new column if Y is new) with the same competitor push-down.
+//   label Y         as a named Y: r = 1 for Y, competitors pushed down.
+//   new column Y    starts at transfer_prior_scale * w for each transfer prior (id, w) (the
+//                   knowledge-graph associations of Y's words), then gets r = 1 on the window
+//                   at new_scene_learning_rate.
+// The rewarded evidence is the mean activation over the last evidence_frames windows (for an
+// answer: those before the question was asked), which removes per-frame word flicker.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "bala/q_learner/asking_policy.h"
+#include "bala/q_learner/novelty.h"
+#include "bala/q_learner/q_matrix.h"
+#include "bala/q_learner/q_store.h"
+#include "bala/q_learner/validation.h"
+
+namespace bala {
+
+struct QLearnerSettings {
+  // Window: activation = weight x factor of the state's kind.
+  float noun_factor = 1.0f;
+  float verb_factor = 1.0f;
+  float associated_factor = 0.5f;  // reached through the knowledge graph, not seen: weaker evidence
+  int evidence_frames = 5;         // windows averaged into the evidence an answer or label rewards
+  // Update rule.
+  float learning_rate = 0.5f;             // share of the prediction error a YES corrects
+  float negative_learning_rate = 0.5f;    // share a NO (or a competitor push-down) corrects
+  float new_scene_learning_rate = 1.0f;   // share the first example of a new scene corrects
+  float competitor_floor = 0.2f;          // on a positive reward, other scenes scoring >= this go toward 0
+  float transfer_prior_scale = 0.5f;      // Q value of a transfer prior with weight 1
+  // Questions.
+  double question_timeout_s = 10.0;  // time the human has (sent with the question)
+  double answer_grace_s = 2.0;       // extra wait for the transport before the question expires
+  double demonstration_s = 5.0;      // frames gathered after "I will demonstrate"
+  std::size_t max_states = 1000000;  // rows of the Q matrix at most (memory bound)
+  NoveltySettings novelty;
+  AskingSettings asking;
+};
+
+struct Question {
+  std::uint32_t id = 0;
+  QuestionKind kind = QuestionKind::kNone;
+  std::string text;                     // the question as a sentence
+  std::string proposed_scene;           // "" for a novelty question
+  std::vector<std::string> candidates;  // other scenes considered, best first
+  double timeout_s = 0.0;
+};
+
+struct FrameDecision {
+  std::vector<std::string> scenes;  // column order
+  std::vector<float> confidences;   // per scene, in [0, 1]
+  std::vector<bool> stable;         // per scene: the stopping rule holds
+  std::string decision;             // "" when none is confident
+  float decision_confidence = 0.0f;
+  NoveltyParts novelty;
+  Waiting waiting = Waiting::kNothing;
+  QuestionKind trigger = QuestionKind::kNone;
+  std::uint64_t interactions = 0;
+  std::optional<Question> question;  // ask this now (the learner now waits for its answer)
+};
+
+enum class AnswerValue : std::uint8_t { kUnknown = 0, kYes = 1, kNo = 2 };
+
+struct HumanAnswer {
+  std::uint32_t question_id = 0;
+  AnswerValue answer = AnswerValue::kUnknown;
+  std::string scene_name;  // the right scene, if the human names it
+  bool will_demonstrate = false;
+};
+
+struct Outcome {
+  bool ok = false;
+  std::string message;  // what changed, or why nothing did
+};
+
+// A change of the learned scenes, for the knowledge graph and the logs.
+struct SceneEvent {
+  enum Kind : std::uint8_t { kLearned = 0, kReinforced = 1, kForgotten = 2, kReset = 3 };
+  Kind kind = kLearned;
+  std::string scene;
+  std::vector<ActiveState> window;  // the rewarded window (empty for forgotten / reset)
+};
+
+struct SceneSummary {
+  std::string name;
+  std::uint32_t interactions = 0, positives = 0, negatives = 0;
+  bool stable = false;
+};
+
+class QLearnerCore {
+ public:
+  explicit QLearnerCore(const QLearnerSettings& settings = QLearnerSettings());
+
+  // Opens (or creates) the memory at path and loads it; "" keeps the memory in RAM only.
+  // A corrupt file is moved aside (report says where). False when no memory can be used.
+  bool open(const std::string& path, OpenReport* report, std::string* error);
+  void configure(const QLearnerSettings& settings);
+  const QLearnerSettings& settings() const { return settings_; }
+
+  // One SceneWords message at time now_s: validates, scores, decides, maybe asks.
+  // A refused frame returns false with a reason and changes nothing.
+  bool observe(const WordsFrame& frame, double now_s, FrameDecision* out, std::string* reason);
+  // Expires an outstanding question whose deadline passed (no frames needed). True if one expired.
+  bool tick(double now_s);
+
+  // The human's answer to the outstanding question (refused unless its id matches).
+  // priors: transfer priors for a new scene the answer names (see label()).
+  Outcome answer(const HumanAnswer& answer, const TransferPriors& priors, double now_s);
+  // The question could not be delivered (no teacher, call failed): resolved, nothing learned.
+  Outcome abandonQuestion(std::uint32_t question_id, double now_s, const std::string& why);
+  // "This is scene `name`, now": a positive reward on the latest window; a new name grows a column.
+  Outcome label(const std::string& name, const TransferPriors& priors, double now_s);
+  Outcome forget(const std::string& name, double now_s);
+  static constexpr const char* kResetConfirmation = "erase all scenes";
+  Outcome reset(const std::string& confirm, double now_s);
+  Outcome save();
+
+  std::vector<SceneSummary> scenes() const;
+  bool hasScene(const std::string& name) const { return column_of_.count(name) != 0; }
+  std::optional<Question> outstandingQuestion() const;
+  const MemoryCounters& counters() const { return counters_; }
+  const QMatrix& matrix() const { return q_; }
+  std::size_t column(const std::string& name) const { return column_of_.at(name); }
+  const std::string& path() const { return path_; }
+  std::vector<SceneEvent> takeEvents();
+  // The latest valid window (after kind factors and merging duplicate ids).
+  const std::vector<ActiveState>& lastWindow() const;
+  // The mean of the last evidence_frames windows: what an answer or a label rewards.
+  std::vector<ActiveState> evidence() const;
+
+ private:
+  struct Pending {  // an outstanding question
+    Question question;
+    std::vector<ActiveState> window;
+    std::vector<float> scores;
+    double deadline_s = 0.0;
+  };
+  struct Demonstration {
+    std::string scene;
+    double until_s = 0.0;
+    std::unordered_map<std::uint32_t, double> activation_sum;
+    int frames = 0;
+  };
+  class ChangeBuilder;
+
+  std::vector<ActiveState> buildWindow(const WordsFrame& frame) const;
+  bool commit(const MemoryChange& change, std::string* error);
+  void learnNamed(ChangeBuilder* change, const std::string& name, const std::vector<ActiveState>& window,
+                  const TransferPriors& priors, bool correction, std::size_t* column_out);
+  void pushCompetitors(ChangeBuilder* change, const std::vector<ActiveState>& window,
+                       const std::vector<std::size_t>& exclude);
+  void resolveQuestion(double now_s);
+  void finishDemonstration(double now_s);
+  Question makeQuestion(QuestionKind kind, int top, const std::vector<float>& scores, double now_s);
+  std::string sceneList() const;
+
+  QLearnerSettings settings_;
+  QMatrix q_;
+  std::vector<SceneRecord> scenes_;                      // column order
+  std::unordered_map<std::string, std::size_t> column_of_;
+  MemoryCounters counters_;
+  std::unique_ptr<QStore> store_;  // null: RAM only
+  std::string path_;
+  NoveltyMonitor novelty_;
+  AskingPolicy policy_;
+  std::optional<Pending> pending_;
+  std::optional<Demonstration> demonstration_;
+  std::deque<std::vector<ActiveState>> recent_;  // the last evidence_frames windows
+  std::string last_decision_;
+  std::vector<SceneEvent> events_;
+};
+
+}  // namespace bala

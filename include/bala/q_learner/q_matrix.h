@@ -1,0 +1,69 @@
+// The dynamic Q matrix: rows are states (knowledge-graph node ids), columns are learned
+// scenes. Sparse in rows (a row exists once its id has been seen) and growable in columns.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace bala {
+
+// One entry of a window: a state id and its activation (already multiplied by its kind factor).
+struct ActiveState {
+  std::uint32_t id = 0;
+  float activation = 0.0f;  // > 0
+};
+
+class QMatrix {
+ public:
+  // max_rows bounds memory against a flood of ids; past it, new ids get no row (they read as 0).
+  explicit QMatrix(std::size_t max_rows = 1000000) : max_rows_(max_rows) {}
+
+  std::size_t columns() const { return columns_; }
+  std::size_t rows() const { return row_of_.size(); }
+  std::size_t maxRows() const { return max_rows_; }
+
+  // Appends an all-zero column and returns its index.
+  std::size_t addColumn() { return columns_++; }
+  // Removes column `column`; the columns after it shift down by one.
+  void removeColumn(std::size_t column);
+  // Removes every row and column.
+  void clear();
+
+  // Allocates a row for `id` if there is none and room is left. Returns whether a row exists.
+  bool ensureRow(std::uint32_t id);
+  bool hasRow(std::uint32_t id) const { return row_of_.count(id) != 0; }
+
+  // Q value of (id, column); 0 for a state without a row or a column past the row's end.
+  float value(std::uint32_t id, std::size_t column) const;
+  // Sets a value, allocating the row when needed (values are kept as given; callers clamp).
+  // Returns false when the row cannot be allocated (max_rows reached).
+  bool set(std::uint32_t id, std::size_t column, float value);
+  // Largest value of the row over all columns (0 without a row): "does any scene know this state".
+  float rowMax(std::uint32_t id) const;
+
+  // Per-column activation-weighted mean of the Q values over the window:
+  //   score[c] = sum_i a_i Q[i][c] / sum_i a_i.
+  // States without a row count in the denominator (unknown states dilute every score).
+  std::vector<float> scores(const std::vector<ActiveState>& window) const;
+
+  // Visits every stored non-zero value as (id, column, value); for persistence and tests.
+  template <typename Visitor>
+  void forEachValue(Visitor&& visit) const {
+    for (const auto& entry : row_of_) {
+      const std::vector<float>& row = rows_[entry.second];
+      for (std::size_t c = 0; c < row.size(); ++c)
+        if (row[c] != 0.0f) visit(entry.first, c, row[c]);
+    }
+  }
+
+ private:
+  const std::vector<float>* rowOf(std::uint32_t id) const;
+
+  std::size_t max_rows_;
+  std::size_t columns_ = 0;
+  std::unordered_map<std::uint32_t, std::uint32_t> row_of_;  // state id -> index into rows_
+  std::vector<std::vector<float>> rows_;                     // may be shorter than columns_ (zeros)
+};
+
+}  // namespace bala

@@ -1,0 +1,66 @@
+#include "bala/q_learner/asking_policy.h"
+
+namespace bala {
+
+const char* questionKindName(QuestionKind kind) {
+  switch (kind) {
+    case QuestionKind::kNovel: return "novel";
+    case QuestionKind::kUncertain: return "uncertain";
+    case QuestionKind::kConfirm: return "confirm";
+    case QuestionKind::kNone: break;
+  }
+  return "none";
+}
+
+QuestionKind AskingPolicy::trigger(const PolicyFrame& frame) const {
+  if (frame.novelty >= settings_.novelty_threshold) return QuestionKind::kNovel;
+  if (frame.top < 0) return QuestionKind::kNone;  // no scenes and not novel: nothing to ask
+  if (frame.top_score < settings_.decision_threshold || frame.margin < settings_.decision_margin)
+    return QuestionKind::kUncertain;
+  if (!frame.top_stable) return QuestionKind::kConfirm;
+  return QuestionKind::kNone;
+}
+
+PolicyDecision AskingPolicy::step(const PolicyFrame& frame) {
+  PolicyDecision out;
+  if (frame.question_outstanding || frame.demonstrating || !frame.window_ready) {
+    clearStreak();
+    out.waiting = frame.question_outstanding ? Waiting::kAnswer
+                  : frame.demonstrating      ? Waiting::kDemonstration
+                                             : Waiting::kWindow;
+    return out;
+  }
+  out.trigger = trigger(frame);
+  streak_ = out.trigger == QuestionKind::kNone ? 0 : streak_ + 1;
+  out.streak = streak_;
+  if (frame.now_s < cooldown_until_) {
+    out.waiting = Waiting::kCooldown;  // the streak keeps growing: a lasting doubt is asked right after
+    return out;
+  }
+  out.waiting = Waiting::kNothing;
+  out.ask = out.trigger != QuestionKind::kNone && streak_ >= settings_.ask_after_frames;
+  return out;
+}
+
+void AskingPolicy::questionResolved(double now_s) {
+  cooldown_until_ = now_s + settings_.cooldown_s;
+  clearStreak();
+}
+
+void AskingPolicy::recordYes(SceneRecord* scene, float score_when_asked) const {
+  if (score_when_asked >= settings_.stable_confidence) {
+    ++scene->consecutive_yes;
+    if (static_cast<int>(scene->consecutive_yes) >= settings_.stable_after_yes) scene->stable = true;
+  }  // a YES at low confidence is right but not yet reliable: it neither counts nor breaks the run
+}
+
+void AskingPolicy::recordNo(SceneRecord* scene, float score_when_asked) const {
+  if (score_when_asked >= settings_.stable_confidence) recordMiss(scene);
+}
+
+void AskingPolicy::recordMiss(SceneRecord* scene) const {
+  scene->consecutive_yes = 0;
+  scene->stable = false;
+}
+
+}  // namespace bala

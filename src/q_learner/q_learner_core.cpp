@@ -1,0 +1,575 @@
+#include "bala/q_learner/q_learner_core.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+namespace bala {
+
+namespace {
+
+Outcome refuse(const std::string& why) { return Outcome{false, why}; }
+Outcome done(const std::string& what) { return Outcome{true, what}; }
+
+std::uint64_t cellKey(std::uint32_t id, std::size_t column) {
+  return (static_cast<std::uint64_t>(column) << 32) | id;
+}
+
+// Columns by score, best first (ties: lower column first, so the order is deterministic).
+std::vector<std::size_t> ranking(const std::vector<float>& scores) {
+  std::vector<std::size_t> order(scores.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
+  return order;
+}
+
+}  // namespace
+
+// Collects one update without touching the learner: Q edits over the current values, scene
+// records (copied on first change), new columns and events. Nothing is applied until the
+// store has committed it, so a failed write leaves memory and file as they were.
+class QLearnerCore::ChangeBuilder {
+ public:
+  explicit ChangeBuilder(const QLearnerCore& core)
+      : counters(core.counters_), core_(core), records_(core.scenes_) {}
+
+  std::size_t columns() const { return records_.size(); }
+  bool has(const std::string& name) const { return columnOf(name) >= 0; }
+  int columnOf(const std::string& name) const {
+    for (std::size_t c = 0; c < records_.size(); ++c)
+      if (records_[c].name == name) return static_cast<int>(c);
+    return -1;
+  }
+  SceneRecord& record(std::size_t column) {
+    if (column < core_.scenes_.size()) changed_.insert(column);
+    return records_[column];
+  }
+
+  std::size_t addScene(const std::string& name) {
+    SceneRecord scene;
+    scene.scene_id = counters.next_scene_id++;
+    scene.name = name;
+    records_.push_back(scene);
+    return records_.size() - 1;
+  }
+
+  float value(std::uint32_t id, std::size_t column) const {
+    const auto it = edits_.find(cellKey(id, column));
+    if (it != edits_.end()) return it->second;
+    return column < core_.q_.columns() ? core_.q_.value(id, column) : 0.0f;
+  }
+  void set(std::uint32_t id, std::size_t column, float v) {
+    if (!core_.q_.hasRow(id) && !new_rows_.count(id)) {
+      if (core_.q_.rows() + new_rows_.size() >= core_.q_.maxRows()) return;  // memory bound: skip
+      new_rows_.insert(id);
+    }
+    edits_[cellKey(id, column)] = std::clamp(v, 0.0f, 1.0f);
+  }
+
+  float score(const std::vector<ActiveState>& window, std::size_t column) const {
+    double sum = 0.0, mass = 0.0;
+    for (const ActiveState& s : window) {
+      mass += s.activation;
+      sum += static_cast<double>(s.activation) * value(s.id, column);
+    }
+    return mass > 0.0 ? static_cast<float>(sum / mass) : 0.0f;
+  }
+
+  // The reward-prediction-error update of one column toward target on window.
+  void reward(const std::vector<ActiveState>& window, std::size_t column, float target, float rate) {
+    if (window.empty()) return;
+    float strongest = 0.0f;
+    for (const ActiveState& s : window) strongest = std::max(strongest, s.activation);
+    if (strongest <= 0.0f) return;
+    const float error = target - score(window, column);
+    for (const ActiveState& s : window)
+      set(s.id, column, value(s.id, column) + rate * (s.activation / strongest) * error);
+  }
+
+  void event(SceneEvent::Kind kind, const std::string& scene, const std::vector<ActiveState>& window) {
+    events.push_back(SceneEvent{kind, scene, window});
+  }
+
+  MemoryChange build() const {
+    MemoryChange change;
+    change.counters = counters;
+    for (std::size_t c = core_.scenes_.size(); c < records_.size(); ++c) change.new_scenes.push_back(records_[c]);
+    for (std::size_t c : changed_) change.changed_scenes.push_back(records_[c]);
+    for (const auto& edit : edits_) {
+      const std::size_t column = static_cast<std::size_t>(edit.first >> 32);
+      change.cells.push_back(
+          QCell{static_cast<std::uint32_t>(edit.first & 0xffffffffu), records_[column].scene_id, edit.second});
+    }
+    return change;
+  }
+
+  // Applies the committed change to the learner's memory.
+  void applyTo(QLearnerCore* core) const {
+    for (std::size_t c = core->scenes_.size(); c < records_.size(); ++c) {
+      core->q_.addColumn();
+      core->column_of_[records_[c].name] = c;
+    }
+    core->scenes_ = records_;
+    for (const auto& edit : edits_)
+      core->q_.set(static_cast<std::uint32_t>(edit.first & 0xffffffffu), static_cast<std::size_t>(edit.first >> 32),
+                   edit.second);
+    core->counters_ = counters;
+    core->events_.insert(core->events_.end(), events.begin(), events.end());
+  }
+
+  MemoryCounters counters;
+  std::vector<SceneEvent> events;
+
+ private:
+  const QLearnerCore& core_;
+  std::vector<SceneRecord> records_;
+  std::set<std::size_t> changed_;
+  std::unordered_map<std::uint64_t, float> edits_;
+  std::set<std::uint32_t> new_rows_;
+};
+
+QLearnerCore::QLearnerCore(const QLearnerSettings& settings)
+    : settings_(settings), q_(settings.max_states), novelty_(settings.novelty), policy_(settings.asking) {}
+
+void QLearnerCore::configure(const QLearnerSettings& settings) {
+  settings_ = settings;
+  novelty_.configure(settings.novelty);
+  policy_.configure(settings.asking);
+}
+
+bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string* error) {
+  *report = OpenReport();
+  q_ = QMatrix(settings_.max_states);
+  scenes_.clear();
+  column_of_.clear();
+  counters_ = MemoryCounters();
+  pending_.reset();
+  demonstration_.reset();
+  recent_.clear();
+  novelty_.clearHistory();
+  policy_.clearStreak();
+  path_ = path;
+  store_.reset();
+  if (path.empty()) {
+    report->created = true;
+    return true;
+  }
+  auto store = std::make_unique<QStore>();
+  StoredMemory memory;
+  if (!store->open(path, &memory, report, error)) return false;
+  std::unordered_map<std::int64_t, std::size_t> column_of_id;
+  for (const SceneRecord& scene : memory.scenes) {
+    column_of_id[scene.scene_id] = q_.addColumn();
+    column_of_[scene.name] = scenes_.size();
+    scenes_.push_back(scene);
+  }
+  for (const QCell& cell : memory.cells) q_.set(cell.state_id, column_of_id.at(cell.scene_id), cell.value);
+  counters_ = memory.counters;
+  store_ = std::move(store);
+  return true;
+}
+
+std::vector<ActiveState> QLearnerCore::buildWindow(const WordsFrame& frame) const {
+  std::unordered_map<std::uint32_t, std::size_t> index;
+  std::vector<ActiveState> window;
+  window.reserve(frame.ids.size());
+  for (std::size_t i = 0; i < frame.ids.size(); ++i) {
+    const float factor = frame.kinds[i] == kKindNoun   ? settings_.noun_factor
+                         : frame.kinds[i] == kKindVerb ? settings_.verb_factor
+                                                       : settings_.associated_factor;
+    const float activation = frame.weights[i] * factor;
+    if (!(activation > 0.0f)) continue;
+    const auto it = index.find(frame.ids[i]);
+    if (it == index.end()) {
+      index.emplace(frame.ids[i], window.size());
+      window.push_back(ActiveState{frame.ids[i], activation});
+    } else {
+      window[it->second].activation = std::max(window[it->second].activation, activation);  // duplicate id: keep the strongest
+    }
+  }
+  return window;
+}
+
+const std::vector<ActiveState>& QLearnerCore::lastWindow() const {
+  static const std::vector<ActiveState> kNone;
+  return recent_.empty() ? kNone : recent_.back();
+}
+
+std::vector<ActiveState> QLearnerCore::evidence() const {
+  std::unordered_map<std::uint32_t, double> sum;
+  std::vector<std::uint32_t> order;  // first-seen order, so the result is deterministic
+  for (const std::vector<ActiveState>& window : recent_) {
+    for (const ActiveState& s : window) {
+      auto it = sum.find(s.id);
+      if (it == sum.end()) {
+        sum.emplace(s.id, s.activation);
+        order.push_back(s.id);
+      } else {
+        it->second += s.activation;
+      }
+    }
+  }
+  std::vector<ActiveState> out;
+  out.reserve(order.size());
+  const double frames = static_cast<double>(std::max<std::size_t>(1, recent_.size()));
+  for (std::uint32_t id : order) out.push_back(ActiveState{id, static_cast<float>(sum[id] / frames)});
+  return out;
+}
+
+bool QLearnerCore::commit(const MemoryChange& change, std::string* error) {
+  return !store_ || store_->commit(change, error);
+}
+
+bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision* out, std::string* reason) {
+  if (!validateWordsFrame(frame, reason)) return false;
+  if (!std::isfinite(now_s)) {
+    if (reason) *reason = "the time is not finite";
+    return false;
+  }
+  tick(now_s);
+  std::vector<ActiveState> window = buildWindow(frame);
+  for (const ActiveState& s : window) q_.ensureRow(s.id);  // rows are allocated the first time an id is seen
+  const std::vector<float> scores = q_.scores(window);
+  const NoveltyParts novelty = novelty_.update(q_, window, scores);
+  const std::vector<std::size_t> order = ranking(scores);
+
+  *out = FrameDecision();
+  out->novelty = novelty;
+  out->confidences = scores;
+  for (const SceneRecord& scene : scenes_) {
+    out->scenes.push_back(scene.name);
+    out->stable.push_back(scene.stable);
+  }
+  const int top = order.empty() ? -1 : static_cast<int>(order[0]);
+  const float top_score = top >= 0 ? scores[order[0]] : 0.0f;
+  const float margin = order.size() >= 2 ? top_score - scores[order[1]] : top_score;
+  const AskingSettings& ask = settings_.asking;
+  if (top >= 0 && top_score >= ask.decision_threshold && margin >= ask.decision_margin &&
+      novelty.score < ask.novelty_threshold) {
+    out->decision = scenes_[order[0]].name;
+    out->decision_confidence = top_score;
+  }
+  last_decision_ = out->decision;
+  recent_.push_back(window);
+  while (static_cast<int>(recent_.size()) > std::max(1, settings_.evidence_frames)) recent_.pop_front();
+
+  if (demonstration_) {
+    for (const ActiveState& s : window) demonstration_->activation_sum[s.id] += s.activation;
+    ++demonstration_->frames;
+    if (now_s >= demonstration_->until_s) finishDemonstration(now_s);
+  }
+
+  double mass = 0.0;
+  for (const ActiveState& s : window) mass += s.activation;
+  PolicyFrame policy_frame;
+  policy_frame.now_s = now_s;
+  policy_frame.window_ready = mass > 0.0 && frame.window_end_s - frame.window_start_s >= ask.min_window_s;
+  policy_frame.question_outstanding = pending_.has_value();
+  policy_frame.demonstrating = demonstration_.has_value();
+  policy_frame.novelty = novelty.score;
+  policy_frame.top = top;
+  policy_frame.top_score = top_score;
+  policy_frame.margin = margin;
+  policy_frame.top_stable = top >= 0 && scenes_[order[0]].stable;
+  const PolicyDecision decision = policy_.step(policy_frame);
+  out->waiting = decision.waiting;
+  out->trigger = decision.trigger;
+  if (decision.ask) {
+    Pending pending;
+    pending.question = makeQuestion(decision.trigger, top, scores, now_s);
+    pending.window = evidence();
+    pending.scores = scores;
+    pending.deadline_s = now_s + settings_.question_timeout_s + settings_.answer_grace_s;
+    out->question = pending.question;
+    out->waiting = Waiting::kAnswer;
+    pending_ = std::move(pending);
+  }
+  out->interactions = counters_.interactions;
+  return true;
+}
+
+Question QLearnerCore::makeQuestion(QuestionKind kind, int top, const std::vector<float>& scores, double) {
+  Question question;
+  question.id = counters_.next_question_id++;
+  question.kind = kind;
+  question.timeout_s = settings_.question_timeout_s;
+  const std::vector<std::size_t> order = ranking(scores);
+  const std::size_t first_candidate = kind == QuestionKind::kNovel ? 0 : 1;
+  for (std::size_t i = first_candidate; i < order.size() && question.candidates.size() < 4; ++i)
+    question.candidates.push_back(scenes_[order[i]].name);
+  std::ostringstream text;
+  if (kind == QuestionKind::kNovel) {
+    text << "This looks new to me";
+    if (top >= 0) text << " (closest: " << scenes_[static_cast<std::size_t>(top)].name << ")";
+    text << ". What is it?";
+  } else {
+    question.proposed_scene = scenes_[static_cast<std::size_t>(top)].name;
+    text << "Is this " << question.proposed_scene << "?";
+    if (kind == QuestionKind::kUncertain) {
+      text << " (I am not sure";
+      if (!question.candidates.empty()) text << "; it could be " << question.candidates.front();
+      text << ")";
+    }
+  }
+  question.text = text.str();
+  return question;
+}
+
+bool QLearnerCore::tick(double now_s) {
+  if (demonstration_ && now_s >= demonstration_->until_s) finishDemonstration(now_s);
+  if (pending_ && now_s >= pending_->deadline_s) {
+    resolveQuestion(now_s);
+    return true;
+  }
+  return false;
+}
+
+void QLearnerCore::resolveQuestion(double now_s) {
+  pending_.reset();
+  policy_.questionResolved(now_s);
+}
+
+std::optional<Question> QLearnerCore::outstandingQuestion() const {
+  if (!pending_) return std::nullopt;
+  return pending_->question;
+}
+
+// Positive reward for `name` (a new column if it is new) on window, competitors pushed down.
+// correction: the learner had not recognised this (known) scene, which breaks its YES streak.
+void QLearnerCore::learnNamed(ChangeBuilder* change, const std::string& name, const std::vector<ActiveState>& window,
+                              const TransferPriors& priors, bool correction, std::size_t* column_out) {
+  int column = change->columnOf(name);
+  if (column < 0) {
+    column = static_cast<int>(change->addScene(name));
+    for (const auto& prior : priors) change->set(prior.first, column, settings_.transfer_prior_scale * prior.second);
+    change->reward(window, column, 1.0f, settings_.new_scene_learning_rate);
+    change->event(SceneEvent::kLearned, name, window);
+  } else {
+    change->reward(window, column, 1.0f, settings_.learning_rate);
+    change->event(SceneEvent::kReinforced, name, window);
+    if (correction) policy_.recordMiss(&change->record(column));
+  }
+  ++change->record(column).positives;
+  pushCompetitors(change, window, {static_cast<std::size_t>(column)});
+  if (column_out) *column_out = static_cast<std::size_t>(column);
+}
+
+void QLearnerCore::pushCompetitors(ChangeBuilder* change, const std::vector<ActiveState>& window,
+                                   const std::vector<std::size_t>& exclude) {
+  for (std::size_t c = 0; c < change->columns(); ++c) {
+    if (std::find(exclude.begin(), exclude.end(), c) != exclude.end()) continue;
+    if (change->score(window, c) >= settings_.competitor_floor)
+      change->reward(window, c, 0.0f, settings_.negative_learning_rate);
+  }
+}
+
+Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& priors, double now_s) {
+  if (!pending_) {
+    return refuse("answer to question " + std::to_string(answer.question_id) +
+                  " refused: no question is outstanding (it was answered, expired or never asked)");
+  }
+  const Pending pending = *pending_;
+  const std::uint32_t id = pending.question.id;
+  if (answer.question_id != id) {
+    return refuse("answer to question " + std::to_string(answer.question_id) +
+                  " refused: the outstanding question is " + std::to_string(id));
+  }
+  if (answer.answer != AnswerValue::kUnknown && answer.answer != AnswerValue::kYes &&
+      answer.answer != AnswerValue::kNo) {
+    return refuse("answer value " + std::to_string(static_cast<unsigned>(answer.answer)) +
+                  " refused (0 unknown, 1 yes, 2 no)");
+  }
+  const std::string& proposed = pending.question.proposed_scene;
+  const bool yes = answer.answer == AnswerValue::kYes;
+  // YES naming the proposed scene is a plain YES.
+  const std::string name = (yes && answer.scene_name == proposed) ? std::string() : answer.scene_name;
+  std::string why;
+  if (!name.empty() && !validateSceneName(name, &why)) return refuse("answer refused: " + why);
+  if (!validatePriors(priors, &why)) return refuse("answer refused: " + why);
+  if (answer.answer == AnswerValue::kUnknown) {
+    resolveQuestion(now_s);
+    return done("no answer to question " + std::to_string(id) + ": nothing learned");
+  }
+  if (!proposed.empty() && !name.empty()) {
+    if (yes && name != proposed)
+      return refuse("answer refused: YES confirms '" + proposed + "' but names '" + name +
+                    "' (answer YES without a name, or NO with the right name)");
+    if (!yes && name == proposed)
+      return refuse("answer refused: NO rejects '" + proposed + "' but names it as the right scene");
+  }
+
+  ChangeBuilder change(*this);
+  std::ostringstream message;
+  std::string positive_scene;  // the scene this window is now known to be (for a demonstration)
+  if (!proposed.empty()) {
+    const std::size_t column = column_of_.at(proposed);
+    SceneRecord& record = change.record(column);
+    ++record.interactions;
+    if (yes) {
+      change.reward(pending.window, column, 1.0f, settings_.learning_rate);
+      ++record.positives;
+      policy_.recordYes(&record, pending.scores[column]);
+      pushCompetitors(&change, pending.window, {column});
+      change.event(SceneEvent::kReinforced, proposed, pending.window);
+      positive_scene = proposed;
+      message << "YES: reinforced '" << proposed << "'" << (record.stable ? " (stable)" : "");
+    } else {
+      change.reward(pending.window, column, 0.0f, settings_.negative_learning_rate);
+      ++record.negatives;
+      policy_.recordNo(&record, pending.scores[column]);
+      message << "NO: weakened '" << proposed << "'";
+    }
+  }
+  if (!name.empty()) {
+    const bool known = change.has(name);
+    std::size_t column = 0;
+    learnNamed(&change, name, pending.window, priors, known, &column);
+    ++change.record(column).interactions;
+    positive_scene = name;
+    message << (message.tellp() > 0 ? "; " : "") << (known ? "reinforced '" : "learned new scene '") << name << "'";
+  } else if (proposed.empty() && yes) {
+    pushCompetitors(&change, pending.window, {});  // "yes, it is none of them"
+    message << "YES: this window is none of the learned scenes";
+  } else if (proposed.empty()) {
+    message << "NO without a scene name: nothing to learn";
+  }
+  ++change.counters.interactions;
+  std::string error;
+  if (!commit(change.build(), &error)) return refuse("answer not applied: the memory could not be saved: " + error);
+  change.applyTo(this);
+  resolveQuestion(now_s);
+  novelty_.clearHistory();
+  if (answer.will_demonstrate && !positive_scene.empty()) {
+    demonstration_ = Demonstration{positive_scene, now_s + settings_.demonstration_s, {}, 0};
+    message << "; watching the demonstration of '" << positive_scene << "' for " << settings_.demonstration_s << " s";
+  }
+  return done(message.str());
+}
+
+Outcome QLearnerCore::abandonQuestion(std::uint32_t question_id, double now_s, const std::string& why) {
+  if (!pending_ || pending_->question.id != question_id)
+    return refuse("question " + std::to_string(question_id) + " is not outstanding");
+  resolveQuestion(now_s);
+  return done("question " + std::to_string(question_id) + " abandoned (" + why + "): nothing learned");
+}
+
+Outcome QLearnerCore::label(const std::string& name, const TransferPriors& priors, double now_s) {
+  std::string why;
+  if (!validateSceneName(name, &why)) return refuse("label refused: " + why);
+  if (!validatePriors(priors, &why)) return refuse("label refused: " + why);
+  if (recent_.empty()) return refuse("label refused: no words received yet, so there is no window to label");
+  const std::vector<ActiveState> window = evidence();
+  if (window.empty()) return refuse("label refused: the current window has no active states");
+  ChangeBuilder change(*this);
+  const bool known = change.has(name);
+  learnNamed(&change, name, window, priors, known && last_decision_ != name, nullptr);
+  ++change.counters.labels;
+  std::string error;
+  if (!commit(change.build(), &error)) return refuse("label not applied: the memory could not be saved: " + error);
+  change.applyTo(this);
+  novelty_.clearHistory();
+  policy_.clearStreak();
+  (void)now_s;
+  return done(known ? "reinforced '" + name + "' on the current window"
+                    : "learned new scene '" + name + "' (column " + std::to_string(scenes_.size() - 1) + ")");
+}
+
+void QLearnerCore::finishDemonstration(double now_s) {
+  Demonstration demo = std::move(*demonstration_);
+  demonstration_.reset();
+  policy_.questionResolved(now_s);
+  if (demo.frames == 0 || !column_of_.count(demo.scene)) return;
+  std::vector<ActiveState> window;
+  for (const auto& entry : demo.activation_sum)
+    window.push_back(ActiveState{entry.first, static_cast<float>(entry.second / demo.frames)});
+  std::sort(window.begin(), window.end(), [](const ActiveState& a, const ActiveState& b) { return a.id < b.id; });
+  ChangeBuilder change(*this);
+  learnNamed(&change, demo.scene, window, {}, false, nullptr);
+  std::string error;
+  if (commit(change.build(), &error)) {
+    change.applyTo(this);
+    novelty_.clearHistory();
+  }
+}
+
+Outcome QLearnerCore::forget(const std::string& name, double now_s) {
+  std::string why;
+  if (!validateSceneName(name, &why)) return refuse("forget refused: " + why);
+  const auto it = column_of_.find(name);
+  if (it == column_of_.end()) return refuse("forget refused: no scene named '" + name + "' (learned: " + sceneList() + ")");
+  const std::size_t column = it->second;
+  std::string error;
+  if (store_ && !store_->forgetScene(scenes_[column].scene_id, counters_, &error))
+    return refuse("forget not applied: the memory could not be saved: " + error);
+  q_.removeColumn(column);
+  scenes_.erase(scenes_.begin() + static_cast<std::ptrdiff_t>(column));
+  column_of_.clear();
+  for (std::size_t c = 0; c < scenes_.size(); ++c) column_of_[scenes_[c].name] = c;
+  std::string note;
+  if (pending_) {
+    note = "; question " + std::to_string(pending_->question.id) + " withdrawn";
+    resolveQuestion(now_s);
+  }
+  if (demonstration_ && demonstration_->scene == name) demonstration_.reset();
+  novelty_.clearHistory();
+  policy_.clearStreak();
+  events_.push_back(SceneEvent{SceneEvent::kForgotten, name, {}});
+  return done("forgot '" + name + "'" + note);
+}
+
+Outcome QLearnerCore::reset(const std::string& confirm, double now_s) {
+  if (confirm != kResetConfirmation)
+    return refuse(std::string("reset refused: confirm must be exactly '") + kResetConfirmation + "'");
+  MemoryCounters counters = counters_;
+  counters.interactions = 0;
+  counters.labels = 0;
+  std::string backup, error;
+  if (store_) {
+    backup = asideName(store_->path(), "reset");
+    if (!store_->eraseAll(backup, counters, &error)) return refuse("reset not applied: " + error);
+  }
+  const std::size_t erased = scenes_.size();
+  q_.clear();
+  scenes_.clear();
+  column_of_.clear();
+  counters_ = counters;
+  if (pending_) resolveQuestion(now_s);
+  demonstration_.reset();
+  novelty_.clearHistory();
+  policy_.clearStreak();
+  events_.push_back(SceneEvent{SceneEvent::kReset, "", {}});
+  return done("erased " + std::to_string(erased) + " scenes" +
+              (backup.empty() ? std::string() : "; the previous memory is kept in " + backup));
+}
+
+Outcome QLearnerCore::save() {
+  std::ostringstream os;
+  os << scenes_.size() << " scenes, " << q_.rows() << " states";
+  if (!store_) return done(os.str() + " (memory only: no database path)");
+  std::string error;
+  if (!store_->checkpoint(&error)) return refuse("save failed: " + error);
+  return done(os.str() + " saved in " + store_->path());
+}
+
+std::vector<SceneSummary> QLearnerCore::scenes() const {
+  std::vector<SceneSummary> out;
+  for (const SceneRecord& s : scenes_) out.push_back(SceneSummary{s.name, s.interactions, s.positives, s.negatives, s.stable});
+  return out;
+}
+
+std::vector<SceneEvent> QLearnerCore::takeEvents() {
+  std::vector<SceneEvent> out;
+  out.swap(events_);
+  return out;
+}
+
+std::string QLearnerCore::sceneList() const {
+  if (scenes_.empty()) return "none";
+  std::string out;
+  for (const SceneRecord& s : scenes_) out += (out.empty() ? "" : ", ") + s.name;
+  return out;
+}
+
+}  // namespace bala

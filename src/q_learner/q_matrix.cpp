@@ -1,0 +1,71 @@
+#include "bala/q_learner/q_matrix.h"
+
+#include <algorithm>
+
+namespace bala {
+
+void QMatrix::removeColumn(std::size_t column) {
+  if (column >= columns_) return;
+  for (std::vector<float>& row : rows_)
+    if (row.size() > column) row.erase(row.begin() + static_cast<std::ptrdiff_t>(column));
+  --columns_;
+}
+
+void QMatrix::clear() {
+  row_of_.clear();
+  rows_.clear();
+  columns_ = 0;
+}
+
+bool QMatrix::ensureRow(std::uint32_t id) {
+  if (row_of_.count(id)) return true;
+  if (row_of_.size() >= max_rows_) return false;
+  row_of_.emplace(id, static_cast<std::uint32_t>(rows_.size()));
+  rows_.emplace_back();
+  return true;
+}
+
+const std::vector<float>* QMatrix::rowOf(std::uint32_t id) const {
+  const auto it = row_of_.find(id);
+  return it == row_of_.end() ? nullptr : &rows_[it->second];
+}
+
+float QMatrix::value(std::uint32_t id, std::size_t column) const {
+  const std::vector<float>* row = rowOf(id);
+  return (row && column < row->size()) ? (*row)[column] : 0.0f;
+}
+
+bool QMatrix::set(std::uint32_t id, std::size_t column, float value) {
+  if (column >= columns_ || !ensureRow(id)) return false;
+  std::vector<float>& row = rows_[row_of_.at(id)];
+  if (row.size() <= column) {
+    if (value == 0.0f) return true;  // implicit zero already
+    row.resize(columns_, 0.0f);
+  }
+  row[column] = value;
+  return true;
+}
+
+float QMatrix::rowMax(std::uint32_t id) const {
+  const std::vector<float>* row = rowOf(id);
+  if (!row || row->empty()) return 0.0f;
+  return *std::max_element(row->begin(), row->end());
+}
+
+std::vector<float> QMatrix::scores(const std::vector<ActiveState>& window) const {
+  std::vector<double> sums(columns_, 0.0);
+  double mass = 0.0;
+  for (const ActiveState& state : window) {
+    mass += state.activation;
+    const std::vector<float>* row = rowOf(state.id);
+    if (!row) continue;
+    const std::size_t n = std::min(row->size(), columns_);
+    for (std::size_t c = 0; c < n; ++c) sums[c] += static_cast<double>(state.activation) * (*row)[c];
+  }
+  std::vector<float> out(columns_, 0.0f);
+  if (mass <= 0.0) return out;
+  for (std::size_t c = 0; c < columns_; ++c) out[c] = static_cast<float>(sums[c] / mass);
+  return out;
+}
+
+}  // namespace bala

@@ -1,0 +1,1001 @@
+// gtest of the ROS-free q_learner core: Q matrix growth, the update rule, novelty, the asking
+// policy (cool-down, stopping rule), validation refusals, SQLite persistence (round trip,
+// forget, reset, corrupt files moved aside, a SIGKILL between two updates), and a synthetic
+// two-scene session with a simulated teacher.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bala/q_learner/q_learner_core.h"
+
+using namespace bala;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh folder per test under /tmp, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    char tmpl[] = "/tmp/bala_q_test_XXXXXX";
+    path_ = mkdtemp(tmpl);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+  std::vector<std::string> entries() const {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(path_)) out.push_back(e.path().filename().string());
+    return out;
+  }
+
+ private:
+  std::string path_;
+};
+
+struct Word {
+  std::uint32_t id;
+  std::uint8_t kind;
+  float weight;
+};
+
+WordsFrame frameOf(const std::vector<Word>& words, double span_s = 1.0) {
+  WordsFrame frame;
+  for (const Word& w : words) {
+    frame.ids.push_back(w.id);
+    frame.kinds.push_back(w.kind);
+    frame.weights.push_back(w.weight);
+  }
+  frame.window_start_s = 0.0;
+  frame.window_end_s = span_s;
+  return frame;
+}
+
+// Synthetic scenes: nouns, verbs and associated ids; some words are shared between scenes.
+const std::map<std::string, std::vector<Word>> kScenes = {
+    {"wipe_table", {{1, kKindNoun, 1.0f}, {2, kKindNoun, 0.9f}, {3, kKindNoun, 0.8f}, {4, kKindNoun, 0.6f},
+                    {10, kKindVerb, 1.0f}, {11, kKindVerb, 0.7f}, {20, kKindAssociated, 0.6f}, {21, kKindAssociated, 0.5f}}},
+    {"do_nothing", {{1, kKindNoun, 1.0f}, {2, kKindNoun, 0.8f}, {5, kKindNoun, 0.7f}, {12, kKindVerb, 0.9f},
+                    {13, kKindVerb, 0.6f}, {22, kKindAssociated, 0.5f}}},
+    {"open_door", {{1, kKindNoun, 1.0f}, {6, kKindNoun, 0.9f}, {7, kKindNoun, 0.7f}, {14, kKindVerb, 1.0f},
+                   {15, kKindVerb, 0.6f}, {23, kKindAssociated, 0.5f}}},
+    {"take_phone", {{1, kKindNoun, 1.0f}, {2, kKindNoun, 0.8f}, {8, kKindNoun, 0.9f}, {16, kKindVerb, 1.0f},
+                    {17, kKindVerb, 0.7f}, {24, kKindAssociated, 0.5f}}},
+};
+
+// A stream like the knowledge node's: the scene's words with noisy weights, a couple of random
+// distractor words, and a one-second blend (the sliding window) when the scene changes.
+class SyntheticStream {
+ public:
+  explicit SyntheticStream(unsigned seed) : rng_(seed) {}
+  WordsFrame next(const std::string& scene) {
+    if (scene != current_) {
+      previous_ = current_;
+      current_ = scene;
+      blend_ = previous_.empty() ? 1.0f : 0.0f;
+    }
+    blend_ = std::min(1.0f, blend_ + 0.1f);  // 10 frames = 1 s to slide fully into the new scene
+    std::map<std::uint32_t, Word> merged;
+    auto add = [&](const std::string& name, float share) {
+      if (name.empty() || share <= 0.0f) return;
+      std::uniform_real_distribution<float> noise(-0.15f, 0.15f);
+      for (const Word& w : kScenes.at(name)) {
+        Word v = w;
+        v.weight = std::clamp((w.weight + noise(rng_)) * share, 0.0f, 1.0f);
+        auto it = merged.find(v.id);
+        if (it == merged.end() || it->second.weight < v.weight) merged[v.id] = v;
+      }
+    };
+    add(current_, blend_);
+    add(previous_, 1.0f - blend_);
+    std::uniform_int_distribution<std::uint32_t> distractor(100, 140);
+    std::uniform_real_distribution<float> small(0.05f, 0.25f);
+    for (int i = 0; i < 2; ++i) {
+      const std::uint32_t id = distractor(rng_);
+      merged[id] = Word{id, kKindNoun, small(rng_)};
+    }
+    std::vector<Word> words;
+    for (const auto& e : merged) words.push_back(e.second);
+    return frameOf(words);
+  }
+
+ private:
+  std::mt19937 rng_;
+  std::string current_, previous_;
+  float blend_ = 1.0f;
+};
+
+// Answers from ground truth like the simulated cooperator: YES when the proposal is right,
+// otherwise NO and the right name.
+HumanAnswer teacherAnswer(const Question& q, const std::string& truth) {
+  HumanAnswer a;
+  a.question_id = q.id;
+  if (!q.proposed_scene.empty() && q.proposed_scene == truth) {
+    a.answer = AnswerValue::kYes;
+  } else {
+    a.answer = AnswerValue::kNo;
+    a.scene_name = truth;
+  }
+  return a;
+}
+
+QLearnerSettings testSettings() {
+  QLearnerSettings s;
+  s.asking.ask_after_frames = 3;
+  s.asking.cooldown_s = 1.0;
+  return s;
+}
+
+// Windows averaged into the evidence of an answer or a label (the default settings).
+const int kEvidence = QLearnerSettings().evidence_frames;
+
+// Feeds `frames` copies of a window, one per 100 ms from *now; returns the last decision.
+FrameDecision feed(QLearnerCore* core, const WordsFrame& frame, int frames, double* now) {
+  FrameDecision d;
+  std::string reason;
+  for (int i = 0; i < frames; ++i) {
+    *now += 0.1;
+    EXPECT_TRUE(core->observe(frame, *now, &d, &reason)) << reason;
+    if (d.question) break;
+  }
+  return d;
+}
+
+float q(const QLearnerCore& core, std::uint32_t id, const std::string& scene) {
+  return core.matrix().value(id, core.column(scene));
+}
+
+// -------------------------------------------------------------- Q matrix
+
+TEST(QMatrix, ColumnsGrowAndShrinkRowsAreSparse) {
+  QMatrix m;
+  EXPECT_EQ(m.columns(), 0u);
+  EXPECT_EQ(m.addColumn(), 0u);
+  EXPECT_EQ(m.addColumn(), 1u);
+  EXPECT_EQ(m.rows(), 0u);
+  EXPECT_FLOAT_EQ(m.value(42, 1), 0.0f);  // no row: reads as zero without allocating
+  EXPECT_EQ(m.rows(), 0u);
+  ASSERT_TRUE(m.set(42, 1, 0.5f));
+  EXPECT_EQ(m.rows(), 1u);
+  EXPECT_EQ(m.addColumn(), 2u);  // new column: old rows read 0 there
+  EXPECT_FLOAT_EQ(m.value(42, 2), 0.0f);
+  ASSERT_TRUE(m.set(42, 2, 0.25f));
+  m.removeColumn(1);
+  EXPECT_EQ(m.columns(), 2u);
+  EXPECT_FLOAT_EQ(m.value(42, 1), 0.25f);  // column 2 shifted to 1
+  EXPECT_FALSE(m.set(42, 5, 0.1f));         // no such column
+}
+
+TEST(QMatrix, ScoresAreActivationWeightedMeansWithUnknownStatesDiluting) {
+  QMatrix m;
+  m.addColumn();
+  m.set(1, 0, 1.0f);
+  m.set(2, 0, 0.5f);
+  const std::vector<float> s = m.scores({{1, 1.0f}, {2, 0.5f}, {3, 0.5f}});  // 3 has no row
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_NEAR(s[0], (1.0 * 1.0 + 0.5 * 0.5 + 0.5 * 0.0) / 2.0, 1e-6);
+}
+
+TEST(QMatrix, RowLimitBoundsMemory) {
+  QMatrix m(2);
+  m.addColumn();
+  EXPECT_TRUE(m.ensureRow(1));
+  EXPECT_TRUE(m.ensureRow(2));
+  EXPECT_FALSE(m.ensureRow(3));
+  EXPECT_EQ(m.rows(), 2u);
+}
+
+// -------------------------------------------------------------- validation
+
+TEST(Validation, SceneNames) {
+  std::string why;
+  EXPECT_TRUE(validateSceneName("wipe_table", &why));
+  EXPECT_TRUE(validateSceneName("open door 2", &why));
+  EXPECT_TRUE(validateSceneName(std::string(64, 'a'), &why));
+  EXPECT_FALSE(validateSceneName("", &why));
+  EXPECT_NE(why.find("empty"), std::string::npos);
+  EXPECT_FALSE(validateSceneName(std::string(65, 'a'), &why));
+  EXPECT_NE(why.find("65"), std::string::npos);
+  EXPECT_FALSE(validateSceneName("Wipe_table", &why));
+  EXPECT_NE(why.find("'W'"), std::string::npos);
+  EXPECT_FALSE(validateSceneName("wipe-table", &why));
+  EXPECT_FALSE(validateSceneName("wipe\ntable", &why));
+  EXPECT_FALSE(validateSceneName(" wipe", &why));
+  EXPECT_FALSE(validateSceneName("wipe ", &why));
+  EXPECT_FALSE(validateSceneName("caf\xc3\xa9", &why));
+}
+
+TEST(Validation, FramesWithNanInfOrBadShapesAreRefusedAndChangeNothing) {
+  QLearnerCore core;
+  OpenReport report;
+  std::string error;
+  ASSERT_TRUE(core.open("", &report, &error));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<WordsFrame> bad;
+  bad.push_back(frameOf({{1, kKindNoun, nan}}));
+  bad.push_back(frameOf({{1, kKindNoun, inf}}));
+  bad.push_back(frameOf({{1, kKindNoun, 1.5f}}));
+  bad.push_back(frameOf({{1, kKindNoun, -0.1f}}));
+  bad.push_back(frameOf({{1, 7, 0.5f}}));
+  WordsFrame short_weights = frameOf({{1, kKindNoun, 0.5f}, {2, kKindVerb, 0.5f}});
+  short_weights.weights.pop_back();
+  bad.push_back(short_weights);
+  WordsFrame backwards = frameOf({{1, kKindNoun, 0.5f}});
+  backwards.window_start_s = 5.0;
+  bad.push_back(backwards);
+  WordsFrame nan_stamp = frameOf({{1, kKindNoun, 0.5f}});
+  nan_stamp.window_end_s = std::nan("");
+  bad.push_back(nan_stamp);
+  for (const WordsFrame& frame : bad) {
+    FrameDecision d;
+    std::string reason;
+    EXPECT_FALSE(core.observe(frame, 1.0, &d, &reason));
+    EXPECT_FALSE(reason.empty());
+  }
+  EXPECT_EQ(core.matrix().rows(), 0u);  // nothing was seen
+  EXPECT_FALSE(core.label("wipe_table", {}, 1.0).ok) << "no valid window yet";
+  FrameDecision d;
+  std::string reason;
+  ASSERT_TRUE(core.observe(frameOf({{1, kKindNoun, 0.5f}}), 1.0, &d, &reason));
+  const Outcome bad_prior = core.label("wipe_table", {{9, nan}}, 1.0);
+  EXPECT_FALSE(bad_prior.ok);
+  EXPECT_NE(bad_prior.message.find("prior"), std::string::npos);
+  EXPECT_TRUE(core.scenes().empty());
+}
+
+TEST(Validation, BadLabelNamesAreRefusedWithAReasonAndChangeNothing) {
+  QLearnerCore core;
+  OpenReport report;
+  std::string error;
+  ASSERT_TRUE(core.open("", &report, &error));
+  double now = 0.0;
+  feed(&core, frameOf(kScenes.at("wipe_table")), 1, &now);
+  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  const float before = q(core, 10, "wipe_table");
+  for (const std::string& name : {std::string(""), std::string(65, 'x'), std::string("Wipe!"), std::string("a/b")}) {
+    const Outcome o = core.label(name, {}, now);
+    EXPECT_FALSE(o.ok) << name;
+    EXPECT_NE(o.message.find("refused"), std::string::npos) << o.message;
+  }
+  EXPECT_EQ(core.scenes().size(), 1u);
+  EXPECT_FLOAT_EQ(q(core, 10, "wipe_table"), before);
+  EXPECT_EQ(core.counters().labels, 1u);
+  EXPECT_FALSE(core.forget("no_such_scene", now).ok);
+  EXPECT_FALSE(core.reset("yes", now).ok);
+  EXPECT_EQ(core.scenes().size(), 1u);
+}
+
+// -------------------------------------------------------------- update rule
+
+class UpdateRule : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    settings = testSettings();
+    core = QLearnerCore(settings);
+    ASSERT_TRUE(core.open("", &report, &error));
+  }
+  // Shows a window for the evidence length; a question it raises is withdrawn (set-up only).
+  void show(const WordsFrame& window) {
+    for (int i = 0; i < kEvidence; ++i) {
+      FrameDecision d = feed(&core, window, 1, &now);
+      if (d.question) {
+        ASSERT_TRUE(core.abandonQuestion(d.question->id, now, "test set-up").ok);
+      }
+    }
+  }
+  // A question about `window` (forced by a window the learner is unsure of).
+  Question askAbout(const WordsFrame& window) {
+    FrameDecision d = feed(&core, window, 40, &now);
+    EXPECT_TRUE(d.question.has_value());
+    return d.question ? *d.question : Question();
+  }
+  QLearnerSettings settings;
+  QLearnerCore core;
+  OpenReport report;
+  std::string error;
+  double now = 0.0;
+};
+
+TEST_F(UpdateRule, LabelGrowsAColumnAtTheNewSceneRate) {
+  const WordsFrame wipe = frameOf({{1, kKindNoun, 1.0f}, {10, kKindVerb, 0.5f}});
+  show(wipe);
+  const Outcome o = core.label("wipe_table", {}, now);
+  ASSERT_TRUE(o.ok) << o.message;
+  ASSERT_EQ(core.scenes().size(), 1u);
+  EXPECT_EQ(core.matrix().columns(), 1u);
+  // new_scene_learning_rate 1, score 0: Q = rate * (a_i / max a) * (1 - 0).
+  EXPECT_NEAR(q(core, 1, "wipe_table"), 1.0f, 1e-6);
+  EXPECT_NEAR(q(core, 10, "wipe_table"), 0.5f, 1e-6);
+  EXPECT_EQ(core.scenes()[0].positives, 1u);
+  show(wipe);
+  ASSERT_TRUE(core.label("do_nothing", {}, now).ok);
+  EXPECT_EQ(core.matrix().columns(), 2u);
+  // The label of do_nothing on the same window pushed wipe_table (a competitor) down.
+  EXPECT_LT(q(core, 1, "wipe_table"), 1.0f);
+}
+
+TEST_F(UpdateRule, YesMovesTheScoreByTheLearningRateShareOfTheError) {
+  const WordsFrame window = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
+  show(window);
+  settings.new_scene_learning_rate = 0.4f;  // start low, so that the learner is unsure
+  core.configure(settings);
+  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  const float before = q(core, 1, "wipe_table");
+  EXPECT_NEAR(before, 0.4f, 1e-6);
+  const Question question = askAbout(window);
+  ASSERT_EQ(question.proposed_scene, "wipe_table");
+  EXPECT_EQ(question.kind, QuestionKind::kUncertain);
+  HumanAnswer yes{question.id, AnswerValue::kYes, "", false};
+  const Outcome o = core.answer(yes, {}, now);
+  ASSERT_TRUE(o.ok) << o.message;
+  // Uniform window: score' = score + learning_rate * (1 - score).
+  EXPECT_NEAR(q(core, 1, "wipe_table"), before + settings.learning_rate * (1.0f - before), 1e-6);
+  EXPECT_EQ(core.scenes()[0].positives, 2u);
+  EXPECT_EQ(core.scenes()[0].interactions, 1u);
+  EXPECT_EQ(core.counters().interactions, 1u);
+}
+
+TEST_F(UpdateRule, NoPushesTheProposalDownAndTheNamedSceneUp) {
+  const WordsFrame shared = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
+  show(shared);
+  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  // A window half made of unknown words: wipe_table scores 0.5, uncertain or novel.
+  const WordsFrame other = frameOf({{1, kKindNoun, 1.0f}, {30, kKindVerb, 1.0f}});
+  const Question question = askAbout(other);
+  ASSERT_TRUE(question.id != 0);
+  const float wipe_before = q(core, 1, "wipe_table");
+  HumanAnswer no{question.id, AnswerValue::kNo, "do_nothing", false};
+  if (question.proposed_scene.empty()) no.answer = AnswerValue::kYes;  // "yes, it is new: do_nothing"
+  const Outcome o = core.answer(no, {}, now);
+  ASSERT_TRUE(o.ok) << o.message;
+  ASSERT_TRUE(core.hasScene("do_nothing"));
+  EXPECT_LT(q(core, 1, "wipe_table"), wipe_before);  // pushed down (as proposal or as competitor)
+  EXPECT_GT(q(core, 30, "do_nothing"), 0.9f);
+  EXPECT_FLOAT_EQ(q(core, 2, "wipe_table"), 1.0f);  // not in the answered window: untouched
+}
+
+TEST_F(UpdateRule, YesPushesDownOnlyCompetitorsAboveTheFloor) {
+  const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}, {3, kKindNoun, 1.0f}});
+  const WordsFrame b = frameOf({{4, kKindNoun, 1.0f}, {5, kKindNoun, 1.0f}, {6, kKindNoun, 1.0f}});
+  const WordsFrame c = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}, {6, kKindNoun, 1.0f},
+                                {7, kKindNoun, 1.0f}, {8, kKindNoun, 1.0f}, {9, kKindNoun, 1.0f}});
+  show(a);
+  ASSERT_TRUE(core.label("scene_a", {}, now).ok);
+  show(b);
+  ASSERT_TRUE(core.label("scene_b", {}, now).ok);
+  show(c);
+  // On scene_c's window scene_a scores 2/6 (>= floor 0.2), scene_b 1/6 (< floor).
+  const std::vector<float> scores = core.matrix().scores(core.evidence());
+  ASSERT_NEAR(scores[core.column("scene_a")], 2.0f / 6.0f, 1e-6);
+  ASSERT_NEAR(scores[core.column("scene_b")], 1.0f / 6.0f, 1e-6);
+  ASSERT_TRUE(core.label("scene_c", {}, now).ok);
+  EXPECT_LT(q(core, 1, "scene_a"), 1.0f);
+  EXPECT_LT(q(core, 2, "scene_a"), 1.0f);
+  EXPECT_FLOAT_EQ(q(core, 3, "scene_a"), 1.0f);  // not in the window
+  EXPECT_FLOAT_EQ(q(core, 6, "scene_b"), 1.0f);  // below the floor: left alone
+}
+
+TEST_F(UpdateRule, TransferPriorsInitialiseTheNewColumn) {
+  // "clean_floor" learned with the knowledge graph's associations of its words: id 10 (wipe).
+  const WordsFrame floor_window = frameOf({{40, kKindNoun, 1.0f}, {41, kKindVerb, 1.0f}});
+  show(floor_window);
+  ASSERT_TRUE(core.label("clean_floor", {{10, 0.8f}}, now).ok);
+  EXPECT_NEAR(q(core, 10, "clean_floor"), settings.transfer_prior_scale * 0.8f, 1e-6);
+  // A window with the associated word only already scores for clean_floor; without priors it would be 0.
+  const std::vector<float> scores = core.matrix().scores({{10, 1.0f}});
+  EXPECT_NEAR(scores[core.column("clean_floor")], 0.4f, 1e-6);
+  const Outcome bad = core.label("x", {{1, 1.5f}}, now);
+  EXPECT_FALSE(bad.ok);
+}
+
+TEST_F(UpdateRule, KindFactorsWeakenAssociatedStates) {
+  feed(&core, frameOf({{1, kKindNoun, 1.0f}, {2, kKindAssociated, 1.0f}}), 1, &now);
+  const std::vector<ActiveState>& w = core.lastWindow();
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_FLOAT_EQ(w[1].activation, settings.associated_factor);
+  // Duplicate ids merge, keeping the strongest activation.
+  feed(&core, frameOf({{1, kKindNoun, 0.3f}, {1, kKindVerb, 0.9f}}), 1, &now);
+  ASSERT_EQ(core.lastWindow().size(), 1u);
+  EXPECT_FLOAT_EQ(core.lastWindow()[0].activation, 0.9f);
+}
+
+// -------------------------------------------------------------- answers out of turn
+
+TEST_F(UpdateRule, AnswersThatDoNotMatchTheOutstandingQuestionAreRefused) {
+  const WordsFrame window = frameOf(kScenes.at("wipe_table"));
+  EXPECT_FALSE(core.answer(HumanAnswer{1, AnswerValue::kYes, "", false}, {}, now).ok) << "nothing outstanding";
+  const Question question = askAbout(window);  // no scenes yet: a novelty question
+  ASSERT_EQ(question.kind, QuestionKind::kNovel);
+  EXPECT_EQ(question.proposed_scene, "");
+  const Outcome wrong_id = core.answer(HumanAnswer{question.id + 1, AnswerValue::kNo, "wipe_table", false}, {}, now);
+  EXPECT_FALSE(wrong_id.ok);
+  EXPECT_NE(wrong_id.message.find("outstanding question is " + std::to_string(question.id)), std::string::npos);
+  const Outcome bad_name = core.answer(HumanAnswer{question.id, AnswerValue::kNo, "Wipe Table", false}, {}, now);
+  EXPECT_FALSE(bad_name.ok);
+  const Outcome bad_value = core.answer(HumanAnswer{question.id, static_cast<AnswerValue>(7), "", false}, {}, now);
+  EXPECT_FALSE(bad_value.ok);
+  EXPECT_TRUE(core.scenes().empty());
+  EXPECT_EQ(core.counters().interactions, 0u);
+  ASSERT_TRUE(core.outstandingQuestion().has_value()) << "a refused answer does not resolve the question";
+  ASSERT_TRUE(core.answer(HumanAnswer{question.id, AnswerValue::kNo, "wipe_table", false}, {}, now).ok);
+  EXPECT_FALSE(core.answer(HumanAnswer{question.id, AnswerValue::kNo, "wipe_table", false}, {}, now).ok)
+      << "answered twice";
+  EXPECT_EQ(core.scenes().size(), 1u);
+  EXPECT_EQ(core.counters().interactions, 1u);
+}
+
+TEST_F(UpdateRule, ContradictoryAnswersAreRefused) {
+  show(frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}}));
+  settings.new_scene_learning_rate = 0.4f;
+  core.configure(settings);
+  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  const Question question = askAbout(frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}}));
+  ASSERT_EQ(question.proposed_scene, "wipe_table");
+  EXPECT_FALSE(core.answer(HumanAnswer{question.id, AnswerValue::kYes, "open_door", false}, {}, now).ok);
+  EXPECT_FALSE(core.answer(HumanAnswer{question.id, AnswerValue::kNo, "wipe_table", false}, {}, now).ok);
+  EXPECT_EQ(core.scenes().size(), 1u);
+  EXPECT_TRUE(core.answer(HumanAnswer{question.id, AnswerValue::kYes, "wipe_table", false}, {}, now).ok)
+      << "YES naming the proposal is a plain YES";
+}
+
+TEST_F(UpdateRule, ATimedOutOrUnknownAnswerChangesNothing) {
+  const WordsFrame window = frameOf(kScenes.at("wipe_table"));
+  Question question = askAbout(window);
+  ASSERT_NE(question.id, 0u);
+  EXPECT_TRUE(core.outstandingQuestion().has_value());
+  const double deadline = now + settings.question_timeout_s + settings.answer_grace_s;
+  EXPECT_FALSE(core.tick(deadline - 0.01));
+  EXPECT_TRUE(core.tick(deadline));
+  EXPECT_FALSE(core.outstandingQuestion().has_value());
+  EXPECT_FALSE(core.answer(HumanAnswer{question.id, AnswerValue::kNo, "wipe_table", false}, {}, deadline).ok)
+      << "a late answer is refused";
+  EXPECT_TRUE(core.scenes().empty());
+  EXPECT_EQ(core.counters().interactions, 0u);
+  now = deadline;
+  question = askAbout(window);
+  const Outcome unknown = core.answer(HumanAnswer{question.id, AnswerValue::kUnknown, "", false}, {}, now);
+  EXPECT_TRUE(unknown.ok);
+  EXPECT_TRUE(core.scenes().empty());
+  EXPECT_EQ(core.counters().interactions, 0u);
+}
+
+TEST_F(UpdateRule, DemonstrationIsLearnedAsOneUpdateAfterItsFrames) {
+  const WordsFrame window = frameOf(kScenes.at("wipe_table"));
+  const Question question = askAbout(window);
+  ASSERT_TRUE(core.answer(HumanAnswer{question.id, AnswerValue::kNo, "wipe_table", true}, {}, now).ok);
+  const std::uint32_t positives = core.scenes()[0].positives;
+  FrameDecision d = feed(&core, frameOf(kScenes.at("open_door")), 1, &now);
+  EXPECT_EQ(d.waiting, Waiting::kDemonstration);
+  feed(&core, frameOf(kScenes.at("open_door")), static_cast<int>(settings.demonstration_s * 10) + 1, &now);
+  EXPECT_EQ(core.scenes()[0].positives, positives + 1);
+  EXPECT_GT(q(core, 14, "wipe_table"), 0.0f);  // the demonstration's words (open) were rewarded
+}
+
+// -------------------------------------------------------------- novelty
+
+TEST(Novelty, UnknownMassCountsStatesNoSceneKnows) {
+  QMatrix m;
+  m.addColumn();
+  m.set(1, 0, 1.0f);
+  m.set(2, 0, 0.1f);  // below familiar_level 0.25: 60 % familiar
+  NoveltyMonitor monitor;
+  EXPECT_NEAR(monitor.unknownMass(m, {{1, 1.0f}}), 0.0f, 1e-6);
+  EXPECT_NEAR(monitor.unknownMass(m, {{3, 1.0f}}), 1.0f, 1e-6);
+  EXPECT_NEAR(monitor.unknownMass(m, {{1, 1.0f}, {3, 1.0f}}), 0.5f, 1e-6);
+  EXPECT_NEAR(monitor.unknownMass(m, {{2, 1.0f}}), 1.0f - 0.1f / 0.25f, 1e-6);
+}
+
+TEST(Novelty, OscillatingConfidencesAreUnstableARampIsNot) {
+  QMatrix m;
+  m.addColumn();
+  m.addColumn();
+  NoveltyMonitor oscillating, ramp;
+  for (int t = 0; t < 10; ++t) {
+    const float up = (t % 2) ? 0.6f : 0.3f;
+    oscillating.update(m, {}, {up, 0.9f - up});
+    const float r = 0.08f * t;
+    ramp.update(m, {}, {r, 0.8f - r});  // sliding from one known scene to another: one crossing
+  }
+  EXPECT_GT(oscillating.instability(), 0.99f);
+  EXPECT_LT(ramp.instability(), 0.5f);
+}
+
+TEST(Novelty, KnownScenesScoreLowAnUnlearnedSceneHigh) {
+  QLearnerCore core(testSettings());
+  OpenReport report;
+  std::string error;
+  ASSERT_TRUE(core.open("", &report, &error));
+  SyntheticStream stream(7);
+  double now = 0.0;
+  FrameDecision d;
+  std::string reason;
+  ASSERT_TRUE(core.observe(stream.next("wipe_table"), now, &d, &reason));
+  EXPECT_GT(d.novelty.score, 0.5f) << "nothing learned: everything is new";
+  for (const std::string scene : {"wipe_table", "do_nothing", "open_door"}) {
+    for (int i = 0; i < 12; ++i) ASSERT_TRUE(core.observe(stream.next(scene), now += 0.1, &d, &reason));
+    ASSERT_TRUE(core.label(scene, {}, now).ok);
+  }
+  auto mean_novelty = [&](const std::string& scene) {
+    double sum = 0.0;
+    for (int i = 0; i < 15; ++i) core.observe(stream.next(scene), now += 0.1, &d, &reason);  // slide in
+    for (int i = 0; i < 20; ++i) {
+      core.observe(stream.next(scene), now += 0.1, &d, &reason);
+      sum += d.novelty.score;
+    }
+    return sum / 20.0;
+  };
+  const double wipe = mean_novelty("wipe_table");
+  const double nothing = mean_novelty("do_nothing");
+  const double phone = mean_novelty("take_phone");  // shares person, table with the learned scenes
+  EXPECT_LT(wipe, 0.4);
+  EXPECT_LT(nothing, 0.4);
+  EXPECT_GT(phone, QLearnerSettings().asking.novelty_threshold);
+  EXPECT_GT(phone, wipe + 0.2);
+  EXPECT_GT(phone, nothing + 0.2);
+}
+
+// -------------------------------------------------------------- asking policy
+
+TEST(AskingPolicy, StreakCooldownAndOutstanding) {
+  AskingSettings s;
+  s.ask_after_frames = 3;
+  s.cooldown_s = 2.0;
+  AskingPolicy policy(s);
+  PolicyFrame f;
+  f.window_ready = true;
+  f.novelty = 0.9f;  // novel every frame
+  f.now_s = 0.0;
+  EXPECT_FALSE(policy.step(f).ask);
+  f.now_s = 0.1;
+  EXPECT_FALSE(policy.step(f).ask);
+  f.now_s = 0.2;
+  EXPECT_TRUE(policy.step(f).ask) << "third frame in a row";
+  f.question_outstanding = true;
+  for (int i = 0; i < 5; ++i) {
+    f.now_s += 0.1;
+    const PolicyDecision d = policy.step(f);
+    EXPECT_FALSE(d.ask);
+    EXPECT_EQ(d.waiting, Waiting::kAnswer);
+  }
+  f.question_outstanding = false;
+  policy.questionResolved(f.now_s);
+  const double resolved = f.now_s;
+  int asked_at = -1;
+  for (int i = 1; i <= 40 && asked_at < 0; ++i) {
+    f.now_s = resolved + 0.1 * i;
+    const PolicyDecision d = policy.step(f);
+    if (d.ask) {
+      asked_at = i;
+    } else if (f.now_s < resolved + s.cooldown_s) {
+      EXPECT_EQ(d.waiting, Waiting::kCooldown);
+    }
+  }
+  EXPECT_GE(asked_at * 0.1, s.cooldown_s - 1e-9) << "never within the cool-down";
+  EXPECT_LE(asked_at * 0.1, s.cooldown_s + 0.1 + 1e-9) << "a lasting doubt is asked right after it";
+  f.window_ready = false;
+  EXPECT_EQ(policy.step(f).waiting, Waiting::kWindow);
+}
+
+TEST(AskingPolicy, TriggersFollowTheThresholds) {
+  AskingPolicy policy;
+  PolicyFrame f;
+  f.window_ready = true;
+  f.top = 0;
+  f.top_score = 0.8f;
+  f.margin = 0.5f;
+  f.top_stable = true;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "confident and stable: stop asking";
+  f.top_stable = false;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kConfirm);
+  f.margin = 0.05f;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kUncertain);
+  f.margin = 0.5f;
+  f.top_score = 0.4f;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kUncertain);
+  f.novelty = 0.6f;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kNovel);
+  f.novelty = 0.1f;
+  f.top = -1;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "no scenes and not novel";
+}
+
+TEST(AskingPolicy, StoppingRuleNeedsConsecutiveConfidentYes) {
+  AskingSettings s;
+  s.stable_after_yes = 2;
+  s.stable_confidence = 0.6f;
+  AskingPolicy policy(s);
+  SceneRecord scene;
+  policy.recordYes(&scene, 0.9f);
+  EXPECT_FALSE(scene.stable);
+  policy.recordYes(&scene, 0.5f);  // a YES at low confidence neither counts nor breaks the run
+  EXPECT_EQ(scene.consecutive_yes, 1u);
+  EXPECT_FALSE(scene.stable);
+  policy.recordMiss(&scene);  // a NO breaks it
+  EXPECT_EQ(scene.consecutive_yes, 0u);
+  policy.recordYes(&scene, 0.9f);
+  policy.recordYes(&scene, 0.7f);
+  EXPECT_TRUE(scene.stable);
+  policy.recordNo(&scene, 0.4f);  // NO to an unsure proposal: still stable
+  EXPECT_TRUE(scene.stable);
+  policy.recordNo(&scene, 0.8f);  // NO to a confident proposal: not any more
+  EXPECT_FALSE(scene.stable);
+  EXPECT_EQ(scene.consecutive_yes, 0u);
+}
+
+// The scenario at core level: learn wipe_table vs do_nothing from a simulated teacher,
+// then recognise both without asking; a third scene is learned without losing the first two,
+// and an unlearned fourth one is flagged as new and asked about (the paper's Fig. 8 and 9).
+TEST(Session, LearnsTwoScenesInFewInteractionsThenStopsAskingAndFlagsANewOne) {
+  QLearnerSettings settings;  // the shipped defaults
+  QLearnerCore core(settings);
+  OpenReport report;
+  std::string error;
+  ASSERT_TRUE(core.open("", &report, &error));
+  SyntheticStream stream(42);
+  double now = 0.0;
+  int questions = 0;
+  std::vector<std::string> proposals;
+  auto run = [&](const std::vector<std::string>& scenes, double seconds_each, int* correct, int* counted) {
+    for (const std::string& scene : scenes) {
+      for (int i = 0; i < static_cast<int>(seconds_each * 10); ++i) {
+        now += 0.1;
+        FrameDecision d;
+        std::string reason;
+        ASSERT_TRUE(core.observe(stream.next(scene), now, &d, &reason)) << reason;
+        if (d.question) {
+          ++questions;
+          proposals.push_back(d.question->proposed_scene);
+          ASSERT_TRUE(core.answer(teacherAnswer(*d.question, scene), {}, now).ok);
+        }
+        if (correct && i >= 15) {  // after the window has slid into the scene
+          ++*counted;
+          if (d.decision == scene) ++*correct;
+        }
+      }
+    }
+  };
+  run({"do_nothing", "wipe_table", "do_nothing", "wipe_table", "do_nothing", "wipe_table"}, 6.0, nullptr, nullptr);
+  const int learning_questions = questions;
+  EXPECT_LE(learning_questions, 10) << "the issue's target: <= 10 interactions (the paper's Fig. 8 took 7)";
+  ASSERT_TRUE(core.hasScene("wipe_table"));
+  ASSERT_TRUE(core.hasScene("do_nothing"));
+  for (const SceneSummary& s : core.scenes()) EXPECT_TRUE(s.stable) << s.name;
+  int correct = 0, counted = 0;
+  run({"wipe_table", "do_nothing", "wipe_table", "do_nothing", "wipe_table", "do_nothing"}, 6.0, &correct, &counted);
+  EXPECT_EQ(questions, learning_questions) << "asked again after both scenes were stable";
+  EXPECT_GE(correct, counted * 95 / 100) << correct << " of " << counted;
+
+  const int before_door = questions;
+  run({"open_door", "wipe_table", "open_door", "do_nothing", "open_door"}, 6.0, nullptr, nullptr);
+  EXPECT_TRUE(core.hasScene("open_door"));
+  EXPECT_LE(questions - before_door, 6);
+  correct = counted = 0;
+  const int before_check = questions;
+  run({"wipe_table", "do_nothing", "open_door", "wipe_table"}, 6.0, &correct, &counted);
+  EXPECT_GE(correct, counted * 95 / 100) << "learning open_door lost the first two: " << correct << "/" << counted;
+  EXPECT_EQ(questions, before_check);
+
+  // take_phone has not been learned: it is flagged as new and asked about.
+  const int before_phone = questions;
+  proposals.clear();
+  FrameDecision d;
+  std::string reason;
+  float max_novelty = 0.0f;
+  for (int i = 0; i < 40; ++i) {
+    ASSERT_TRUE(core.observe(stream.next("take_phone"), now += 0.1, &d, &reason));
+    if (i >= 10) max_novelty = std::max(max_novelty, d.novelty.score);
+    if (d.question) {
+      ++questions;
+      proposals.push_back(d.question->proposed_scene);
+      break;
+    }
+  }
+  EXPECT_GT(max_novelty, settings.asking.novelty_threshold);
+  ASSERT_EQ(questions, before_phone + 1) << "the unlearned scene was not asked about";
+  EXPECT_EQ(proposals.front(), "") << "asked as a new scene";
+}
+
+// -------------------------------------------------------------- persistence
+
+TEST(Persistence, RoundTripKeepsValuesNamesCountersAndStability) {
+  TempDir dir;
+  const std::string path = dir.file("sub/q.sqlite");  // the folder is created
+  QLearnerSettings settings = testSettings();
+  std::vector<std::tuple<std::uint32_t, std::size_t, float>> values;
+  std::vector<SceneSummary> scenes;
+  MemoryCounters counters;
+  {
+    QLearnerCore core(settings);
+    OpenReport report;
+    std::string error;
+    ASSERT_TRUE(core.open(path, &report, &error)) << error;
+    EXPECT_TRUE(report.created);
+    EXPECT_FALSE(report.moved_aside);
+    double now = 0.0;
+    SyntheticStream stream(3);
+    for (const std::string scene : {"wipe_table", "do_nothing", "wipe_table", "do_nothing"}) {
+      for (int i = 0; i < 40; ++i) {
+        FrameDecision d;
+        std::string reason;
+        ASSERT_TRUE(core.observe(stream.next(scene), now += 0.1, &d, &reason));
+        if (d.question) {
+          ASSERT_TRUE(core.answer(teacherAnswer(*d.question, scene), {}, now).ok);
+        }
+      }
+    }
+    ASSERT_TRUE(core.label("open door", {{77, 0.5f}}, now).ok);
+    core.matrix().forEachValue([&](std::uint32_t id, std::size_t c, float v) { values.emplace_back(id, c, v); });
+    scenes = core.scenes();
+    counters = core.counters();
+    ASSERT_TRUE(core.save().ok);
+  }
+  ASSERT_GE(scenes.size(), 3u);
+  QLearnerCore reloaded(settings);
+  OpenReport report;
+  std::string error;
+  ASSERT_TRUE(reloaded.open(path, &report, &error)) << error;
+  EXPECT_FALSE(report.created);
+  const std::vector<SceneSummary> loaded = reloaded.scenes();
+  ASSERT_EQ(loaded.size(), scenes.size());
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    EXPECT_EQ(loaded[i].name, scenes[i].name);
+    EXPECT_EQ(loaded[i].interactions, scenes[i].interactions);
+    EXPECT_EQ(loaded[i].positives, scenes[i].positives);
+    EXPECT_EQ(loaded[i].negatives, scenes[i].negatives);
+    EXPECT_EQ(loaded[i].stable, scenes[i].stable);
+  }
+  EXPECT_EQ(reloaded.counters().interactions, counters.interactions);
+  EXPECT_EQ(reloaded.counters().labels, counters.labels);
+  EXPECT_EQ(reloaded.counters().next_scene_id, counters.next_scene_id);
+  std::size_t n = 0;
+  reloaded.matrix().forEachValue([&](std::uint32_t, std::size_t, float) { ++n; });
+  EXPECT_EQ(n, values.size());
+  for (const auto& [id, c, v] : values) EXPECT_FLOAT_EQ(reloaded.matrix().value(id, c), v) << id << "," << c;
+}
+
+TEST(Persistence, ForgetRemovesTheColumnDurably) {
+  TempDir dir;
+  const std::string path = dir.file("q.sqlite");
+  {
+    QLearnerCore core;
+    OpenReport report;
+    std::string error;
+    ASSERT_TRUE(core.open(path, &report, &error)) << error;
+    double now = 0.0;
+    for (const std::string scene : {"wipe_table", "do_nothing", "open_door"}) {
+      feed(&core, frameOf(kScenes.at(scene)), kEvidence, &now);
+      ASSERT_TRUE(core.label(scene, {}, now).ok);
+    }
+    const float door_open = q(core, 14, "open_door");
+    const Outcome o = core.forget("do_nothing", now);
+    ASSERT_TRUE(o.ok) << o.message;
+    EXPECT_EQ(core.matrix().columns(), 2u);
+    EXPECT_EQ(core.column("open_door"), 1u);
+    EXPECT_FLOAT_EQ(q(core, 14, "open_door"), door_open);
+    EXPECT_FALSE(core.forget("do_nothing", now).ok);
+    const std::vector<SceneEvent> events = core.takeEvents();
+    ASSERT_FALSE(events.empty());
+    EXPECT_EQ(events.back().kind, SceneEvent::kForgotten);
+  }
+  QLearnerCore core;
+  OpenReport report;
+  std::string error;
+  ASSERT_TRUE(core.open(path, &report, &error)) << error;
+  ASSERT_EQ(core.scenes().size(), 2u);
+  EXPECT_EQ(core.scenes()[0].name, "wipe_table");
+  EXPECT_EQ(core.scenes()[1].name, "open_door");
+  EXPECT_GT(q(core, 14, "open_door"), 0.0f);
+  // A new scene after a forget gets a fresh column and id.
+  double now = 0.0;
+  feed(&core, frameOf(kScenes.at("take_phone")), 1, &now);
+  ASSERT_TRUE(core.label("take_phone", {}, now).ok);
+  EXPECT_EQ(core.column("take_phone"), 2u);
+}
+
+TEST(Persistence, ResetNeedsTheConfirmationAndKeepsABackup) {
+  TempDir dir;
+  const std::string path = dir.file("q.sqlite");
+  QLearnerCore core;
+  OpenReport report;
+  std::string error;
+  ASSERT_TRUE(core.open(path, &report, &error)) << error;
+  double now = 0.0;
+  feed(&core, frameOf(kScenes.at("wipe_table")), 1, &now);
+  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  EXPECT_FALSE(core.reset("erase all", now).ok);
+  EXPECT_FALSE(core.reset("", now).ok);
+  EXPECT_EQ(core.scenes().size(), 1u);
+  const Outcome o = core.reset("erase all scenes", now);
+  ASSERT_TRUE(o.ok) << o.message;
+  EXPECT_TRUE(core.scenes().empty());
+  EXPECT_EQ(core.matrix().rows(), 0u);
+  std::string backup;
+  for (const std::string& e : dir.entries())
+    if (e.find("q.sqlite.reset-") == 0) backup = dir.file(e);
+  ASSERT_FALSE(backup.empty()) << "no backup file";
+  QLearnerCore from_backup;
+  ASSERT_TRUE(from_backup.open(backup, &report, &error)) << error;
+  EXPECT_TRUE(from_backup.hasScene("wipe_table"));
+  QLearnerCore reopened;
+  ASSERT_TRUE(reopened.open(path, &report, &error));
+  EXPECT_TRUE(reopened.scenes().empty());
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::string movedAsideFile(const TempDir& dir) {
+  for (const std::string& e : dir.entries())
+    if (e.find(".corrupt-") != std::string::npos && e.find("-wal") == std::string::npos &&
+        e.find("-shm") == std::string::npos)
+      return dir.file(e);
+  return "";
+}
+
+TEST(Persistence, AGarbageFileIsMovedAsideNeverOverwritten) {
+  TempDir dir;
+  const std::string path = dir.file("q.sqlite");
+  const std::string garbage = "this is not an SQLite database, but somebody's precious file\n";
+  {
+    std::ofstream out(path, std::ios::binary);
+    for (int i = 0; i < 100; ++i) out << garbage;
+  }
+  const std::string original = readAll(path);
+  QLearnerCore core;
+  OpenReport report;
+  std::string error;
+  ASSERT_TRUE(core.open(path, &report, &error)) << error;
+  EXPECT_TRUE(report.moved_aside);
+  EXPECT_TRUE(report.created);
+  EXPECT_FALSE(report.problem.empty());
+  ASSERT_EQ(movedAsideFile(dir), report.moved_to);
+  EXPECT_EQ(readAll(report.moved_to), original) << "the bad file's bytes are kept";
+  double now = 0.0;
+  feed(&core, frameOf(kScenes.at("wipe_table")), 1, &now);
+  EXPECT_TRUE(core.label("wipe_table", {}, now).ok) << "the fresh database works";
+}
+
+TEST(Persistence, InconsistentDatabasesAreMovedAside) {
+  const std::vector<std::string> tamperings = {
+      "UPDATE q_values SET value = 2.0",                    // Q value outside [0, 1]
+      "UPDATE scenes SET name = 'Bad Name!'",               // invalid stored name
+      "UPDATE meta SET value = '99' WHERE key = 'schema_version'",
+      "UPDATE scenes SET column_index = 5",                  // columns not 0..n-1
+      "DROP TABLE meta",
+  };
+  for (const std::string& sql : tamperings) {
+    TempDir dir;
+    const std::string path = dir.file("q.sqlite");
+    {
+      QLearnerCore core;
+      OpenReport report;
+      std::string error;
+      ASSERT_TRUE(core.open(path, &report, &error)) << error;
+      double now = 0.0;
+      feed(&core, frameOf(kScenes.at("wipe_table")), 1, &now);
+      ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+    }
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+    sqlite3_close(db);
+    QLearnerCore core;
+    OpenReport report;
+    std::string error;
+    ASSERT_TRUE(core.open(path, &report, &error)) << error;
+    EXPECT_TRUE(report.moved_aside) << sql;
+    EXPECT_TRUE(core.scenes().empty()) << sql;
+    EXPECT_TRUE(fs::exists(report.moved_to)) << sql;
+  }
+}
+
+TEST(Persistence, AnEmptyFileIsANewDatabase) {
+  TempDir dir;
+  const std::string path = dir.file("q.sqlite");
+  std::ofstream(path).close();
+  QLearnerCore core;
+  OpenReport report;
+  std::string error;
+  ASSERT_TRUE(core.open(path, &report, &error)) << error;
+  EXPECT_TRUE(report.created);
+  EXPECT_FALSE(report.moved_aside);
+}
+
+TEST(Persistence, AnUnusableFolderIsAnError) {
+  QLearnerCore core;
+  OpenReport report;
+  std::string error;
+  EXPECT_FALSE(core.open("/proc/bala_no_such_folder/q.sqlite", &report, &error));
+  EXPECT_FALSE(error.empty());
+}
+
+// The deterministic update sequence of the kill test: label i of a varying window.
+void killTestStep(QLearnerCore* core, int i, double* now) {
+  static const char* names[] = {"wipe_table", "do_nothing", "open_door"};
+  std::vector<Word> words = kScenes.at(names[i % 3]);
+  words.push_back(Word{static_cast<std::uint32_t>(1000 + i), kKindNoun, 0.5f});  // every update touches a new row
+  feed(core, frameOf(words), kEvidence, now);
+  const Outcome o = core->label(names[i % 3], {}, *now);
+  if (!o.ok) std::abort();
+}
+
+TEST(Persistence, AKillBetweenTwoUpdatesLosesAtMostTheUnacknowledgedOne) {
+  TempDir dir;
+  const std::string path = dir.file("q.sqlite");
+  int pipe_fd[2];
+  ASSERT_EQ(pipe(pipe_fd), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    close(pipe_fd[0]);
+    QLearnerCore core;
+    OpenReport report;
+    std::string error;
+    if (!core.open(path, &report, &error)) _exit(2);
+    double now = 0.0;
+    for (int i = 0;; ++i) {
+      killTestStep(&core, i, &now);
+      const std::int32_t acknowledged = i + 1;  // committed: acknowledge it
+      if (write(pipe_fd[1], &acknowledged, sizeof(acknowledged)) != sizeof(acknowledged)) _exit(3);
+    }
+  }
+  close(pipe_fd[1]);
+  std::int32_t acknowledged = 0, value = 0;
+  while (acknowledged < 25 && read(pipe_fd[0], &value, sizeof(value)) == sizeof(value)) acknowledged = value;
+  kill(child, SIGKILL);  // somewhere in the middle of the next update
+  int status = 0;
+  waitpid(child, &status, 0);
+  while (read(pipe_fd[0], &value, sizeof(value)) == sizeof(value)) acknowledged = value;  // acks before the kill
+  close(pipe_fd[0]);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the child ended on its own";
+  ASSERT_GE(acknowledged, 25);
+
+  QLearnerCore reloaded;
+  OpenReport report;
+  std::string error;
+  ASSERT_TRUE(reloaded.open(path, &report, &error)) << error;
+  EXPECT_FALSE(report.moved_aside) << report.problem;
+  const std::uint64_t kept = reloaded.counters().labels;
+  EXPECT_GE(kept, static_cast<std::uint64_t>(acknowledged)) << "an acknowledged update was lost";
+  EXPECT_LE(kept, static_cast<std::uint64_t>(acknowledged) + 1);
+  // The reloaded memory equals exactly `kept` updates replayed in RAM.
+  QLearnerCore replay;
+  ASSERT_TRUE(replay.open("", &report, &error));
+  double now = 0.0;
+  for (int i = 0; i < static_cast<int>(kept); ++i) killTestStep(&replay, i, &now);
+  std::size_t n = 0, m = 0;
+  replay.matrix().forEachValue([&](std::uint32_t id, std::size_t c, float v) {
+    ++n;
+    EXPECT_FLOAT_EQ(reloaded.matrix().value(id, c), v) << id << "," << c;
+  });
+  reloaded.matrix().forEachValue([&](std::uint32_t, std::size_t, float) { ++m; });
+  EXPECT_EQ(n, m);
+  ASSERT_EQ(reloaded.scenes().size(), replay.scenes().size());
+  for (std::size_t i = 0; i < replay.scenes().size(); ++i)
+    EXPECT_EQ(reloaded.scenes()[i].positives, replay.scenes()[i].positives);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
