@@ -22,6 +22,7 @@ find_package(catkin REQUIRED COMPONENTS
   std_srvs
 )
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(SQLite3 REQUIRED)
 
 catkin_python_setup()
 
@@ -29,6 +30,7 @@ add_message_files(FILES
   FeatureVector.msg
   FrameCaptureStats.msg
   SceneBelief.msg
+  SceneEvent.msg
   SceneWords.msg
   WordCandidates.msg
 )
@@ -44,9 +46,9 @@ generate_dynamic_reconfigure_options(cfg/FrameCapture.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_frame_capture_core
+  LIBRARIES ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_q_core
   CATKIN_DEPENDS dynamic_reconfigure image_transport message_runtime nodelet pluginlib roscpp sensor_msgs std_msgs std_srvs
-  DEPENDS OpenCV
+  DEPENDS OpenCV SQLite3
 )
 
 include_directories(include)
@@ -77,13 +79,38 @@ add_executable(bench_frame_capture test/bench/bench_frame_capture.cpp)
 target_compile_options(bench_frame_capture PRIVATE ${BALA_WARNINGS})
 target_link_libraries(bench_frame_capture ${PROJECT_NAME}_frame_capture_core)
 
+# ---------------------------------------------------------------- q_learner
+# ROS-free core: dynamic Q matrix, novelty, asking policy, SQLite persistence.
+add_library(${PROJECT_NAME}_q_core
+  src/q_learner/asking_policy.cpp
+  src/q_learner/novelty.cpp
+  src/q_learner/q_learner_core.cpp
+  src/q_learner/q_matrix.cpp
+  src/q_learner/q_store.cpp
+  src/q_learner/validation.cpp
+)
+target_compile_options(${PROJECT_NAME}_q_core PRIVATE ${BALA_WARNINGS})
+target_include_directories(${PROJECT_NAME}_q_core SYSTEM PRIVATE ${SQLite3_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_q_core ${SQLite3_LIBRARIES})
+
+# Thin ROS wrapper and its ten-line main.
+add_executable(q_learner src/q_learner/q_learner_main.cpp src/q_learner/q_learner_node.cpp)
+target_compile_options(q_learner PRIVATE ${BALA_WARNINGS})
+target_link_libraries(q_learner ${PROJECT_NAME}_q_core ${catkin_LIBRARIES})
+add_dependencies(q_learner ${PROJECT_NAME}_generate_messages_cpp)
+
+# Benchmark of a decision + update at the paper's scale (not a test; run by `make bench`).
+add_executable(bench_q_learner test/bench/bench_q_learner.cpp)
+target_compile_options(bench_q_learner PRIVATE ${BALA_WARNINGS})
+target_link_libraries(bench_q_learner ${PROJECT_NAME}_q_core)
+
 # ---------------------------------------------------------------- install
-install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet
+install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet ${PROJECT_NAME}_q_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS bench_frame_capture frame_capture
+install(TARGETS bench_frame_capture bench_q_learner frame_capture q_learner
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
@@ -102,6 +129,13 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest(test/rostest/frame_capture.test DEPENDENCIES frame_capture ${PROJECT_NAME}_frame_capture_nodelet
     ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg)
+
+  catkin_add_gtest(test_q_learner_core test/gtest/test_q_learner_core.cpp)
+  target_compile_options(test_q_learner_core PRIVATE ${BALA_WARNINGS})
+  target_include_directories(test_q_learner_core SYSTEM PRIVATE ${SQLite3_INCLUDE_DIRS})
+  target_link_libraries(test_q_learner_core ${PROJECT_NAME}_q_core ${SQLite3_LIBRARIES})
+
+  add_rostest(test/rostest/q_learner.test DEPENDENCIES q_learner ${PROJECT_NAME}_generate_messages_py)
 
   # pytest under Debian's /usr/bin/python3, with results in catkin's test_results folder.
   function(add_pytest_suite name path)

@@ -10,7 +10,7 @@ export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
 export PYTHON := /usr/bin/python3
 export ROS_PYTHON_VERSION := 3
 # Tests and benchmarks keep ROS logs and learned memory inside the workspace, never in ~/.ros.
-export ROS_HOME := $(WS)/ros_home
+export ROS_HOME = $(WS)/ros_home
 
 WS ?= $(CURDIR)/.ws
 JOBS ?= 2
@@ -44,8 +44,12 @@ lint: workspace
 test: build
 	bash tools/run_tests.sh $(WS)
 
+# Each benchmark prints one JSON object; tools/bench.py merges them into results/bench.json.
+BENCH_BIN := $(WS)/devel/lib/bala
+BENCH_COMMANDS := "$(BENCH_BIN)/bench_frame_capture" "$(BENCH_BIN)/bench_q_learner 200 $(WS)"
+
 bench: build
-	source $(DEVEL_SETUP) && $(PYTHON) scripts/bench --out results/bench.json
+	source $(DEVEL_SETUP) && $(PYTHON) tools/bench.py --out results/bench.json $(BENCH_COMMANDS)
 
 clean:
 	rm -rf $(WS)

@@ -28,6 +28,7 @@
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>libopencv-dev</depend>
+  <depend>sqlite3</depend>  <!-- rosdep key of libsqlite3-dev: q_learner's memory -->
 
   <exec_depend>rospy</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

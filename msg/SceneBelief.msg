@@ -9,5 +9,9 @@ uint8 WAITING_NOTHING=0
 uint8 WAITING_ANSWER=1      # a question to the human is outstanding
 uint8 WAITING_COOLDOWN=2    # asked recently; not asking again yet
 uint8 WAITING_WINDOW=3      # the bag-of-words window is still filling
+uint8 WAITING_DEMONSTRATION=4  # watching the demonstration the human announced (will_demonstrate)
 uint8 waiting_for
-uint32 interactions         # questions asked since the memory was created
+uint32 interactions         # questions answered YES or NO since the memory was created
+bool[] stable               # per scene, parallel to scenes: the stopping rule holds (no more confirmation questions)
+float32 unknown_mass        # novelty part: share of the window's activation on states no scene knows, in [0, 1]
+float32 instability         # novelty part: rate of top-scene changes over the recent frames, in [0, 1]

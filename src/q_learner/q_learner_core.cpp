@@ -88,8 +88,8 @@ class QLearnerCore::ChangeBuilder {
       set(s.id, column, value(s.id, column) + rate * (s.activation / strongest) * error);
   }
 
-  void event(SceneEvent::Kind kind, const std::string& scene, const std::vector<ActiveState>& window) {
-    events.push_back(SceneEvent{kind, scene, window});
+  void event(SceneChange::Kind kind, const std::string& scene, const std::vector<ActiveState>& window) {
+    events.push_back(SceneChange{kind, scene, window});
   }
 
   MemoryChange build() const {
@@ -120,7 +120,7 @@ class QLearnerCore::ChangeBuilder {
   }
 
   MemoryCounters counters;
-  std::vector<SceneEvent> events;
+  std::vector<SceneChange> events;
 
  private:
   const QLearnerCore& core_;
@@ -345,10 +345,10 @@ void QLearnerCore::learnNamed(ChangeBuilder* change, const std::string& name, co
     column = static_cast<int>(change->addScene(name));
     for (const auto& prior : priors) change->set(prior.first, column, settings_.transfer_prior_scale * prior.second);
     change->reward(window, column, 1.0f, settings_.new_scene_learning_rate);
-    change->event(SceneEvent::kLearned, name, window);
+    change->event(SceneChange::kLearned, name, window);
   } else {
     change->reward(window, column, 1.0f, settings_.learning_rate);
-    change->event(SceneEvent::kReinforced, name, window);
+    change->event(SceneChange::kReinforced, name, window);
     if (correction) policy_.recordMiss(&change->record(column));
   }
   ++change->record(column).positives;
@@ -412,7 +412,7 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
       ++record.positives;
       policy_.recordYes(&record, pending.scores[column]);
       pushCompetitors(&change, pending.window, {column});
-      change.event(SceneEvent::kReinforced, proposed, pending.window);
+      change.event(SceneChange::kReinforced, proposed, pending.window);
       positive_scene = proposed;
       message << "YES: reinforced '" << proposed << "'" << (record.stable ? " (stable)" : "");
     } else {
@@ -515,7 +515,7 @@ Outcome QLearnerCore::forget(const std::string& name, double now_s) {
   if (demonstration_ && demonstration_->scene == name) demonstration_.reset();
   novelty_.clearHistory();
   policy_.clearStreak();
-  events_.push_back(SceneEvent{SceneEvent::kForgotten, name, {}});
+  events_.push_back(SceneChange{SceneChange::kForgotten, name, {}});
   return done("forgot '" + name + "'" + note);
 }
 
@@ -539,7 +539,7 @@ Outcome QLearnerCore::reset(const std::string& confirm, double now_s) {
   demonstration_.reset();
   novelty_.clearHistory();
   policy_.clearStreak();
-  events_.push_back(SceneEvent{SceneEvent::kReset, "", {}});
+  events_.push_back(SceneChange{SceneChange::kReset, "", {}});
   return done("erased " + std::to_string(erased) + " scenes" +
               (backup.empty() ? std::string() : "; the previous memory is kept in " + backup));
 }
@@ -559,8 +559,8 @@ std::vector<SceneSummary> QLearnerCore::scenes() const {
   return out;
 }
 
-std::vector<SceneEvent> QLearnerCore::takeEvents() {
-  std::vector<SceneEvent> out;
+std::vector<SceneChange> QLearnerCore::takeEvents() {
+  std::vector<SceneChange> out;
   out.swap(events_);
   return out;
 }

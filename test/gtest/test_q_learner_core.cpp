@@ -789,9 +789,9 @@ TEST(Persistence, ForgetRemovesTheColumnDurably) {
     EXPECT_EQ(core.column("open_door"), 1u);
     EXPECT_FLOAT_EQ(q(core, 14, "open_door"), door_open);
     EXPECT_FALSE(core.forget("do_nothing", now).ok);
-    const std::vector<SceneEvent> events = core.takeEvents();
+    const std::vector<SceneChange> events = core.takeEvents();
     ASSERT_FALSE(events.empty());
-    EXPECT_EQ(events.back().kind, SceneEvent::kForgotten);
+    EXPECT_EQ(events.back().kind, SceneChange::kForgotten);
   }
   QLearnerCore core;
   OpenReport report;

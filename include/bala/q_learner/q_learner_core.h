@@ -99,7 +99,7 @@ struct Outcome {
 };
 
 // A change of the learned scenes, for the knowledge graph and the logs.
-struct SceneEvent {
+struct SceneChange {
   enum Kind : std::uint8_t { kLearned = 0, kReinforced = 1, kForgotten = 2, kReset = 3 };
   Kind kind = kLearned;
   std::string scene;
@@ -147,7 +147,7 @@ class QLearnerCore {
   const QMatrix& matrix() const { return q_; }
   std::size_t column(const std::string& name) const { return column_of_.at(name); }
   const std::string& path() const { return path_; }
-  std::vector<SceneEvent> takeEvents();
+  std::vector<SceneChange> takeEvents();
   // The latest valid window (after kind factors and merging duplicate ids).
   const std::vector<ActiveState>& lastWindow() const;
   // The mean of the last evidence_frames windows: what an answer or a label rewards.
@@ -192,7 +192,7 @@ class QLearnerCore {
   std::optional<Demonstration> demonstration_;
   std::deque<std::vector<ActiveState>> recent_;  // the last evidence_frames windows
   std::string last_decision_;
-  std::vector<SceneEvent> events_;
+  std::vector<SceneChange> events_;
 };
 
 }  // namespace bala

@@ -1,0 +1,84 @@
+# Parameters of the q_learner node (private namespace, ~name): every key, its meaning, unit
+# and default. The update rule, novelty score and asking policy are described in README.md
+# ("q_learner") and in include/bala/q_learner/q_learner_core.h.
+
+# --- memory
+# SQLite file of the Q matrix, scene names and counters (WAL, one transaction per update).
+# A file that cannot be read as a q_learner memory is moved aside to <path>.corrupt-<time>.
+# A leading ~ is expanded. Default: $ROS_HOME/bala/q_matrix.sqlite (ROS_HOME defaults to ~/.ros).
+# database_path: ~/.ros/bala/q_matrix.sqlite
+# Rows (states) the Q matrix holds at most; past it, new state ids count as unknown. Default: 1000000.
+max_states: 1000000
+
+# --- window: activation of a state = its SceneWords weight x the factor of its kind
+# Factor of NOUN states (from the CNN's bag of words), dimensionless. Default: 1.0.
+noun_factor: 1.0
+# Factor of VERB states (from the LSTM's bag of words), dimensionless. Default: 1.0.
+verb_factor: 1.0
+# Factor of ASSOCIATED states (reached through the knowledge graph, not seen), dimensionless. Default: 0.5.
+associated_factor: 0.5
+# Windows (frames) averaged into the evidence that an answer or a label rewards. Default: 5.
+evidence_frames: 5
+
+# --- update rule (reward-prediction error: Q += rate * (a_i / max a) * (reward - score))
+# Share of the prediction error a YES corrects, in [0, 1]. Default: 0.5.
+learning_rate: 0.5
+# Share of the prediction error a NO (or a competitor push-down) corrects, in [0, 1]. Default: 0.5.
+negative_learning_rate: 0.5
+# Share of the error the first example of a new scene corrects, in [0, 1]. Default: 1.0.
+new_scene_learning_rate: 1.0
+# On a positive reward, other scenes scoring at least this on the window are pushed toward 0, in [0, 1]. Default: 0.2.
+competitor_floor: 0.2
+# Q value given to a transfer prior of weight 1 in a new column (the words of the scene's name
+# seen in the stream), in [0, 1]. Default: 0.5.
+transfer_prior_scale: 0.5
+
+# --- decision
+# The best scene must score at least this to be the decision, in [0, 1]. Default: 0.5.
+decision_threshold: 0.5
+# ... and lead the second-best by at least this, in [0, 1]. Default: 0.15.
+decision_margin: 0.15
+
+# --- novelty (weighted mean of unknown mass, 1 - best score, instability)
+# A state whose best Q value reaches this counts as known, in (0, 1]. Default: 0.25.
+familiar_level: 0.25
+# Frames of score history for the instability signal, frames. Default: 10.
+history_frames: 10
+# Top-scene changes per frame that count as fully unstable, per frame. Default: 0.3.
+flip_rate_ref: 0.3
+# Weights of the three signals (normalised by their sum), dimensionless. Defaults: 0.5, 0.25, 0.25.
+novelty_weight_unknown: 0.5
+novelty_weight_low_score: 0.25
+novelty_weight_unstable: 0.25
+# Novelty at or above this means "none of the scenes I know", in [0, 1]. Default: 0.4.
+novelty_threshold: 0.4
+
+# --- asking policy
+# Ask the human at all (false: the learner only learns from ~label). Default: true.
+ask_enabled: true
+# Frames in a row some trigger (novel, uncertain, unconfirmed) must hold before asking, frames. Default: 10.
+ask_after_frames: 10
+# Seconds after a question is resolved (answered, refused, expired) before the next one, s. Default: 2.0.
+cooldown: 2.0
+# Confident YES answers in a row that make a scene stable (no more confirmation questions). Default: 2.
+stable_after_yes: 2
+# A YES counts toward stability only when the scene scored at least this when asked, in [0, 1]. Default: 0.6.
+stable_confidence: 0.6
+# The bag-of-words window (window_end - window_start) must span at least this before asking, s. Default: 0.3.
+min_window: 0.3
+# Seconds the human has to answer (sent as AskHuman.timeout), s. Default: 10.0.
+question_timeout: 10.0
+# Extra seconds q_learner waits for the transport before the question expires (changing nothing), s. Default: 2.0.
+answer_grace: 2.0
+# Seconds of frames learned as the scene after an answer with will_demonstrate, s. Default: 5.0.
+demonstration_duration: 5.0
+# ask_human calls that may be in flight at once (a teacher that never answers holds one), calls. Default: 2.
+max_pending_calls: 2
+
+# --- ROS plumbing
+# Subscriber queue of the words topic, messages (every message gets a belief). Default: 10.
+words_queue_size: 10
+# Period of the check that expires unanswered questions, s. Default: 0.5.
+tick_period: 0.5
+# Minimum seconds between two warnings about refused input. Default: 5.0.
+warn_throttle: 5.0

@@ -1,0 +1,347 @@
+#include "bala/ros/q_learner_node.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <sstream>
+
+#include "bala/AskHuman.h"
+#include "bala/SceneBelief.h"
+#include "bala/SceneEvent.h"
+
+namespace bala {
+
+namespace {
+
+std::string expandHome(const std::string& path) {
+  const char* home = std::getenv("HOME");
+  if (path.size() >= 1 && path[0] == '~' && (path.size() == 1 || path[1] == '/') && home)
+    return std::string(home) + path.substr(1);
+  return path;
+}
+
+// Reads a private float parameter into a setting (keeping the default when absent).
+void param(const ros::NodeHandle& pnh, const std::string& name, float* value) {
+  double v = *value;
+  pnh.param(name, v, v);
+  *value = static_cast<float>(v);
+}
+void param(const ros::NodeHandle& pnh, const std::string& name, double* value) { pnh.param(name, *value, *value); }
+void param(const ros::NodeHandle& pnh, const std::string& name, int* value) { pnh.param(name, *value, *value); }
+
+std::vector<std::string> tokens(const std::string& name) {
+  std::vector<std::string> out;
+  std::string current;
+  for (char c : name + " ") {
+    if (c == '_' || c == ' ') {
+      if (!current.empty()) out.push_back(current);
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string defaultQDatabasePath() {
+  const char* ros_home = std::getenv("ROS_HOME");
+  const std::string base = ros_home && *ros_home ? std::string(ros_home) : expandHome("~/.ros");
+  return base + "/bala/q_matrix.sqlite";
+}
+
+QLearnerNode::QLearnerNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
+
+QLearnerNode::~QLearnerNode() {
+  // Teacher calls return when ROS shuts their connections down; wait for them, since they use this object.
+  std::lock_guard<std::mutex> lock(calls_mutex_);
+  for (auto& call : calls_) call.wait();
+}
+
+bool QLearnerNode::start(std::string* error) {
+  QLearnerSettings s;
+  param(pnh_, "noun_factor", &s.noun_factor);
+  param(pnh_, "verb_factor", &s.verb_factor);
+  param(pnh_, "associated_factor", &s.associated_factor);
+  param(pnh_, "evidence_frames", &s.evidence_frames);
+  param(pnh_, "learning_rate", &s.learning_rate);
+  param(pnh_, "negative_learning_rate", &s.negative_learning_rate);
+  param(pnh_, "new_scene_learning_rate", &s.new_scene_learning_rate);
+  param(pnh_, "competitor_floor", &s.competitor_floor);
+  param(pnh_, "transfer_prior_scale", &s.transfer_prior_scale);
+  param(pnh_, "question_timeout", &s.question_timeout_s);
+  param(pnh_, "answer_grace", &s.answer_grace_s);
+  param(pnh_, "demonstration_duration", &s.demonstration_s);
+  int max_states = static_cast<int>(s.max_states);
+  param(pnh_, "max_states", &max_states);
+  s.max_states = static_cast<std::size_t>(std::max(1, max_states));
+  param(pnh_, "familiar_level", &s.novelty.familiar_level);
+  param(pnh_, "history_frames", &s.novelty.history_frames);
+  param(pnh_, "flip_rate_ref", &s.novelty.flip_rate_ref);
+  param(pnh_, "novelty_weight_unknown", &s.novelty.weight_unknown);
+  param(pnh_, "novelty_weight_low_score", &s.novelty.weight_low_score);
+  param(pnh_, "novelty_weight_unstable", &s.novelty.weight_unstable);
+  param(pnh_, "decision_threshold", &s.asking.decision_threshold);
+  param(pnh_, "decision_margin", &s.asking.decision_margin);
+  param(pnh_, "novelty_threshold", &s.asking.novelty_threshold);
+  param(pnh_, "ask_after_frames", &s.asking.ask_after_frames);
+  param(pnh_, "cooldown", &s.asking.cooldown_s);
+  param(pnh_, "stable_after_yes", &s.asking.stable_after_yes);
+  param(pnh_, "stable_confidence", &s.asking.stable_confidence);
+  param(pnh_, "min_window", &s.asking.min_window_s);
+  pnh_.param("ask_enabled", ask_enabled_, true);
+  pnh_.param("max_pending_calls", max_pending_calls_, 2);
+  pnh_.param("warn_throttle", warn_throttle_s_, 5.0);
+  int words_queue = 10;
+  pnh_.param("words_queue_size", words_queue, 10);
+  double tick_period = 0.5;
+  pnh_.param("tick_period", tick_period, 0.5);
+  std::string path;
+  pnh_.param<std::string>("database_path", path, defaultQDatabasePath());
+  path = expandHome(path);
+
+  core_.configure(s);
+  OpenReport report;
+  if (!core_.open(path, &report, error)) return false;
+  if (report.moved_aside) {
+    ROS_ERROR("q_learner: the memory %s was unusable (%s); it was moved to %s and an empty memory was started",
+              path.c_str(), report.problem.c_str(), report.moved_to.c_str());
+  }
+  std::ostringstream scenes;
+  for (const SceneSummary& scene : core_.scenes()) scenes << " " << scene.name << (scene.stable ? "(stable)" : "");
+  ROS_INFO("q_learner: memory %s: %s%zu scenes%s, %zu states, %lu interactions", path.empty() ? "(RAM only)" : path.c_str(),
+           report.created ? "new, " : "", core_.scenes().size(), scenes.str().c_str(), core_.matrix().rows(),
+           static_cast<unsigned long>(core_.counters().interactions));
+
+  belief_pub_ = nh_.advertise<SceneBelief>("belief", 10);
+  events_pub_ = nh_.advertise<bala::SceneEvent>("scene_events", 10);
+  label_srv_ = nh_.advertiseService("label", &QLearnerNode::labelService, this);
+  forget_srv_ = nh_.advertiseService("forget", &QLearnerNode::forgetService, this);
+  list_srv_ = nh_.advertiseService("list_scenes", &QLearnerNode::listScenesService, this);
+  save_srv_ = nh_.advertiseService("save", &QLearnerNode::saveService, this);
+  reset_srv_ = nh_.advertiseService("reset", &QLearnerNode::resetService, this);
+  words_sub_ = nh_.subscribe("words", static_cast<std::uint32_t>(std::max(1, words_queue)), &QLearnerNode::wordsCallback, this);
+  tick_timer_ = nh_.createTimer(ros::Duration(std::max(0.05, tick_period)), &QLearnerNode::tickCallback, this);
+  return true;
+}
+
+void QLearnerNode::rememberWords(const SceneWords& msg) {
+  if (msg.words.size() != msg.ids.size()) return;
+  for (std::size_t i = 0; i < msg.ids.size(); ++i) {
+    if (msg.words[i].empty() || word_of_id_.count(msg.ids[i]) || word_of_id_.size() >= max_words_) continue;
+    word_of_id_[msg.ids[i]] = msg.words[i];
+    ids_of_word_[msg.words[i]].push_back(msg.ids[i]);
+  }
+}
+
+TransferPriors QLearnerNode::priorsFor(const std::string& scene_name) const {
+  // The knowledge graph's words for the scene's name, as far as the stream has shown them:
+  // "wipe_table" -> the ids of "wipe" and "table" (and "tables"/"table" for a plural token).
+  TransferPriors priors;
+  for (const std::string& token : tokens(scene_name)) {
+    std::vector<std::string> forms = {token};
+    if (token.size() > 3 && token.back() == 's') forms.push_back(token.substr(0, token.size() - 1));
+    for (const std::string& form : forms) {
+      const auto it = ids_of_word_.find(form);
+      if (it == ids_of_word_.end()) continue;
+      for (std::uint32_t id : it->second) priors.emplace_back(id, 1.0f);
+    }
+  }
+  return priors;
+}
+
+void QLearnerNode::wordsCallback(const SceneWords::ConstPtr& msg) {
+  WordsFrame frame;
+  frame.ids = msg->ids;
+  frame.kinds = msg->kinds;
+  frame.weights = msg->weights;
+  frame.window_start_s = msg->window_start.toSec();
+  frame.window_end_s = msg->window_end.toSec();
+  FrameDecision decision;
+  std::string reason;
+  std::vector<SceneChange> events;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!core_.observe(frame, ros::Time::now().toSec(), &decision, &reason)) {
+      ++rejected_;
+      ROS_WARN_THROTTLE(warn_throttle_s_, "q_learner: words message refused (%lu so far): %s",
+                        static_cast<unsigned long>(rejected_), reason.c_str());
+      return;
+    }
+    rememberWords(*msg);
+    events = core_.takeEvents();
+  }
+  SceneBelief belief;
+  belief.header = msg->header;
+  belief.scenes = decision.scenes;
+  belief.confidences = decision.confidences;
+  belief.stable.assign(decision.stable.begin(), decision.stable.end());
+  belief.decision = decision.decision;
+  belief.decision_confidence = decision.decision_confidence;
+  belief.novelty = decision.novelty.score;
+  belief.unknown_mass = decision.novelty.unknown_mass;
+  belief.instability = decision.novelty.instability;
+  belief.waiting_for = static_cast<std::uint8_t>(decision.waiting);
+  belief.interactions = static_cast<std::uint32_t>(decision.interactions);
+  belief_pub_.publish(belief);
+  publishEvents(events);
+  if (decision.question) ask(*decision.question);
+}
+
+void QLearnerNode::reapFinishedCalls() {
+  std::lock_guard<std::mutex> lock(calls_mutex_);
+  for (auto it = calls_.begin(); it != calls_.end();) {
+    if (it->wait_for(std::chrono::seconds(0)) == std::future_status::ready) it = calls_.erase(it);
+    else ++it;
+  }
+}
+
+void QLearnerNode::ask(const Question& question) {
+  reapFinishedCalls();
+  std::string refusal;
+  {
+    std::lock_guard<std::mutex> lock(calls_mutex_);
+    if (!ask_enabled_) {
+      refusal = "asking is disabled (~ask_enabled false)";
+    } else if (static_cast<int>(calls_.size()) >= max_pending_calls_) {
+      refusal = std::to_string(calls_.size()) + " earlier calls to ask_human have not returned";
+    } else {
+      ROS_INFO("q_learner: question %u (%s): %s", question.id, questionKindName(question.kind), question.text.c_str());
+      calls_.push_back(std::async(std::launch::async, [this, question] { callTeacher(question); }));
+      return;
+    }
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Outcome outcome = core_.abandonQuestion(question.id, ros::Time::now().toSec(), refusal);
+  ROS_WARN_THROTTLE(warn_throttle_s_, "q_learner: %s", outcome.message.c_str());
+}
+
+void QLearnerNode::callTeacher(const Question& question) {
+  AskHuman srv;
+  srv.request.question_id = question.id;
+  srv.request.text = question.text;
+  srv.request.proposed_scene = question.proposed_scene;
+  srv.request.candidates = question.candidates;
+  srv.request.timeout = static_cast<float>(question.timeout_s);
+  ros::ServiceClient client = nh_.serviceClient<AskHuman>("ask_human");
+  const bool delivered = client.call(srv);
+  std::vector<SceneChange> events;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double now = ros::Time::now().toSec();
+    if (!delivered) {
+      const Outcome outcome = core_.abandonQuestion(question.id, now, "the call to " + client.getService() + " failed");
+      ROS_WARN_THROTTLE(warn_throttle_s_, "q_learner: %s (is a teacher running?)", outcome.message.c_str());
+      return;
+    }
+    HumanAnswer answer;
+    answer.question_id = srv.response.question_id;
+    answer.answer = static_cast<AnswerValue>(srv.response.answer);
+    answer.scene_name = srv.response.scene_name;
+    answer.will_demonstrate = srv.response.will_demonstrate;
+    const TransferPriors priors =
+        answer.scene_name.empty() || core_.hasScene(answer.scene_name) ? TransferPriors() : priorsFor(answer.scene_name);
+    const Outcome outcome = core_.answer(answer, priors, now);
+    if (outcome.ok) {
+      ROS_INFO("q_learner: answer to question %u: %s", question.id, outcome.message.c_str());
+    } else {
+      ROS_WARN("q_learner: %s", outcome.message.c_str());
+    }
+    events = core_.takeEvents();
+  }
+  publishEvents(events);
+}
+
+void QLearnerNode::tickCallback(const ros::TimerEvent&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::optional<Question> question = core_.outstandingQuestion();
+  if (core_.tick(ros::Time::now().toSec()) && question)
+    ROS_WARN("q_learner: question %u expired without an answer: nothing learned", question->id);
+}
+
+void QLearnerNode::publishEvents(const std::vector<SceneChange>& events) {
+  for (const SceneChange& event : events) {
+    bala::SceneEvent msg;
+    msg.header.stamp = ros::Time::now();
+    msg.event = static_cast<std::uint8_t>(event.kind);
+    msg.scene_name = event.scene;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (const ActiveState& state : event.window) {
+        msg.ids.push_back(state.id);
+        const auto it = word_of_id_.find(state.id);
+        msg.words.push_back(it == word_of_id_.end() ? std::string() : it->second);
+        msg.weights.push_back(std::min(1.0f, state.activation));
+      }
+    }
+    events_pub_.publish(msg);
+  }
+}
+
+bool QLearnerNode::labelService(Label::Request& req, Label::Response& res) {
+  std::vector<SceneChange> events;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const TransferPriors priors = core_.hasScene(req.scene_name) ? TransferPriors() : priorsFor(req.scene_name);
+    const Outcome outcome = core_.label(req.scene_name, priors, ros::Time::now().toSec());
+    res.success = outcome.ok;
+    res.message = outcome.message;
+    events = core_.takeEvents();
+  }
+  if (res.success) ROS_INFO("q_learner: label: %s", res.message.c_str());
+  else ROS_WARN("q_learner: %s", res.message.c_str());
+  publishEvents(events);
+  return true;
+}
+
+bool QLearnerNode::forgetService(Forget::Request& req, Forget::Response& res) {
+  std::vector<SceneChange> events;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const Outcome outcome = core_.forget(req.scene_name, ros::Time::now().toSec());
+    res.success = outcome.ok;
+    res.message = outcome.message;
+    events = core_.takeEvents();
+  }
+  if (res.success) ROS_INFO("q_learner: %s", res.message.c_str());
+  else ROS_WARN("q_learner: %s", res.message.c_str());
+  publishEvents(events);
+  return true;
+}
+
+bool QLearnerNode::listScenesService(ListScenes::Request&, ListScenes::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const SceneSummary& scene : core_.scenes()) {
+    res.scenes.push_back(scene.name);
+    res.interactions.push_back(scene.interactions);
+    res.positives.push_back(scene.positives);
+    res.negatives.push_back(scene.negatives);
+    res.stable.push_back(scene.stable);
+  }
+  return true;
+}
+
+bool QLearnerNode::saveService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Outcome outcome = core_.save();
+  res.success = outcome.ok;
+  res.message = outcome.message;
+  return true;
+}
+
+bool QLearnerNode::resetService(Reset::Request& req, Reset::Response& res) {
+  std::vector<SceneChange> events;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const Outcome outcome = core_.reset(req.confirm, ros::Time::now().toSec());
+    res.success = outcome.ok;
+    res.message = outcome.message;
+    events = core_.takeEvents();
+  }
+  if (res.success) ROS_WARN("q_learner: reset: %s", res.message.c_str());
+  else ROS_WARN("q_learner: %s", res.message.c_str());
+  publishEvents(events);
+  return true;
+}
+
+}  // namespace bala
