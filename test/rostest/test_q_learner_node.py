@@ -18,7 +18,8 @@ import rospy
 import rostest
 
 from bala.msg import SceneBelief, SceneEvent, SceneWords
-from bala.srv import AskHuman, AskHumanResponse, Label, ListScenes
+from bala.srv import AskHuman, AskHumanResponse, Forget, Label, ListScenes, Reset
+from std_srvs.srv import Trigger
 
 NOUN, VERB, ASSOCIATED = SceneWords.NOUN, SceneWords.VERB, SceneWords.ASSOCIATED
 # (id, lemma, kind, weight): the knowledge node's bag of words for each synthetic scene.
@@ -223,6 +224,18 @@ class TestQLearner(unittest.TestCase):
             res = label(bad)
             self.assertFalse(res.success, bad)
             self.assertIn("refused", res.message)
+        self.assertEqual(scenes_now(), before)
+        # forget of an unknown scene and reset without the exact confirmation are refused too.
+        res = rospy.ServiceProxy("/bala/forget", Forget)("open_door")
+        self.assertFalse(res.success)
+        self.assertIn("no scene named", res.message)
+        for confirm in ["", "yes", "erase all scenes!"]:
+            res = rospy.ServiceProxy("/bala/reset", Reset)(confirm)
+            self.assertFalse(res.success, confirm)
+            self.assertIn("erase all scenes", res.message)
+        res = rospy.ServiceProxy("/bala/save", Trigger)()
+        self.assertTrue(res.success, res.message)
+        self.assertIn("2 scenes", res.message)
         self.assertEqual(scenes_now(), before)
 
     def test_3_unanswered_question_changes_nothing_and_keeps_the_rate(self):
