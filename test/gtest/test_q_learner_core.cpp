@@ -672,6 +672,8 @@ TEST(Session, LearnsTwoScenesInFewInteractionsThenStopsAskingAndFlagsANewOne) {
   };
   run({"do_nothing", "wipe_table", "do_nothing", "wipe_table", "do_nothing", "wipe_table"}, 6.0, nullptr, nullptr);
   const int learning_questions = questions;
+  std::printf("session: wipe_table vs do_nothing learned with %d interactions\n", learning_questions);
+  RecordProperty("learning_interactions", learning_questions);
   EXPECT_LE(learning_questions, 10) << "the issue's target: <= 10 interactions (the paper's Fig. 8 took 7)";
   ASSERT_TRUE(core.hasScene("wipe_table"));
   ASSERT_TRUE(core.hasScene("do_nothing"));
