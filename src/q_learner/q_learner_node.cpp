@@ -278,34 +278,31 @@ void QLearnerNode::publishEvents(const std::vector<SceneChange>& events) {
   }
 }
 
-bool QLearnerNode::labelService(Label::Request& req, Label::Response& res) {
+template <typename Response, typename Action>
+void QLearnerNode::serve(Response* res, const char* what, Action&& action) {
   std::vector<SceneChange> events;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    const TransferPriors priors = core_.hasScene(req.scene_name) ? TransferPriors() : priorsFor(req.scene_name);
-    const Outcome outcome = core_.label(req.scene_name, priors, ros::Time::now().toSec());
-    res.success = outcome.ok;
-    res.message = outcome.message;
+    const Outcome outcome = action();
+    res->success = outcome.ok;
+    res->message = outcome.message;
     events = core_.takeEvents();
   }
-  if (res.success) ROS_INFO("q_learner: label: %s", res.message.c_str());
-  else ROS_WARN("q_learner: %s", res.message.c_str());
+  if (res->success) ROS_INFO("q_learner: %s: %s", what, res->message.c_str());
+  else ROS_WARN("q_learner: %s", res->message.c_str());
   publishEvents(events);
+}
+
+bool QLearnerNode::labelService(Label::Request& req, Label::Response& res) {
+  serve(&res, "label", [&] {
+    const TransferPriors priors = core_.hasScene(req.scene_name) ? TransferPriors() : priorsFor(req.scene_name);
+    return core_.label(req.scene_name, priors, ros::Time::now().toSec());
+  });
   return true;
 }
 
 bool QLearnerNode::forgetService(Forget::Request& req, Forget::Response& res) {
-  std::vector<SceneChange> events;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const Outcome outcome = core_.forget(req.scene_name, ros::Time::now().toSec());
-    res.success = outcome.ok;
-    res.message = outcome.message;
-    events = core_.takeEvents();
-  }
-  if (res.success) ROS_INFO("q_learner: %s", res.message.c_str());
-  else ROS_WARN("q_learner: %s", res.message.c_str());
-  publishEvents(events);
+  serve(&res, "forget", [&] { return core_.forget(req.scene_name, ros::Time::now().toSec()); });
   return true;
 }
 
@@ -330,17 +327,7 @@ bool QLearnerNode::saveService(std_srvs::Trigger::Request&, std_srvs::Trigger::R
 }
 
 bool QLearnerNode::resetService(Reset::Request& req, Reset::Response& res) {
-  std::vector<SceneChange> events;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const Outcome outcome = core_.reset(req.confirm, ros::Time::now().toSec());
-    res.success = outcome.ok;
-    res.message = outcome.message;
-    events = core_.takeEvents();
-  }
-  if (res.success) ROS_WARN("q_learner: reset: %s", res.message.c_str());
-  else ROS_WARN("q_learner: %s", res.message.c_str());
-  publishEvents(events);
+  serve(&res, "reset", [&] { return core_.reset(req.confirm, ros::Time::now().toSec()); });
   return true;
 }
 

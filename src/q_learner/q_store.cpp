@@ -76,6 +76,15 @@ bool parseUnsigned(const std::string& text, std::uint64_t max, std::uint64_t* ou
   return true;
 }
 
+// Binds interactions, positives, negatives, consecutive_yes, stable from parameter `first` on.
+void bindCounters(sqlite3_stmt* stmt, int first, const SceneRecord& scene) {
+  sqlite3_bind_int64(stmt, first, scene.interactions);
+  sqlite3_bind_int64(stmt, first + 1, scene.positives);
+  sqlite3_bind_int64(stmt, first + 2, scene.negatives);
+  sqlite3_bind_int64(stmt, first + 3, scene.consecutive_yes);
+  sqlite3_bind_int(stmt, first + 4, scene.stable ? 1 : 0);
+}
+
 }  // namespace
 
 std::string asideName(const std::string& path, const std::string& tag) {
@@ -386,21 +395,13 @@ bool QStore::commit(const MemoryChange& change, std::string* error) {
     sqlite3_bind_int64(insert_scene_, 1, scene.scene_id);
     sqlite3_bind_text(insert_scene_, 2, scene.name.c_str(), -1, SQLITE_TRANSIENT);
     sqlite3_bind_int(insert_scene_, 3, column++);
-    sqlite3_bind_int64(insert_scene_, 4, scene.interactions);
-    sqlite3_bind_int64(insert_scene_, 5, scene.positives);
-    sqlite3_bind_int64(insert_scene_, 6, scene.negatives);
-    sqlite3_bind_int64(insert_scene_, 7, scene.consecutive_yes);
-    sqlite3_bind_int(insert_scene_, 8, scene.stable ? 1 : 0);
+    bindCounters(insert_scene_, 4, scene);
     if (sqlite3_step(insert_scene_) != SQLITE_DONE) return fail("inserting scene '" + scene.name + "' failed");
   }
   for (const SceneRecord& scene : change.changed_scenes) {
     sqlite3_reset(update_scene_);
     sqlite3_bind_int64(update_scene_, 1, scene.scene_id);
-    sqlite3_bind_int64(update_scene_, 2, scene.interactions);
-    sqlite3_bind_int64(update_scene_, 3, scene.positives);
-    sqlite3_bind_int64(update_scene_, 4, scene.negatives);
-    sqlite3_bind_int64(update_scene_, 5, scene.consecutive_yes);
-    sqlite3_bind_int(update_scene_, 6, scene.stable ? 1 : 0);
+    bindCounters(update_scene_, 2, scene);
     if (sqlite3_step(update_scene_) != SQLITE_DONE) return fail("updating scene '" + scene.name + "' failed");
     if (sqlite3_changes(db_) != 1) return fail("scene '" + scene.name + "' is not in the database");
   }

@@ -156,6 +156,21 @@ FrameDecision feed(QLearnerCore* core, const WordsFrame& frame, int frames, doub
   return d;
 }
 
+// Opens a core on path ("" = RAM only), failing the test when it cannot.
+void openOrFail(QLearnerCore* core, const std::string& path, OpenReport* report_out = nullptr) {
+  OpenReport report;
+  std::string error;
+  ASSERT_TRUE(core->open(path, &report, &error)) << error;
+  if (report_out) *report_out = report;
+}
+
+// Shows a synthetic scene's window for the evidence length and labels it.
+void labelScene(QLearnerCore* core, const std::string& scene, double* now) {
+  feed(core, frameOf(kScenes.at(scene)), kEvidence, now);
+  const Outcome outcome = core->label(scene, {}, *now);
+  ASSERT_TRUE(outcome.ok) << outcome.message;
+}
+
 float q(const QLearnerCore& core, std::uint32_t id, const std::string& scene) {
   return core.matrix().value(id, core.column(scene));
 }
@@ -222,9 +237,7 @@ TEST(Validation, SceneNames) {
 
 TEST(Validation, FramesWithNanInfOrBadShapesAreRefusedAndChangeNothing) {
   QLearnerCore core;
-  OpenReport report;
-  std::string error;
-  ASSERT_TRUE(core.open("", &report, &error));
+  openOrFail(&core, "");
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
   std::vector<WordsFrame> bad;
@@ -261,12 +274,9 @@ TEST(Validation, FramesWithNanInfOrBadShapesAreRefusedAndChangeNothing) {
 
 TEST(Validation, BadLabelNamesAreRefusedWithAReasonAndChangeNothing) {
   QLearnerCore core;
-  OpenReport report;
-  std::string error;
-  ASSERT_TRUE(core.open("", &report, &error));
+  openOrFail(&core, "");
   double now = 0.0;
-  feed(&core, frameOf(kScenes.at("wipe_table")), 1, &now);
-  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  labelScene(&core, "wipe_table", &now);
   const float before = q(core, 10, "wipe_table");
   for (const std::string& name : {std::string(""), std::string(65, 'x'), std::string("Wipe!"), std::string("a/b")}) {
     const Outcome o = core.label(name, {}, now);
@@ -543,6 +553,8 @@ TEST(Novelty, KnownScenesScoreLowAnUnlearnedSceneHigh) {
   const double wipe = mean_novelty("wipe_table");
   const double nothing = mean_novelty("do_nothing");
   const double phone = mean_novelty("take_phone");  // shares person, table with the learned scenes
+  std::printf("novelty: mean %.2f on wipe_table, %.2f on do_nothing (learned), %.2f on take_phone (not learned)\n",
+              wipe, nothing, phone);
   EXPECT_LT(wipe, 0.4);
   EXPECT_LT(nothing, 0.4);
   EXPECT_GT(phone, QLearnerSettings().asking.novelty_threshold);
@@ -644,9 +656,7 @@ TEST(AskingPolicy, StoppingRuleNeedsConsecutiveConfidentYes) {
 TEST(Session, LearnsTwoScenesInFewInteractionsThenStopsAskingAndFlagsANewOne) {
   QLearnerSettings settings;  // the shipped defaults
   QLearnerCore core(settings);
-  OpenReport report;
-  std::string error;
-  ASSERT_TRUE(core.open("", &report, &error));
+  openOrFail(&core, "");
   SyntheticStream stream(42);
   double now = 0.0;
   int questions = 0;
@@ -725,8 +735,7 @@ TEST(Persistence, RoundTripKeepsValuesNamesCountersAndStability) {
   {
     QLearnerCore core(settings);
     OpenReport report;
-    std::string error;
-    ASSERT_TRUE(core.open(path, &report, &error)) << error;
+    openOrFail(&core, path, &report);
     EXPECT_TRUE(report.created);
     EXPECT_FALSE(report.moved_aside);
     double now = 0.0;
@@ -750,8 +759,7 @@ TEST(Persistence, RoundTripKeepsValuesNamesCountersAndStability) {
   ASSERT_GE(scenes.size(), 3u);
   QLearnerCore reloaded(settings);
   OpenReport report;
-  std::string error;
-  ASSERT_TRUE(reloaded.open(path, &report, &error)) << error;
+  openOrFail(&reloaded, path, &report);
   EXPECT_FALSE(report.created);
   const std::vector<SceneSummary> loaded = reloaded.scenes();
   ASSERT_EQ(loaded.size(), scenes.size());
@@ -776,13 +784,10 @@ TEST(Persistence, ForgetRemovesTheColumnDurably) {
   const std::string path = dir.file("q.sqlite");
   {
     QLearnerCore core;
-    OpenReport report;
-    std::string error;
-    ASSERT_TRUE(core.open(path, &report, &error)) << error;
+    openOrFail(&core, path);
     double now = 0.0;
     for (const std::string scene : {"wipe_table", "do_nothing", "open_door"}) {
-      feed(&core, frameOf(kScenes.at(scene)), kEvidence, &now);
-      ASSERT_TRUE(core.label(scene, {}, now).ok);
+      labelScene(&core, scene, &now);
     }
     const float door_open = q(core, 14, "open_door");
     const Outcome o = core.forget("do_nothing", now);
@@ -796,17 +801,14 @@ TEST(Persistence, ForgetRemovesTheColumnDurably) {
     EXPECT_EQ(events.back().kind, SceneChange::kForgotten);
   }
   QLearnerCore core;
-  OpenReport report;
-  std::string error;
-  ASSERT_TRUE(core.open(path, &report, &error)) << error;
+  openOrFail(&core, path);
   ASSERT_EQ(core.scenes().size(), 2u);
   EXPECT_EQ(core.scenes()[0].name, "wipe_table");
   EXPECT_EQ(core.scenes()[1].name, "open_door");
   EXPECT_GT(q(core, 14, "open_door"), 0.0f);
   // A new scene after a forget gets a fresh column and id.
   double now = 0.0;
-  feed(&core, frameOf(kScenes.at("take_phone")), 1, &now);
-  ASSERT_TRUE(core.label("take_phone", {}, now).ok);
+  labelScene(&core, "take_phone", &now);
   EXPECT_EQ(core.column("take_phone"), 2u);
 }
 
@@ -814,12 +816,9 @@ TEST(Persistence, ResetNeedsTheConfirmationAndKeepsABackup) {
   TempDir dir;
   const std::string path = dir.file("q.sqlite");
   QLearnerCore core;
-  OpenReport report;
-  std::string error;
-  ASSERT_TRUE(core.open(path, &report, &error)) << error;
+  openOrFail(&core, path);
   double now = 0.0;
-  feed(&core, frameOf(kScenes.at("wipe_table")), 1, &now);
-  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  labelScene(&core, "wipe_table", &now);
   EXPECT_FALSE(core.reset("erase all", now).ok);
   EXPECT_FALSE(core.reset("", now).ok);
   EXPECT_EQ(core.scenes().size(), 1u);
@@ -832,10 +831,10 @@ TEST(Persistence, ResetNeedsTheConfirmationAndKeepsABackup) {
     if (e.find("q.sqlite.reset-") == 0) backup = dir.file(e);
   ASSERT_FALSE(backup.empty()) << "no backup file";
   QLearnerCore from_backup;
-  ASSERT_TRUE(from_backup.open(backup, &report, &error)) << error;
+  openOrFail(&from_backup, backup);
   EXPECT_TRUE(from_backup.hasScene("wipe_table"));
   QLearnerCore reopened;
-  ASSERT_TRUE(reopened.open(path, &report, &error));
+  openOrFail(&reopened, path);
   EXPECT_TRUE(reopened.scenes().empty());
 }
 
@@ -863,8 +862,7 @@ TEST(Persistence, AGarbageFileIsMovedAsideNeverOverwritten) {
   const std::string original = readAll(path);
   QLearnerCore core;
   OpenReport report;
-  std::string error;
-  ASSERT_TRUE(core.open(path, &report, &error)) << error;
+  openOrFail(&core, path, &report);
   EXPECT_TRUE(report.moved_aside);
   EXPECT_TRUE(report.created);
   EXPECT_FALSE(report.problem.empty());
@@ -888,12 +886,9 @@ TEST(Persistence, InconsistentDatabasesAreMovedAside) {
     const std::string path = dir.file("q.sqlite");
     {
       QLearnerCore core;
-      OpenReport report;
-      std::string error;
-      ASSERT_TRUE(core.open(path, &report, &error)) << error;
+      openOrFail(&core, path);
       double now = 0.0;
-      feed(&core, frameOf(kScenes.at("wipe_table")), 1, &now);
-      ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+      labelScene(&core, "wipe_table", &now);
     }
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
@@ -901,8 +896,7 @@ TEST(Persistence, InconsistentDatabasesAreMovedAside) {
     sqlite3_close(db);
     QLearnerCore core;
     OpenReport report;
-    std::string error;
-    ASSERT_TRUE(core.open(path, &report, &error)) << error;
+    openOrFail(&core, path, &report);
     EXPECT_TRUE(report.moved_aside) << sql;
     EXPECT_TRUE(core.scenes().empty()) << sql;
     EXPECT_TRUE(fs::exists(report.moved_to)) << sql;
@@ -915,8 +909,7 @@ TEST(Persistence, AnEmptyFileIsANewDatabase) {
   std::ofstream(path).close();
   QLearnerCore core;
   OpenReport report;
-  std::string error;
-  ASSERT_TRUE(core.open(path, &report, &error)) << error;
+  openOrFail(&core, path, &report);
   EXPECT_TRUE(report.created);
   EXPECT_FALSE(report.moved_aside);
 }
@@ -972,15 +965,14 @@ TEST(Persistence, AKillBetweenTwoUpdatesLosesAtMostTheUnacknowledgedOne) {
 
   QLearnerCore reloaded;
   OpenReport report;
-  std::string error;
-  ASSERT_TRUE(reloaded.open(path, &report, &error)) << error;
+  openOrFail(&reloaded, path, &report);
   EXPECT_FALSE(report.moved_aside) << report.problem;
   const std::uint64_t kept = reloaded.counters().labels;
   EXPECT_GE(kept, static_cast<std::uint64_t>(acknowledged)) << "an acknowledged update was lost";
   EXPECT_LE(kept, static_cast<std::uint64_t>(acknowledged) + 1);
   // The reloaded memory equals exactly `kept` updates replayed in RAM.
   QLearnerCore replay;
-  ASSERT_TRUE(replay.open("", &report, &error));
+  openOrFail(&replay, "");
   double now = 0.0;
   for (int i = 0; i < static_cast<int>(kept); ++i) killTestStep(&replay, i, &now);
   std::size_t n = 0, m = 0;

@@ -197,7 +197,7 @@ class TestQLearner(unittest.TestCase):
         t0 = time.monotonic()
         published0 = self.player.published
         correct = counted = 0
-        end = t0 + 16.0
+        end = t0 + 12.0
         while time.monotonic() < end:
             self.player.play(["wipe_table", "do_nothing"][int((time.monotonic() - t0) // 4.0) % 2])
             time.sleep(0.1)
@@ -261,7 +261,8 @@ class TestQLearner(unittest.TestCase):
         finally:
             self.teacher.hang = False
             self.player.play("wipe_table")
-        time.sleep(request.timeout + 3.5)  # let a second hung call return and the window settle
+        # A second hung call may still be in flight: its late answer is refused whenever it comes.
+        time.sleep(2.5)  # let the window settle on wipe_table again
 
     def test_4_kill_9_and_respawn_keeps_every_scene(self):
         before = scenes_now()

@@ -37,6 +37,9 @@ class QLearnerNode {
   bool saveService(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   bool resetService(Reset::Request& req, Reset::Response& res);
 
+  // Runs a memory-changing action under the lock, answers with its outcome, logs, publishes events.
+  template <typename Response, typename Action>
+  void serve(Response* res, const char* what, Action&& action);
   void ask(const Question& question);        // starts the asynchronous call
   void callTeacher(const Question& question);  // runs on its own thread
   void rememberWords(const SceneWords& msg);
