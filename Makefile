@@ -56,6 +56,7 @@ lint:
 test: build
 	bash tools/run_tests.sh $(BUILD) $(DEVEL)
 
+# Each benchmark prints one JSON object; tools/bench.py (its registry) merges them into results/bench.json.
 bench: build
 	source $(DEVEL_SETUP) && $(PYTHON) tools/bench.py --out results/bench.json $(if $(ONLY),--only $(ONLY))
 
