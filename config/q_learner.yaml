@@ -33,6 +33,14 @@ competitor_floor: 0.2
 # seen in the stream), in [0, 1]. Default: 0.5.
 transfer_prior_scale: 0.5
 
+# knowledge_node's association service (bala/Associate), asked for a new scene's transfer
+# priors: its name's words and what the graph associates with them. "" = use only the
+# name's words seen in the stream. Default: associate (/bala/associate in bala.launch).
+associate_service: associate
+
+# Seconds to wait for the association service to exist before going without it. Default: 0.2.
+associate_wait: 0.2
+
 # --- decision
 # The best scene must score at least this to be the decision, in [0, 1]. Default: 0.5.
 decision_threshold: 0.5

@@ -17,7 +17,7 @@ from bala.knowledge import build
 from bala.knowledge.graph import AssociationParams
 from bala.knowledge.scene_words import ASSOCIATED, BadInput, SceneWordsCore, SceneWordsParams, node_position
 from bala.knowledge.store import NOUN, SCENE, VERB, StoreError, default_database_path
-from bala.msg import SceneWords, WordCandidates
+from bala.msg import SceneEvent, SceneWords, WordCandidates
 from bala.srv import Associate, AssociateResponse, Forget, ForgetResponse, LearnScene, LearnSceneResponse
 
 _COLOURS = {NOUN: (0.2, 0.45, 1.0), VERB: (0.2, 0.8, 0.25), ASSOCIATED: (1.0, 0.6, 0.1), SCENE: (0.7, 0.3, 0.9)}
@@ -74,7 +74,8 @@ class KnowledgeNode:
             rospy.Service("associate", Associate, self.on_associate)]
         self.subscribers = [
             rospy.Subscriber("noun_candidates", WordCandidates, self.on_candidates, NOUN, queue_size=20),
-            rospy.Subscriber("verb_candidates", WordCandidates, self.on_candidates, VERB, queue_size=20)]
+            rospy.Subscriber("verb_candidates", WordCandidates, self.on_candidates, VERB, queue_size=20),
+            rospy.Subscriber("scene_events", SceneEvent, self.on_scene_event, queue_size=20)]
 
     # ------------------------------------------------------------------ helpers
     def warn(self, key, text):
@@ -176,6 +177,29 @@ class KnowledgeNode:
         if lines.points:
             array.markers.append(lines)
         return array
+
+    # ------------------------------------------------------------------ the learner's scene changes
+    def on_scene_event(self, msg):
+        """Keeps the graph's scene nodes in step with q_learner's columns (its scene_events)."""
+        try:
+            if msg.event in (SceneEvent.LEARNED, SceneEvent.REINFORCED):
+                links = [(i, w) for i, w in zip(msg.ids, msg.weights)
+                         if w > 0.0 and self.graph.has(i) and self.graph.node(i).kind != SCENE]
+                scene_id, _, note = self.core.learn_scene(msg.scene_name, [i for i, _ in links],
+                                                          [min(1.0, w) for _, w in links])
+                if msg.event == SceneEvent.LEARNED:
+                    rospy.loginfo("knowledge_node: %s (scene id %d)", note, scene_id)
+            elif msg.event == SceneEvent.FORGOTTEN:
+                self.core.forget_scene(msg.scene_name)
+                rospy.loginfo("knowledge_node: forgot scene %r with the learner", msg.scene_name)
+            elif msg.event == SceneEvent.RESET:
+                for name in list(self.graph.scenes()):
+                    self.core.forget_scene(name)
+                rospy.loginfo("knowledge_node: the learner was reset: forgot every scene")
+        except BadInput as e:
+            self.warn("scene_events", "scene event %d for %r not applied: %s" % (msg.event, msg.scene_name, e))
+        except Exception as e:  # the database failed: nothing was applied
+            rospy.logerr("knowledge_node: scene event for %r failed: %s", msg.scene_name, e)
 
     # ------------------------------------------------------------------ services
     def on_learn_scene(self, req):

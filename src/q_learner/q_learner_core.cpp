@@ -279,6 +279,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   if (decision.ask) {
     Pending pending;
     pending.question = makeQuestion(decision.trigger, top, scores, now_s);
+    pending.question.stamp_s = frame.window_end_s;  // the teacher answers about this frame
     pending.window = evidence();
     pending.scores = scores;
     pending.deadline_s = now_s + settings_.question_timeout_s + settings_.answer_grace_s;

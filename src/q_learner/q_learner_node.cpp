@@ -1,10 +1,12 @@
 #include "bala/ros/q_learner_node.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
 #include "bala/AskHuman.h"
+#include "bala/Associate.h"
 #include "bala/SceneBelief.h"
 #include "bala/SceneEvent.h"
 
@@ -69,6 +71,8 @@ bool QLearnerNode::start(std::string* error) {
   param(pnh_, "new_scene_learning_rate", &s.new_scene_learning_rate);
   param(pnh_, "competitor_floor", &s.competitor_floor);
   param(pnh_, "transfer_prior_scale", &s.transfer_prior_scale);
+  pnh_.param<std::string>("associate_service", associate_service_, "associate");
+  pnh_.param("associate_wait", associate_wait_s_, 0.2);
   param(pnh_, "question_timeout", &s.question_timeout_s);
   param(pnh_, "answer_grace", &s.answer_grace_s);
   param(pnh_, "demonstration_duration", &s.demonstration_s);
@@ -150,6 +154,49 @@ TransferPriors QLearnerNode::priorsFor(const std::string& scene_name) const {
   return priors;
 }
 
+TransferPriors QLearnerNode::graphPriors(const std::string& scene_name) {
+  // The label's words and what the knowledge graph associates with them ("wipe_table" ->
+  // wipe, table, clean, desk, ...): the paper's transfer from learned to related scenes.
+  if (associate_service_.empty()) return {};
+  ros::ServiceClient client = nh_.serviceClient<Associate>(associate_service_);
+  if (!client.waitForExistence(ros::Duration(associate_wait_s_))) return {};
+  Associate srv;
+  srv.request.text = scene_name;
+  if (!client.call(srv) || !srv.response.success) {
+    ROS_WARN_THROTTLE(warn_throttle_s_, "q_learner: no knowledge-graph priors for '%s' from %s%s%s",
+                      scene_name.c_str(), client.getService().c_str(), srv.response.message.empty() ? "" : ": ",
+                      srv.response.message.c_str());
+    return {};
+  }
+  TransferPriors priors;
+  for (std::size_t i = 0; i < srv.response.seed_ids.size() && i < srv.response.seed_weights.size(); ++i)
+    priors.emplace_back(srv.response.seed_ids[i], srv.response.seed_weights[i]);
+  for (std::size_t i = 0; i < srv.response.ids.size() && i < srv.response.weights.size(); ++i)
+    priors.emplace_back(srv.response.ids[i], srv.response.weights[i]);
+  return priors;
+}
+
+TransferPriors QLearnerNode::mergePriors(const TransferPriors& a, const TransferPriors& b) {
+  std::unordered_map<std::uint32_t, float> best;
+  std::vector<std::uint32_t> order;
+  for (const TransferPriors* list : {&a, &b}) {
+    for (const auto& prior : *list) {
+      if (!std::isfinite(prior.second)) continue;
+      const float weight = std::min(1.0f, std::max(0.0f, prior.second));
+      auto it = best.find(prior.first);
+      if (it == best.end()) {
+        best.emplace(prior.first, weight);
+        order.push_back(prior.first);
+      } else {
+        it->second = std::max(it->second, weight);
+      }
+    }
+  }
+  TransferPriors merged;
+  for (std::uint32_t id : order) merged.emplace_back(id, best[id]);
+  return merged;
+}
+
 void QLearnerNode::wordsCallback(const SceneWords::ConstPtr& msg) {
   WordsFrame frame;
   frame.ids = msg->ids;
@@ -223,8 +270,12 @@ void QLearnerNode::callTeacher(const Question& question) {
   srv.request.proposed_scene = question.proposed_scene;
   srv.request.candidates = question.candidates;
   srv.request.timeout = static_cast<float>(question.timeout_s);
+  srv.request.stamp = ros::Time(std::max(0.0, question.stamp_s));
   ros::ServiceClient client = nh_.serviceClient<AskHuman>("ask_human");
   const bool delivered = client.call(srv);
+  // The knowledge graph's associations of a named scene's words: a service call, outside the lock.
+  const TransferPriors graph =
+      delivered && !srv.response.scene_name.empty() ? graphPriors(srv.response.scene_name) : TransferPriors();
   std::vector<SceneChange> events;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -239,8 +290,9 @@ void QLearnerNode::callTeacher(const Question& question) {
     answer.answer = static_cast<AnswerValue>(srv.response.answer);
     answer.scene_name = srv.response.scene_name;
     answer.will_demonstrate = srv.response.will_demonstrate;
-    const TransferPriors priors =
-        answer.scene_name.empty() || core_.hasScene(answer.scene_name) ? TransferPriors() : priorsFor(answer.scene_name);
+    const TransferPriors priors = answer.scene_name.empty() || core_.hasScene(answer.scene_name)
+                                      ? TransferPriors()
+                                      : mergePriors(priorsFor(answer.scene_name), graph);
     const Outcome outcome = core_.answer(answer, priors, now);
     if (outcome.ok) {
       ROS_INFO("q_learner: answer to question %u: %s", question.id, outcome.message.c_str());
@@ -294,8 +346,10 @@ void QLearnerNode::serve(Response* res, const char* what, Action&& action) {
 }
 
 bool QLearnerNode::labelService(Label::Request& req, Label::Response& res) {
+  const TransferPriors graph = graphPriors(req.scene_name);  // a service call: outside the lock
   serve(&res, "label", [&] {
-    const TransferPriors priors = core_.hasScene(req.scene_name) ? TransferPriors() : priorsFor(req.scene_name);
+    const TransferPriors priors =
+        core_.hasScene(req.scene_name) ? TransferPriors() : mergePriors(priorsFor(req.scene_name), graph);
     return core_.label(req.scene_name, priors, ros::Time::now().toSec());
   });
   return true;

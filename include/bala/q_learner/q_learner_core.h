@@ -69,6 +69,7 @@ struct Question {
   std::string proposed_scene;           // "" for a novelty question
   std::vector<std::string> candidates;  // other scenes considered, best first
   double timeout_s = 0.0;
+  double stamp_s = 0.0;                 // stamp of the newest frame of the window asked about
 };
 
 struct FrameDecision {

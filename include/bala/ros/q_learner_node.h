@@ -44,6 +44,8 @@ class QLearnerNode {
   void callTeacher(const Question& question);  // runs on its own thread
   void rememberWords(const SceneWords& msg);
   TransferPriors priorsFor(const std::string& scene_name) const;  // words of the name seen in the stream
+  TransferPriors graphPriors(const std::string& scene_name);      // knowledge-graph associations (service)
+  static TransferPriors mergePriors(const TransferPriors& a, const TransferPriors& b);
   void publishEvents(const std::vector<SceneChange>& events);
   void reapFinishedCalls();
 
@@ -58,6 +60,8 @@ class QLearnerNode {
   std::unordered_map<std::uint32_t, std::string> word_of_id_;
   std::unordered_map<std::string, std::vector<std::uint32_t>> ids_of_word_;
   std::uint64_t rejected_ = 0;
+  std::string associate_service_;  // knowledge_node's associate service ("" = no graph priors)
+  double associate_wait_s_ = 0.2;
 
   std::mutex calls_mutex_;  // guards calls_
   std::vector<std::future<void>> calls_;  // teacher calls in flight (a hung teacher keeps one)
