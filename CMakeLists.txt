@@ -122,6 +122,7 @@ add_library(${PROJECT_NAME}_q_core
   src/q_learner/q_learner_core.cpp
   src/q_learner/q_matrix.cpp
   src/q_learner/q_store.cpp
+  src/q_learner/settings_table.cpp
   src/q_learner/validation.cpp
 )
 target_compile_options(${PROJECT_NAME}_q_core PRIVATE ${BALA_WARNINGS})
@@ -134,12 +135,24 @@ target_compile_options(q_learner PRIVATE ${BALA_WARNINGS})
 target_link_libraries(q_learner ${PROJECT_NAME}_q_core ${catkin_LIBRARIES})
 add_dependencies(q_learner ${PROJECT_NAME}_generate_messages_cpp)
 
+# Python binding (bala._q_core): the offline evaluation runs this very core in-process.
+# (Debian's ament helpers already ran FindPython3, so pybind11 takes its FindPython3 path:
+# find the development component here, where pybind11 needs python3_add_library.)
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+find_package(pybind11 REQUIRED)
+pybind11_add_module(_q_core src/q_learner/python_bindings.cpp)
+target_compile_options(_q_core PRIVATE ${BALA_WARNINGS})
+target_link_libraries(_q_core PRIVATE ${PROJECT_NAME}_q_core)
+set_target_properties(_q_core PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+
 # Benchmark of a decision + update at the paper's scale (not a test; run by `make bench`).
 add_executable(bench_q_learner test/bench/bench_q_learner.cpp)
 target_compile_options(bench_q_learner PRIVATE ${BALA_WARNINGS})
 target_link_libraries(bench_q_learner ${PROJECT_NAME}_q_core)
 
 # ---------------------------------------------------------------- install
+install(TARGETS _q_core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet ${PROJECT_NAME}_q_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

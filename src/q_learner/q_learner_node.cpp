@@ -9,6 +9,7 @@
 #include "bala/Associate.h"
 #include "bala/SceneBelief.h"
 #include "bala/SceneEvent.h"
+#include "bala/q_learner/settings_table.h"
 
 namespace bala {
 
@@ -20,15 +21,6 @@ std::string expandHome(const std::string& path) {
     return std::string(home) + path.substr(1);
   return path;
 }
-
-// Reads a private float parameter into a setting (keeping the default when absent).
-void param(const ros::NodeHandle& pnh, const std::string& name, float* value) {
-  double v = *value;
-  pnh.param(name, v, v);
-  *value = static_cast<float>(v);
-}
-void param(const ros::NodeHandle& pnh, const std::string& name, double* value) { pnh.param(name, *value, *value); }
-void param(const ros::NodeHandle& pnh, const std::string& name, int* value) { pnh.param(name, *value, *value); }
 
 std::vector<std::string> tokens(const std::string& name) {
   std::vector<std::string> out;
@@ -62,37 +54,17 @@ QLearnerNode::~QLearnerNode() {
 
 bool QLearnerNode::start(std::string* error) {
   QLearnerSettings s;
-  param(pnh_, "noun_factor", &s.noun_factor);
-  param(pnh_, "verb_factor", &s.verb_factor);
-  param(pnh_, "associated_factor", &s.associated_factor);
-  param(pnh_, "evidence_frames", &s.evidence_frames);
-  param(pnh_, "learning_rate", &s.learning_rate);
-  param(pnh_, "negative_learning_rate", &s.negative_learning_rate);
-  param(pnh_, "new_scene_learning_rate", &s.new_scene_learning_rate);
-  param(pnh_, "competitor_floor", &s.competitor_floor);
-  param(pnh_, "transfer_prior_scale", &s.transfer_prior_scale);
+  for (const std::string& name : qLearnerSettingNames()) {
+    double value = 0.0;
+    if (!pnh_.getParam(name, value)) continue;  // absent: the documented default
+    std::string problem;
+    if (!setQLearnerSetting(&s, name, value, &problem)) {
+      *error = problem + " (~" + name + ", see config/q_learner.yaml)";
+      return false;
+    }
+  }
   pnh_.param<std::string>("associate_service", associate_service_, "associate");
   pnh_.param("associate_wait", associate_wait_s_, 0.2);
-  param(pnh_, "question_timeout", &s.question_timeout_s);
-  param(pnh_, "answer_grace", &s.answer_grace_s);
-  param(pnh_, "demonstration_duration", &s.demonstration_s);
-  int max_states = static_cast<int>(s.max_states);
-  param(pnh_, "max_states", &max_states);
-  s.max_states = static_cast<std::size_t>(std::max(1, max_states));
-  param(pnh_, "familiar_level", &s.novelty.familiar_level);
-  param(pnh_, "history_frames", &s.novelty.history_frames);
-  param(pnh_, "flip_rate_ref", &s.novelty.flip_rate_ref);
-  param(pnh_, "novelty_weight_unknown", &s.novelty.weight_unknown);
-  param(pnh_, "novelty_weight_low_score", &s.novelty.weight_low_score);
-  param(pnh_, "novelty_weight_unstable", &s.novelty.weight_unstable);
-  param(pnh_, "decision_threshold", &s.asking.decision_threshold);
-  param(pnh_, "decision_margin", &s.asking.decision_margin);
-  param(pnh_, "novelty_threshold", &s.asking.novelty_threshold);
-  param(pnh_, "ask_after_frames", &s.asking.ask_after_frames);
-  param(pnh_, "cooldown", &s.asking.cooldown_s);
-  param(pnh_, "stable_after_yes", &s.asking.stable_after_yes);
-  param(pnh_, "stable_confidence", &s.asking.stable_confidence);
-  param(pnh_, "min_window", &s.asking.min_window_s);
   pnh_.param("ask_enabled", ask_enabled_, true);
   pnh_.param("max_pending_calls", max_pending_calls_, 2);
   pnh_.param("warn_throttle", warn_throttle_s_, 5.0);
