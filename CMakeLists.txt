@@ -140,10 +140,11 @@ add_dependencies(q_learner ${PROJECT_NAME}_generate_messages_cpp)
 # find the development component here, where pybind11 needs python3_add_library.)
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 find_package(pybind11 REQUIRED)
-pybind11_add_module(_q_core src/q_learner/python_bindings.cpp)
-target_compile_options(_q_core PRIVATE ${BALA_WARNINGS})
-target_link_libraries(_q_core PRIVATE ${PROJECT_NAME}_q_core)
-set_target_properties(_q_core PROPERTIES
+add_library(${PROJECT_NAME}_q_core_py MODULE src/q_learner/python_bindings.cpp)
+target_compile_options(${PROJECT_NAME}_q_core_py PRIVATE ${BALA_WARNINGS})
+target_link_libraries(${PROJECT_NAME}_q_core_py PRIVATE pybind11::module ${PROJECT_NAME}_q_core)
+pybind11_extension(${PROJECT_NAME}_q_core_py)
+set_target_properties(${PROJECT_NAME}_q_core_py PROPERTIES OUTPUT_NAME _q_core
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
 # Benchmark of a decision + update at the paper's scale (not a test; run by `make bench`).
@@ -152,7 +153,8 @@ target_compile_options(bench_q_learner PRIVATE ${BALA_WARNINGS})
 target_link_libraries(bench_q_learner ${PROJECT_NAME}_q_core)
 
 # ---------------------------------------------------------------- install
-install(TARGETS _q_core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_q_core_py LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(PROGRAMS tools/env_loader.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet ${PROJECT_NAME}_q_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
