@@ -11,17 +11,26 @@ endif()
 set(BALA_WARNINGS -Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
+  baxter_core_msgs
   dynamic_reconfigure
+  geometry_msgs
   image_transport
   message_generation
   nodelet
   pluginlib
   roscpp
+  roslib
   sensor_msgs
   std_msgs
   std_srvs
+  tf2_ros
 )
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
+# standin: physics, URDF parsing, YAML world files, linear algebra (ROS-free core).
+find_package(Bullet REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 catkin_python_setup()
 
@@ -37,6 +46,7 @@ add_service_files(FILES
   Forget.srv
   Label.srv
   ListScenes.srv
+  PressNavigatorButton.srv
   Reset.srv
 )
 generate_messages(DEPENDENCIES sensor_msgs std_msgs)
@@ -44,9 +54,9 @@ generate_dynamic_reconfigure_options(cfg/FrameCapture.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_frame_capture_core
-  CATKIN_DEPENDS dynamic_reconfigure image_transport message_runtime nodelet pluginlib roscpp sensor_msgs std_msgs std_srvs
-  DEPENDS OpenCV
+  LIBRARIES ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_standin_core
+  CATKIN_DEPENDS baxter_core_msgs dynamic_reconfigure geometry_msgs image_transport message_runtime nodelet pluginlib roscpp roslib sensor_msgs std_msgs std_srvs tf2_ros
+  DEPENDS BULLET EIGEN3 OpenCV urdfdom YAML_CPP
 )
 
 include_directories(include)
@@ -77,20 +87,60 @@ add_executable(bench_frame_capture test/bench/bench_frame_capture.cpp)
 target_compile_options(bench_frame_capture PRIVATE ${BALA_WARNINGS})
 target_link_libraries(bench_frame_capture ${PROJECT_NAME}_frame_capture_core)
 
+# ---------------------------------------------------------------- standin
+# The Bullet stand-in for Baxter. ROS-free core: world (Bullet), robot (URDF via urdfdom),
+# renderer (bala's rasterizer), Baxter controller and camera rules.
+# Debian's BulletConfig.cmake gives paths relative to BULLET_ROOT_DIR.
+set(BALA_BULLET_INCLUDE_DIRS ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+add_library(${PROJECT_NAME}_standin_core
+  src/standin/baxter_controller.cpp
+  src/standin/camera_manager.cpp
+  src/standin/mesh.cpp
+  src/standin/navigators.cpp
+  src/standin/object_catalog.cpp
+  src/standin/renderer.cpp
+  src/standin/robot_model.cpp
+  src/standin/texture.cpp
+  src/standin/world.cpp
+  src/standin/world_settings.cpp
+)
+target_include_directories(${PROJECT_NAME}_standin_core SYSTEM PUBLIC
+  ${BALA_BULLET_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
+target_compile_definitions(${PROJECT_NAME}_standin_core PUBLIC ${BULLET_DEFINITIONS})
+target_compile_options(${PROJECT_NAME}_standin_core PRIVATE ${BALA_WARNINGS})
+target_link_libraries(${PROJECT_NAME}_standin_core ${BULLET_LIBRARIES} ${urdfdom_LIBRARIES} ${YAML_CPP_LIBRARIES}
+  ${OpenCV_LIBRARIES})
+
+# Thin roscpp node speaking the Baxter SDK interface.
+add_executable(baxter_standin src/standin/baxter_standin.cpp src/standin/baxter_standin_node.cpp)
+target_compile_options(baxter_standin PRIVATE ${BALA_WARNINGS})
+target_link_libraries(baxter_standin ${PROJECT_NAME}_standin_core ${catkin_LIBRARIES})
+add_dependencies(baxter_standin ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+
+# Offline snapshots of the world as PNG (no ROS master), and the renderer/physics benchmark.
+add_executable(standin_snapshot src/standin/standin_snapshot.cpp)
+target_compile_options(standin_snapshot PRIVATE ${BALA_WARNINGS})
+target_link_libraries(standin_snapshot ${PROJECT_NAME}_standin_core ${OpenCV_LIBRARIES})
+add_executable(bench_standin test/bench/bench_standin.cpp)
+target_compile_options(bench_standin PRIVATE ${BALA_WARNINGS})
+target_compile_definitions(bench_standin PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(standin_snapshot PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_standin ${PROJECT_NAME}_standin_core)
+
 # ---------------------------------------------------------------- install
-install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet
+install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet ${PROJECT_NAME}_standin_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS bench_frame_capture frame_capture
+install(TARGETS baxter_standin bench_frame_capture bench_standin frame_capture standin_snapshot
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY config launch_xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch_xml urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---------------------------------------------------------------- tests
 if(CATKIN_ENABLE_TESTING)
@@ -102,6 +152,16 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest(test/rostest/frame_capture.test DEPENDENCIES frame_capture ${PROJECT_NAME}_frame_capture_nodelet
     ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg)
+
+  # standin: core gtests (they read the URDF and world file from the source tree) and rostests.
+  foreach(standin_test controller renderer robot_model world)
+    catkin_add_gtest(test_standin_${standin_test} test/gtest/test_standin_${standin_test}.cpp)
+    target_compile_options(test_standin_${standin_test} PRIVATE ${BALA_WARNINGS})
+    target_compile_definitions(test_standin_${standin_test} PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(test_standin_${standin_test} ${PROJECT_NAME}_standin_core)
+  endforeach()
+  add_rostest(test/rostest/standin.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/rostest/standin_camera_rate.test DEPENDENCIES baxter_standin)
 
   # pytest under Debian's /usr/bin/python3, with results in catkin's test_results folder.
   function(add_pytest_suite name path)

@@ -28,6 +28,17 @@
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>libopencv-dev</depend>
+  <!-- standin -->
+  <depend>baxter_core_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>roslib</depend>
+  <depend>tf2_ros</depend>
+  <depend>bullet</depend>
+  <depend>eigen</depend>
+  <depend>urdfdom</depend>
+  <depend>yaml-cpp</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
 
   <exec_depend>rospy</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -1,0 +1,10 @@
+# Head pan target (rad) and speed; enable_pan_request switches the pan servo.
+float32 target
+float32 speed_ratio
+float32 MAX_SPEED_RATIO=1.0
+float32 MIN_SPEED_RATIO=0.0
+
+uint8   enable_pan_request
+uint8   REQUEST_PAN_DISABLE=0
+uint8   REQUEST_PAN_ENABLE=1
+uint8   REQUEST_PAN_VOID=2

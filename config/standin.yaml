@@ -1,0 +1,84 @@
+# Parameters of the baxter_standin node (private namespace, ~name): every key, its
+# meaning, unit and default. The world itself (room, objects, lights, camera optics,
+# noise) lives in the world file (~world_file, config/standin_world.yaml).
+
+# World file: room, furniture, objects, lights, cameras. Default: $(find bala)/config/standin_world.yaml.
+# world_file: /path/to/standin_world.yaml
+
+# Parameter holding the URDF (resolved in the node's namespace); when it is set, the
+# world is built from it, so that rviz and robot_state_publisher see the same robot.
+# Default: robot_description.
+description_param: robot_description
+
+# URDF file used when description_param is not set. Default: $(find bala)/urdf/baxter_standin.urdf.
+# urdf_file: /path/to/baxter_standin.urdf
+
+# Seed of image noise and world randomness; -1 keeps the world file's seed. Default: -1.
+seed: -1
+
+# Start with the robot enabled. The real Baxter boots disabled (enable it with
+# `rostopic pub -1 /robot/set_super_enable std_msgs/Bool true`); the stand-in starts
+# enabled for convenience. Default: true.
+start_enabled: true
+
+# Cameras to open at start (at most two, like Baxter): head_camera, left_hand_camera,
+# right_hand_camera, at their native size from the world file. Default: [head_camera].
+cameras: [head_camera]
+
+# Encoding of /cameras/<name>/image: bgra8 (as Baxter's cameras), bgr8 or rgb8. Default: bgra8.
+camera_encoding: bgra8
+
+# Render a camera only while its image or camera_info topic has subscribers (saves CPU).
+# Default: true.
+lazy_cameras: true
+
+# Rate of /robot/joint_states and of the simulation loop (physics, controllers), Hz. Default: 100.
+joint_state_rate: 100.0
+
+# Rate of /robot/state, /robot/head/head_state and the navigator states, Hz. Default: 50.
+state_rate: 50.0
+
+# Frame of the world (parent of the robot's root "base" on tf). Default: world.
+world_frame: world
+
+# Seconds between repeats of the same warning (malformed commands etc.). Default: 5.0.
+warn_throttle: 5.0
+
+# If the loop falls behind real time by more than this (s), it skips ahead instead of
+# running a burst of steps. Default: 0.25.
+max_lag: 0.25
+
+# Arms: fraction of the velocity limits used in POSITION_MODE (Baxter's default 0.3;
+# /robot/limb/<side>/set_speed_ratio changes it at run time). Default: 0.3.
+speed_ratio: 0.3
+
+# Arms: a VELOCITY_MODE command not refreshed within this time (s) holds the arm, like
+# the real robot (/robot/limb/<side>/joint_command_timeout changes it). Default: 0.2.
+command_timeout: 0.2
+
+# Arms and head: how fast position errors close before the velocity limits apply, 1/s. Default: 8.0.
+position_gain: 8.0
+
+# How long isNodding stays true after /robot/head/command_head_nod, s. Default: 1.0.
+nod_duration: 1.0
+
+# The chest RGB-D camera (Kinect style): /camera/rgb/image_raw (rgb8),
+# /camera/depth/image_raw (32FC1, metres, registered to RGB) and their camera_info.
+chest_camera:
+  enabled: true   # Default: true.
+  fps: 30.0       # Hz. Default: 30.
+  width: 640      # pixels (the optics come from the world file's chest_camera). Default: 640.
+  height: 480     # pixels. Default: 480.
+
+# An extra view of the scene from a viewpoint of your choice (not a Baxter camera; for
+# people, docs and tests): /standin/observer/image (rgb8) and camera_info, frame
+# standin_observer_optical on tf. /standin/observer/pose (geometry_msgs/PoseStamped,
+# frame world, the optical frame's pose) moves it.
+observer:
+  enabled: true              # Default: true.
+  fps: 10.0                  # Hz. Default: 10.
+  width: 640                 # pixels. Default: 640.
+  height: 480                # pixels. Default: 480.
+  hfov: 0.9                  # horizontal field of view, rad. Default: 0.9.
+  position: [2.2, 0.0, 1.75] # m, in the world frame. Default: in front of the robot.
+  look_at: [0.18, 0.0, 1.6]  # m, the point it looks at. Default: the robot's face screen.

@@ -1,0 +1,129 @@
+# The stand-in's world: room, furniture, small objects, lights, cameras, physics and
+# rendering. Read by the baxter_standin node (~world_file) and by offline tools; every key
+# is optional (the values below are the defaults unless marked "example").
+# Coordinates: metres, world frame on the floor, x forward from the robot, y to its left,
+# z up. Colours are RGB in 0..1. Angles in radians.
+# A surface (floor, walls, ...) is {pattern, colour, colour2, repeat, contrast, seed}:
+#   pattern: solid | plaster | wood_planks | wood_grain | fabric | stripes | checker |
+#            keyboard | book_cover | sky | painting | foliage | metal
+#   colour / colour2: main and second colour; repeat: metres per texture repeat;
+#   contrast: strength of the pattern (1 = normal); seed: texture noise seed.
+
+seed: 1                       # seed of image noise and of any randomness in the world
+
+physics:
+  step: 0.004166666667        # s, fixed physics step (1/240 s)
+  gravity: 9.81               # m/s^2, pulling along -z
+  solver_iterations: 10       # Bullet constraint-solver iterations per step
+
+robot:
+  pose: [0.0, 0.0, 0.93, 0.0] # x, y, z, yaw of the URDF root "base" (the pedestal top)
+
+room:
+  size: [-1.2, 3.8, -2.6, 2.6]  # x_min, x_max, y_min, y_max: inner faces of the walls
+  height: 2.7                 # floor to ceiling
+  wall_thickness: 0.1
+  floor:   {pattern: wood_planks, colour: [0.56, 0.38, 0.22], repeat: 1.6}
+  walls:   {pattern: plaster, colour: [0.85, 0.83, 0.76], repeat: 2.0}
+  ceiling: {pattern: plaster, colour: [0.93, 0.93, 0.91], repeat: 2.0}
+  hallway: {pattern: plaster, colour: [0.6, 0.62, 0.66], repeat: 2.0}  # seen through the open door
+  skirting_colour: [0.93, 0.92, 0.9]  # skirting boards and door frame
+  door:                       # in the far wall (x = x_max), hinged at its y-max edge
+    center_y: 1.0             # centre of the opening along the wall
+    width: 0.9
+    height: 2.05
+    thickness: 0.04
+    max_angle: 1.75           # how far it opens into the room
+    friction: 0.6             # N m, hinge friction torque (a pushed door slows and stops)
+    mass: 12.0                # kg
+    surface: {pattern: wood_grain, colour: [0.6, 0.42, 0.26], repeat: 1.0}
+  window:                     # a view outside (drawn unlit), with frame and sill
+    enabled: true
+    wall: left                # left (y = y_max), right (y = y_min) or back (x = x_min)
+    center: 1.5               # position along the wall (x on side walls, y on the back wall)
+    bottom: 0.9               # height of its lower edge
+    width: 1.4
+    height: 1.1
+    surface: {pattern: sky, colour: [0.45, 0.65, 0.92], colour2: [0.2, 0.38, 0.16]}  # colour: sky, colour2: trees
+  picture:                    # a framed painting
+    enabled: true
+    wall: right
+    center: 1.6
+    bottom: 1.25
+    width: 0.9
+    height: 0.65
+    surface: {pattern: painting, colour: [0.85, 0.55, 0.2], colour2: [0.15, 0.3, 0.55]}
+  rug:
+    enabled: true
+    center: [2.3, 0.2]        # x, y
+    size: [2.2, 1.5]          # along x, y
+    surface: {pattern: stripes, colour: [0.55, 0.18, 0.16], colour2: [0.8, 0.7, 0.5], repeat: 1.5}
+
+table:                        # static; objects placed "on: table" stand on its top
+  center: [1.45, 0.0]         # x, y
+  yaw: 0.0
+  size: [0.8, 1.3]            # along x, y
+  height: 0.75                # of the top surface
+  top:  {pattern: wood_grain, colour: [0.72, 0.52, 0.32], repeat: 1.2}
+  legs: {pattern: wood_grain, colour: [0.72, 0.52, 0.32], repeat: 1.2}
+
+chair:                        # dynamic: it can be pushed and tipped over
+  position: [1.45, -1.0]      # x, y
+  yaw: 1.5708                 # the seat faces +x of the chair's frame; 1.5708 faces the table
+  mass: 5.0                   # kg
+  frame:   {pattern: wood_grain, colour: [0.45, 0.3, 0.18], repeat: 1.2}
+  cushion: {pattern: fabric, colour: [0.3, 0.45, 0.35], repeat: 0.3}
+
+cabinet:                      # static, with a drawer on a slider at the top
+  position: [3.52, -1.4]      # x, y of the footprint centre
+  yaw: 3.14159265             # the front faces +x of the cabinet's frame; pi faces the robot
+  size: [0.45, 0.8, 0.8]      # depth, width, height
+  drawer_travel: 0.35         # how far the drawer slides out
+  drawer_friction: 3.0        # N, slide friction
+  drawer_mass: 2.0            # kg
+  body:  {pattern: wood_grain, colour: [0.9, 0.88, 0.84], repeat: 1.2}
+  front: {pattern: wood_grain, colour: [0.82, 0.8, 0.76], repeat: 1.2}
+
+lighting:
+  ambient_up: [0.36, 0.36, 0.37]    # ambient light on surfaces facing up
+  ambient_down: [0.2, 0.19, 0.18]   # ambient light on surfaces facing down (blended by the normal)
+  lamp_intensity: 0.6               # brightness of a lit lamp (kind "lamp", see objects)
+  lights:                           # Lambert lights; the first point light gets a ceiling fixture
+    - {type: point, position: [1.4, 0.0, 2.55], colour: [0.78, 0.75, 0.68], range: 3.2}  # range: distance at which it halves
+    - {type: directional, direction: [0.25, -0.8, -0.45], colour: [0.22, 0.24, 0.28]}    # daylight from the window
+
+# Small objects, all rigid bodies (they fall, slide, and can be grasped). Per object:
+#   name (unique, default: the kind), kind (apple ball book bottle bread broom cloth cup
+#   keyboard knife lamp phone plant watering_can), position [x, y, z] where z is the height
+#   of the object's base above its support, on (floor | table | cabinet | "" for z as
+#   given), rpy [roll, pitch, yaw], colour (overrides its main colour), mass (kg, 0 = the
+#   kind's), lit (lamps: switched on).
+objects:
+  - {name: phone,    kind: phone,    position: [1.25, 0.38, 0.0], on: table, rpy: [0, 0, 0.3]}
+  - {name: cup,      kind: cup,      position: [1.35, -0.22, 0.0], on: table, rpy: [0, 0, 2.6]}
+  - {name: bottle,   kind: bottle,   position: [1.6, -0.42, 0.0], on: table}
+  - {name: apple,    kind: apple,    position: [1.58, 0.12, 0.0], on: table}
+  - {name: knife,    kind: knife,    position: [1.45, 0.0, 0.0], on: table, rpy: [0, 0, 0.15]}
+  - {name: bread,    kind: bread,    position: [1.68, -0.12, 0.0], on: table, rpy: [0, 0, 0.4]}
+  - {name: book,     kind: book,     position: [1.7, 0.42, 0.0], on: table, rpy: [0, 0, -0.2]}
+  - {name: keyboard, kind: keyboard, position: [1.16, 0.0, 0.0], on: table, rpy: [0, 0, 1.5708]}
+  - {name: cloth,    kind: cloth,    position: [1.5, 0.25, 0.0], on: table, rpy: [0, 0, 0.5]}
+  - {name: lamp,     kind: lamp,     position: [3.5, -1.2, 0.0], on: cabinet}
+  - {name: plant,    kind: plant,    position: [3.45, 2.25, 0.0], on: floor}
+  - {name: watering_can, kind: watering_can, position: [3.1, 2.3, 0.0], on: floor, rpy: [0, 0, 2.4]}
+  - {name: ball,     kind: ball,     position: [2.5, 1.0, 0.0], on: floor}
+  - {name: broom,    kind: broom,    position: [3.5, -0.55, 0.01], on: floor, rpy: [0, 0.22, 0]}
+
+# Cameras the world can render, by name: frame (the URDF optical frame, REP 103), hfov
+# (horizontal field of view at the native width x height), native width, height, fps.
+# Other resolutions keep the field of view (focal lengths scale with the width).
+cameras:
+  head_camera:       {frame: head_camera, hfov: 1.3372, width: 640, height: 400, fps: 30}
+  left_hand_camera:  {frame: left_hand_camera, hfov: 1.3372, width: 640, height: 400, fps: 30}
+  right_hand_camera: {frame: right_hand_camera, hfov: 1.3372, width: 640, height: 400, fps: 30}
+  chest_camera:      {frame: camera_rgb_optical_frame, hfov: 1.0821, width: 640, height: 480, fps: 30}
+
+render:
+  noise_stddev: 0.0           # Gaussian pixel noise, in 0..255 grey levels (0 = off)
+  blur_sigma: 0.0             # Gaussian blur, pixels (0 = off)
+  background: [0.0, 0.0, 0.0] # colour where nothing is drawn

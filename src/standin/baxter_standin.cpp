@@ -1,0 +1,597 @@
+#include "bala/ros/baxter_standin.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <baxter_core_msgs/AssemblyState.h>
+#include <baxter_core_msgs/HeadState.h>
+#include <baxter_core_msgs/NavigatorState.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/package.h>
+#include <sensor_msgs/JointState.h>
+
+namespace bala {
+
+namespace {
+geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& pose, const std::string& parent,
+                                            const std::string& child, const ros::Time& stamp) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  t.transform.translation.x = pose.translation().x();
+  t.transform.translation.y = pose.translation().y();
+  t.transform.translation.z = pose.translation().z();
+  const Eigen::Quaterniond q(pose.linear());
+  t.transform.rotation.x = q.x();
+  t.transform.rotation.y = q.y();
+  t.transform.rotation.z = q.z();
+  t.transform.rotation.w = q.w();
+  return t;
+}
+
+// The optical frame (REP 103) of a camera at position looking at target, image up ~ +z.
+Eigen::Isometry3d lookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d z = (target - position).normalized();
+  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY();
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear().col(0) = x;
+  pose.linear().col(1) = y;
+  pose.linear().col(2) = z;
+  pose.translation() = position;
+  return pose;
+}
+
+bool readVector3(const ros::NodeHandle& pnh, const std::string& name, Eigen::Vector3d* out) {
+  std::vector<double> values;
+  if (!pnh.getParam(name, values)) return true;  // keep the default
+  if (values.size() != 3 || !std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2]))
+    return false;
+  *out = Eigen::Vector3d(values[0], values[1], values[2]);
+  return true;
+}
+}  // namespace
+
+BaxterStandin::BaxterStandin(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  try {
+    ok_ = initialise();
+  } catch (const std::exception& e) {
+    ROS_FATAL("baxter_standin: %s", e.what());
+    ok_ = false;
+  }
+}
+
+bool BaxterStandin::initialise() {
+  // ---- parameters (documented in config/standin.yaml)
+  const std::string package = ros::package::getPath("bala");
+  std::string world_file, urdf_file, description_param;
+  pnh_.param<std::string>("world_file", world_file, package + "/config/standin_world.yaml");
+  pnh_.param<std::string>("description_param", description_param, "robot_description");
+  pnh_.param<std::string>("urdf_file", urdf_file, package + "/urdf/baxter_standin.urdf");
+  int seed = -1;
+  pnh_.param("seed", seed, -1);
+  bool start_enabled = true;
+  pnh_.param("start_enabled", start_enabled, true);
+  pnh_.param("joint_state_rate", joint_state_rate_, 100.0);
+  pnh_.param("state_rate", state_rate_, 50.0);
+  pnh_.param<std::string>("world_frame", world_frame_, "world");
+  pnh_.param<std::string>("camera_encoding", camera_encoding_, "bgra8");
+  pnh_.param("lazy_cameras", lazy_cameras_, true);
+  pnh_.param("warn_throttle", warn_throttle_, 5.0);
+  pnh_.param("max_lag", max_lag_, 0.25);
+  std::vector<std::string> open_at_start;
+  if (!pnh_.getParam("cameras", open_at_start)) open_at_start = {"head_camera"};
+  standin::ControllerSettings control;
+  pnh_.param("speed_ratio", control.default_speed_ratio, control.default_speed_ratio);
+  pnh_.param("command_timeout", control.command_timeout, control.command_timeout);
+  pnh_.param("position_gain", control.position_gain, control.position_gain);
+  pnh_.param("nod_duration", control.nod_duration, control.nod_duration);
+  double chest_fps = 30.0;
+  int chest_width = 640, chest_height = 480;
+  pnh_.param("chest_camera/enabled", chest_enabled_, true);
+  pnh_.param("chest_camera/fps", chest_fps, 30.0);
+  pnh_.param("chest_camera/width", chest_width, 640);
+  pnh_.param("chest_camera/height", chest_height, 480);
+  double observer_fps = 10.0, observer_hfov = 0.9;
+  int observer_width = 640, observer_height = 480;
+  Eigen::Vector3d observer_position(2.2, 0.0, 1.75), observer_target(0.18, 0.0, 1.6);
+  pnh_.param("observer/enabled", observer_enabled_, true);
+  pnh_.param("observer/fps", observer_fps, 10.0);
+  pnh_.param("observer/width", observer_width, 640);
+  pnh_.param("observer/height", observer_height, 480);
+  pnh_.param("observer/hfov", observer_hfov, 0.9);
+  const bool vectors_ok = readVector3(pnh_, "observer/position", &observer_position) &&
+                          readVector3(pnh_, "observer/look_at", &observer_target);
+
+  const bool encoding_ok = camera_encoding_ == "bgra8" || camera_encoding_ == "bgr8" || camera_encoding_ == "rgb8";
+  if (!(joint_state_rate_ >= 10.0 && joint_state_rate_ <= 1000.0) || !(state_rate_ > 0.0 && state_rate_ <= 1000.0) ||
+      !encoding_ok || !(warn_throttle_ >= 0.0) || !(max_lag_ > 0.0) || !(control.default_speed_ratio >= 0.0 &&
+      control.default_speed_ratio <= 1.0) || !(control.command_timeout > 0.0) || !(control.position_gain > 0.0) ||
+      !(chest_fps > 0.0 && chest_fps <= 60.0) || chest_width < 16 || chest_height < 16 ||
+      !(observer_fps > 0.0 && observer_fps <= 60.0) || observer_width < 16 || observer_height < 16 ||
+      !(observer_hfov > 0.05 && observer_hfov < 3.0) || !vectors_ok || seed < -1) {
+    ROS_FATAL("baxter_standin: invalid parameters (joint_state_rate %.1f, state_rate %.1f, camera_encoding '%s', "
+              "speed_ratio %.2f, command_timeout %.3f, chest %dx%d@%.1f, observer %dx%d@%.1f hfov %.2f, seed %d); "
+              "see config/standin.yaml",
+              joint_state_rate_, state_rate_, camera_encoding_.c_str(), control.default_speed_ratio,
+              control.command_timeout, chest_width, chest_height, chest_fps, observer_width, observer_height,
+              observer_fps, observer_hfov, seed);
+    return false;
+  }
+
+  // ---- robot model: robot_description when set (so that rviz and the world agree), else the file
+  std::string urdf;
+  if (nh_.getParam(description_param, urdf) && !urdf.empty()) {
+    robot_ = standin::RobotModel::fromUrdfString(urdf);
+    ROS_INFO("baxter_standin: robot from parameter %s", nh_.resolveName(description_param).c_str());
+  } else {
+    robot_ = standin::RobotModel::fromUrdfFile(urdf_file);
+    ROS_INFO("baxter_standin: robot from %s", urdf_file.c_str());
+  }
+  standin::WorldSettings settings = standin::loadWorldSettings(world_file);
+  if (seed >= 0) settings.seed = static_cast<std::uint64_t>(seed);
+  for (const char* name : {"head_camera", "left_hand_camera", "right_hand_camera"}) {
+    if (!settings.cameras.count(name)) {
+      ROS_FATAL("baxter_standin: the world file %s defines no camera '%s'", world_file.c_str(), name);
+      return false;
+    }
+  }
+  if (chest_enabled_ && !settings.cameras.count("chest_camera")) {
+    ROS_FATAL("baxter_standin: the world file %s defines no camera 'chest_camera'", world_file.c_str());
+    return false;
+  }
+  world_.reset(new standin::World(settings, robot_));
+  controller_.reset(new standin::BaxterController(*robot_, control));
+  controller_->setPositions(world_->jointPositions());
+  if (start_enabled) controller_->setEnabled(true);
+  cameras_.reset(new standin::CameraManager({"head_camera", "left_hand_camera", "right_hand_camera"}));
+  for (const std::string& name : open_at_start) {
+    const standin::CameraSettingsSpec& spec = world_->cameraSpec(name == "" ? "head_camera" : name);
+    std::string message;
+    if (cameras_->open(name, spec.width, spec.height, spec.fps, &message) != 0) {
+      ROS_FATAL("baxter_standin: ~cameras: %s", message.c_str());
+      return false;
+    }
+  }
+  for (const auto& name : robot_->variableNames()) {
+    const int v = robot_->variableIndex(name);
+    const auto& driven = controller_->jointVariables();
+    if (std::find(driven.begin(), driven.end(), v) != driven.end()) joint_state_order_.emplace_back(name, v);
+  }
+  std::sort(joint_state_order_.begin(), joint_state_order_.end());
+
+  // ---- publishers
+  joint_states_ = nh_.advertise<sensor_msgs::JointState>("robot/joint_states", 10);
+  robot_state_ = nh_.advertise<baxter_core_msgs::AssemblyState>("robot/state", 1);
+  head_state_ = nh_.advertise<baxter_core_msgs::HeadState>("robot/head/head_state", 1);
+  for (const std::string& n : standin::Navigators::names())
+    navigator_pubs_[n] = nh_.advertise<baxter_core_msgs::NavigatorState>("robot/navigators/" + n + "_navigator/state", 1);
+  const ros::Time now = ros::Time::now();
+  for (const char* name : {"head_camera", "left_hand_camera", "right_hand_camera"}) {
+    CameraStream stream;
+    stream.name = name;
+    stream.frame_id = world_->cameraSpec(name).frame;
+    stream.image = nh_.advertise<sensor_msgs::Image>(std::string("cameras/") + name + "/image", 1);
+    stream.info = nh_.advertise<sensor_msgs::CameraInfo>(std::string("cameras/") + name + "/camera_info", 1);
+    stream.next_due = now;
+    baxter_streams_[name] = stream;
+  }
+  if (chest_enabled_) {
+    chest_.name = "chest_camera";
+    chest_.is_chest = true;
+    chest_.frame_id = world_->cameraSpec("chest_camera").frame;
+    chest_.width = chest_width;
+    chest_.height = chest_height;
+    chest_.period = 1.0 / chest_fps;
+    chest_.image = nh_.advertise<sensor_msgs::Image>("camera/rgb/image_raw", 1);
+    chest_.info = nh_.advertise<sensor_msgs::CameraInfo>("camera/rgb/camera_info", 1);
+    chest_.depth = nh_.advertise<sensor_msgs::Image>("camera/depth/image_raw", 1);
+    chest_.depth_info = nh_.advertise<sensor_msgs::CameraInfo>("camera/depth/camera_info", 1);
+    chest_.next_due = now;
+  }
+  if (observer_enabled_) {
+    observer_.name = "observer";
+    observer_.frame_id = "standin_observer_optical";
+    observer_.width = observer_width;
+    observer_.height = observer_height;
+    observer_.period = 1.0 / observer_fps;
+    observer_.image = nh_.advertise<sensor_msgs::Image>("standin/observer/image", 1);
+    observer_.info = nh_.advertise<sensor_msgs::CameraInfo>("standin/observer/camera_info", 1);
+    observer_.next_due = now;
+    observer_intrinsics_ = standin::CameraIntrinsics::fromHorizontalFov(observer_width, observer_height, observer_hfov);
+    observer_pose_ = lookAt(observer_position, observer_target);
+  }
+
+  // ---- subscribers and services
+  for (const std::string limb : {"left", "right"}) {
+    subscribers_.push_back(nh_.subscribe<baxter_core_msgs::JointCommand>(
+        "robot/limb/" + limb + "/joint_command", 10,
+        [this, limb](const baxter_core_msgs::JointCommand::ConstPtr& msg) { jointCommand(limb, *msg); }));
+    subscribers_.push_back(nh_.subscribe<std_msgs::Float64>(
+        "robot/limb/" + limb + "/set_speed_ratio", 1, [this, limb](const std_msgs::Float64::ConstPtr& msg) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          report(controller_->setSpeedRatio(limb, msg->data), limb + " speed ratio");
+        }));
+    subscribers_.push_back(nh_.subscribe<std_msgs::Float64>(
+        "robot/limb/" + limb + "/joint_command_timeout", 1, [this, limb](const std_msgs::Float64::ConstPtr& msg) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          report(controller_->setCommandTimeout(limb, msg->data), limb + " joint command timeout");
+        }));
+  }
+  subscribers_.push_back(nh_.subscribe<baxter_core_msgs::HeadPanCommand>(
+      "robot/head/command_head_pan", 10, [this](const baxter_core_msgs::HeadPanCommand::ConstPtr& m) { headPan(*m); }));
+  subscribers_.push_back(nh_.subscribe<std_msgs::Bool>(
+      "robot/head/command_head_nod", 10, [this](const std_msgs::Bool::ConstPtr& m) { headNod(*m); }));
+  subscribers_.push_back(nh_.subscribe<std_msgs::Bool>(
+      "robot/set_super_enable", 10, [this](const std_msgs::Bool::ConstPtr& m) { superEnable(*m); }));
+  subscribers_.push_back(
+      nh_.subscribe<std_msgs::Empty>("robot/set_super_stop", 10, [this](const std_msgs::Empty::ConstPtr&) { superStop(); }));
+  subscribers_.push_back(nh_.subscribe<std_msgs::Empty>("robot/set_super_reset", 10,
+                                                        [this](const std_msgs::Empty::ConstPtr&) { superReset(); }));
+  subscribers_.push_back(nh_.subscribe<sensor_msgs::Image>(
+      "robot/xdisplay", 1, [this](const sensor_msgs::Image::ConstPtr& m) { xdisplay(*m); }));
+  if (observer_enabled_) {
+    subscribers_.push_back(nh_.subscribe<geometry_msgs::PoseStamped>(
+        "standin/observer/pose", 1, [this](const geometry_msgs::PoseStamped::ConstPtr& m) { observerPose(*m); }));
+  }
+  services_.push_back(nh_.advertiseService("cameras/list", &BaxterStandin::listCameras, this));
+  services_.push_back(nh_.advertiseService("cameras/open", &BaxterStandin::openCamera, this));
+  services_.push_back(nh_.advertiseService("cameras/close", &BaxterStandin::closeCamera, this));
+  services_.push_back(nh_.advertiseService("standin/press_navigator_button", &BaxterStandin::pressNavigator, this));
+
+  sendStaticTransforms();
+  std::string open_list;
+  for (const auto& c : cameras_->openCameras()) open_list += " " + c;
+  ROS_INFO("baxter_standin: world %s (seed %llu, %zu bodies), robot %s %s; open cameras:%s%s%s", world_file.c_str(),
+           static_cast<unsigned long long>(settings.seed), world_->bodyCount(), robot_->name().c_str(),
+           controller_->enabled() ? "enabled" : "disabled", open_list.c_str(),
+           chest_enabled_ ? "; chest RGB-D on /camera" : "", observer_enabled_ ? "; observer view on /standin/observer" : "");
+  return true;
+}
+
+void BaxterStandin::warnThrottled(const std::string& text) {
+  // Throttled per message, so that different problems are all reported once in a while.
+  const ros::WallTime now = ros::WallTime::now();
+  auto it = last_warning_.find(text);
+  if (it != last_warning_.end() && (now - it->second).toSec() < warn_throttle_) return;
+  if (last_warning_.size() > 256) last_warning_.clear();
+  last_warning_[text] = now;
+  ROS_WARN("baxter_standin: %s", text.c_str());
+}
+
+void BaxterStandin::report(const standin::CommandResult& result, const std::string& what) {
+  if (result.status == standin::CommandStatus::kRejected)
+    warnThrottled(what + " rejected: " + result.message);
+  else if (result.status == standin::CommandStatus::kIgnored)
+    warnThrottled(result.message);
+  else if (result.clamped)
+    warnThrottled(what + ": " + result.message);
+}
+
+// ------------------------------------------------------------------ callbacks
+
+void BaxterStandin::jointCommand(const std::string& limb, const baxter_core_msgs::JointCommand& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  report(controller_->jointCommand(limb, msg.mode, msg.names, msg.command, ros::Time::now().toSec()),
+         "/robot/limb/" + limb + "/joint_command");
+}
+
+void BaxterStandin::headPan(const baxter_core_msgs::HeadPanCommand& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  report(controller_->headPan(msg.target, msg.speed_ratio, msg.enable_pan_request), "/robot/head/command_head_pan");
+}
+
+void BaxterStandin::headNod(const std_msgs::Bool& msg) {
+  if (!msg.data) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  report(controller_->nod(ros::Time::now().toSec()), "/robot/head/command_head_nod");
+}
+
+void BaxterStandin::superEnable(const std_msgs::Bool& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  report(controller_->setEnabled(msg.data), "/robot/set_super_enable");
+  ROS_INFO("baxter_standin: robot %s", controller_->enabled() ? "enabled" : "disabled");
+}
+
+void BaxterStandin::superStop() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  controller_->stop();
+  ROS_INFO("baxter_standin: robot stopped (reset with /robot/set_super_reset)");
+}
+
+void BaxterStandin::superReset() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  controller_->reset();
+  ROS_INFO("baxter_standin: robot reset (disabled)");
+}
+
+void BaxterStandin::xdisplay(const sensor_msgs::Image& msg) {
+  // Accept what Baxter's screen accepts: up to 1024x600, 8-bit colour or grey.
+  int channels = 0;
+  if (msg.encoding == "rgb8" || msg.encoding == "bgr8") channels = 3;
+  if (msg.encoding == "rgba8" || msg.encoding == "bgra8") channels = 4;
+  if (msg.encoding == "mono8") channels = 1;
+  std::string problem;
+  if (channels == 0)
+    problem = "unsupported encoding '" + msg.encoding + "' (rgb8, bgr8, rgba8, bgra8, mono8)";
+  else if (msg.width == 0 || msg.height == 0 || msg.width > 1024 || msg.height > 600)
+    problem = "size " + std::to_string(msg.width) + "x" + std::to_string(msg.height) + " outside 1x1..1024x600";
+  else if (msg.step < msg.width * channels || msg.data.size() != static_cast<std::size_t>(msg.step) * msg.height)
+    problem = "step " + std::to_string(msg.step) + " and " + std::to_string(msg.data.size()) + " bytes do not fit " +
+              std::to_string(msg.width) + "x" + std::to_string(msg.height) + " " + msg.encoding;
+  if (!problem.empty()) {
+    warnThrottled("/robot/xdisplay image rejected: " + problem);
+    return;
+  }
+  const bool bgr = msg.encoding[0] == 'b';
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(msg.width) * msg.height * 3);
+  for (std::uint32_t y = 0; y < msg.height; ++y) {
+    const std::uint8_t* src = &msg.data[static_cast<std::size_t>(y) * msg.step];
+    std::uint8_t* dst = &rgb[static_cast<std::size_t>(y) * msg.width * 3];
+    for (std::uint32_t x = 0; x < msg.width; ++x, src += channels, dst += 3) {
+      if (channels == 1) {
+        dst[0] = dst[1] = dst[2] = src[0];
+      } else {
+        dst[0] = src[bgr ? 2 : 0];
+        dst[1] = src[1];
+        dst[2] = src[bgr ? 0 : 2];
+      }
+    }
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  world_->setFaceImage(static_cast<int>(msg.width), static_cast<int>(msg.height), rgb.data(), msg.width * 3);
+}
+
+void BaxterStandin::observerPose(const geometry_msgs::PoseStamped& msg) {
+  const auto& p = msg.pose.position;
+  const auto& o = msg.pose.orientation;
+  const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(q.norm()) ||
+      std::fabs(q.norm() - 1.0) > 1e-3 || (!msg.header.frame_id.empty() && msg.header.frame_id != world_frame_)) {
+    warnThrottled("/standin/observer/pose rejected: needs a finite pose with a unit quaternion in frame '" +
+                  world_frame_ + "'");
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  observer_pose_ = Eigen::Isometry3d::Identity();
+  observer_pose_.linear() = q.normalized().toRotationMatrix();
+  observer_pose_.translation() = Eigen::Vector3d(p.x, p.y, p.z);
+  sendStaticTransforms();
+}
+
+bool BaxterStandin::listCameras(baxter_core_msgs::ListCameras::Request&, baxter_core_msgs::ListCameras::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  res.cameras = cameras_->cameras();
+  return true;
+}
+
+bool BaxterStandin::openCamera(baxter_core_msgs::OpenCamera::Request& req, baxter_core_msgs::OpenCamera::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string message;
+  res.err = cameras_->open(req.name, req.settings.width, req.settings.height, req.settings.fps, &message);
+  if (res.err != 0) {
+    warnThrottled("/cameras/open " + req.name + " failed: " + message);
+  } else {
+    const standin::CameraMode mode = cameras_->mode(req.name);
+    baxter_streams_[req.name].next_due = ros::Time::now();
+    ROS_INFO("baxter_standin: camera %s open at %dx%d, %.1f fps", req.name.c_str(), mode.width, mode.height, mode.fps);
+  }
+  return true;
+}
+
+bool BaxterStandin::closeCamera(baxter_core_msgs::CloseCamera::Request& req, baxter_core_msgs::CloseCamera::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string message;
+  res.err = cameras_->close(req.name, &message);
+  if (res.err != 0)
+    warnThrottled("/cameras/close " + req.name + " failed: " + message);
+  else
+    ROS_INFO("baxter_standin: camera %s closed", req.name.c_str());
+  return true;
+}
+
+bool BaxterStandin::pressNavigator(bala::PressNavigatorButton::Request& req, bala::PressNavigatorButton::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string message;
+  res.success = true;
+  if (req.button != -1) {
+    const double duration = req.duration == 0.0f ? 0.2 : static_cast<double>(req.duration);
+    res.success = navigators_.press(req.navigator, req.button, duration, ros::Time::now().toSec(), &message);
+  }
+  if (res.success && req.wheel_delta != 0) res.success = navigators_.turn(req.navigator, req.wheel_delta, &message);
+  if (res.success && req.button == -1 && req.wheel_delta == 0) {
+    res.success = false;
+    message = "nothing to do: give a button (0, 1, 2) or a wheel_delta";
+  }
+  res.message = message;
+  if (!res.success) warnThrottled("/standin/press_navigator_button: " + message);
+  return true;
+}
+
+// ------------------------------------------------------------------ the loop
+
+void BaxterStandin::run() {
+  const double dt = 1.0 / joint_state_rate_;
+  ros::WallTime next = ros::WallTime::now();
+  while (ros::ok()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      tick(ros::Time::now(), dt);
+    }
+    next += ros::WallDuration(dt);
+    const ros::WallTime now = ros::WallTime::now();
+    if ((now - next).toSec() > max_lag_) {
+      // Fell behind (a stall): skip ahead instead of running a burst of steps.
+      warnThrottled("simulation fell behind real time; skipping ahead");
+      next = now;
+    }
+    if (next > now) (next - now).sleep();
+  }
+}
+
+void BaxterStandin::tick(const ros::Time& now, double dt) {
+  const double t = now.toSec();
+  controller_->update(dt, t);
+  navigators_.update(t);
+  world_->setJointPositions(controller_->positions());
+  world_->advance(dt);
+  publishJointStates(now);
+  if (t >= next_state_time_) {
+    publishStates(now);
+    next_state_time_ = std::max(next_state_time_ + 1.0 / state_rate_, t);
+  }
+  for (const std::string& name : cameras_->openCameras()) {
+    CameraStream& stream = baxter_streams_[name];
+    const standin::CameraMode mode = cameras_->mode(name);
+    stream.width = mode.width;
+    stream.height = mode.height;
+    stream.period = 1.0 / mode.fps;
+    renderStream(stream, now);
+  }
+  if (chest_enabled_) renderStream(chest_, now);
+  if (observer_enabled_) renderStream(observer_, now);
+}
+
+void BaxterStandin::publishJointStates(const ros::Time& now) {
+  sensor_msgs::JointState msg;
+  msg.header.stamp = now;
+  const auto& q = controller_->positions();
+  const auto& v = controller_->velocities();
+  for (const auto& entry : joint_state_order_) {
+    msg.name.push_back(entry.first);
+    msg.position.push_back(q[entry.second]);
+    msg.velocity.push_back(v[entry.second]);
+    msg.effort.push_back(0.0);
+  }
+  joint_states_.publish(msg);
+}
+
+void BaxterStandin::publishStates(const ros::Time& now) {
+  baxter_core_msgs::AssemblyState state;
+  state.ready = true;
+  state.enabled = controller_->enabled();
+  state.stopped = controller_->stopped();
+  state.error = controller_->error();
+  state.estop_button = baxter_core_msgs::AssemblyState::ESTOP_BUTTON_UNPRESSED;
+  state.estop_source = baxter_core_msgs::AssemblyState::ESTOP_SOURCE_NONE;
+  robot_state_.publish(state);
+  baxter_core_msgs::HeadState head;
+  head.pan = static_cast<float>(controller_->headPanAngle());
+  head.isTurning = controller_->headTurning();
+  head.isNodding = controller_->nodding(now.toSec());
+  head.isPanEnabled = controller_->panEnabled();
+  head_state_.publish(head);
+  for (const std::string& n : standin::Navigators::names()) {
+    const standin::NavigatorState& s = navigators_.state(n);
+    baxter_core_msgs::NavigatorState msg;
+    msg.button_names = standin::Navigators::buttonNames();
+    msg.buttons.assign(s.buttons.begin(), s.buttons.end());
+    msg.wheel = s.wheel;
+    msg.light_names = standin::Navigators::lightNames();
+    msg.lights.assign(s.lights.begin(), s.lights.end());
+    navigator_pubs_[n].publish(msg);
+  }
+}
+
+void BaxterStandin::renderStream(CameraStream& stream, const ros::Time& now) {
+  if (now < stream.next_due) return;
+  stream.next_due += ros::Duration(stream.period);
+  if (stream.next_due < now) stream.next_due = now + ros::Duration(stream.period);
+  const bool want_image = !lazy_cameras_ || stream.image.getNumSubscribers() > 0 || stream.info.getNumSubscribers() > 0;
+  const bool want_depth = stream.is_chest && (!lazy_cameras_ || stream.depth.getNumSubscribers() > 0 ||
+                                              stream.depth_info.getNumSubscribers() > 0);
+  if (!want_image && !want_depth) return;
+  standin::CameraIntrinsics intrinsics;
+  Eigen::Isometry3d pose;
+  standin::RenderOptions options;
+  if (stream.name == "observer") {
+    intrinsics = observer_intrinsics_;
+    pose = observer_pose_;
+  } else {
+    intrinsics = world_->cameraIntrinsics(stream.name, stream.width, stream.height);
+    pose = world_->cameraPose(stream.name);
+    options = world_->renderOptions(stream.name);
+  }
+  options.depth = want_depth;
+  world_->renderView(intrinsics, pose, options, &target_);
+  const sensor_msgs::CameraInfo info = cameraInfo(intrinsics, stream.frame_id, now);
+  if (want_image) {
+    sensor_msgs::ImagePtr image(new sensor_msgs::Image);
+    fillImage(target_, stream.is_chest || stream.name == "observer" ? "rgb8" : camera_encoding_, stream.frame_id, now,
+              image.get());
+    stream.image.publish(image);
+    stream.info.publish(info);
+  }
+  if (want_depth) {
+    sensor_msgs::ImagePtr depth(new sensor_msgs::Image);
+    depth->header.stamp = now;
+    depth->header.frame_id = "camera_depth_optical_frame";
+    depth->width = static_cast<std::uint32_t>(target_.width);
+    depth->height = static_cast<std::uint32_t>(target_.height);
+    depth->encoding = "32FC1";
+    depth->is_bigendian = 0;
+    depth->step = depth->width * 4;
+    depth->data.resize(static_cast<std::size_t>(depth->step) * depth->height);
+    std::memcpy(depth->data.data(), target_.depth.data(), depth->data.size());
+    stream.depth.publish(depth);
+    sensor_msgs::CameraInfo depth_info = info;
+    depth_info.header.frame_id = depth->header.frame_id;
+    stream.depth_info.publish(depth_info);
+  }
+}
+
+void BaxterStandin::fillImage(const standin::RenderTarget& target, const std::string& encoding,
+                              const std::string& frame_id, const ros::Time& stamp, sensor_msgs::Image* msg) const {
+  msg->header.stamp = stamp;
+  msg->header.frame_id = frame_id;
+  msg->width = static_cast<std::uint32_t>(target.width);
+  msg->height = static_cast<std::uint32_t>(target.height);
+  msg->encoding = encoding;
+  msg->is_bigendian = 0;
+  const std::size_t pixels = static_cast<std::size_t>(target.width) * target.height;
+  const std::uint8_t* src = target.rgb.data();
+  if (encoding == "rgb8") {
+    msg->step = msg->width * 3;
+    msg->data.assign(src, src + pixels * 3);
+    return;
+  }
+  const int channels = encoding == "bgra8" ? 4 : 3;
+  msg->step = msg->width * channels;
+  msg->data.resize(pixels * channels);
+  std::uint8_t* dst = msg->data.data();
+  for (std::size_t i = 0; i < pixels; ++i, src += 3, dst += channels) {
+    dst[0] = src[2];
+    dst[1] = src[1];
+    dst[2] = src[0];
+    if (channels == 4) dst[3] = 255;
+  }
+}
+
+sensor_msgs::CameraInfo BaxterStandin::cameraInfo(const standin::CameraIntrinsics& k, const std::string& frame_id,
+                                                  const ros::Time& stamp) const {
+  sensor_msgs::CameraInfo info;
+  info.header.stamp = stamp;
+  info.header.frame_id = frame_id;
+  info.width = static_cast<std::uint32_t>(k.width);
+  info.height = static_cast<std::uint32_t>(k.height);
+  info.distortion_model = "plumb_bob";
+  info.D.assign(5, 0.0);
+  info.K = {k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0};
+  info.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+  info.P = {k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0};
+  return info;
+}
+
+void BaxterStandin::sendStaticTransforms() {
+  std::vector<geometry_msgs::TransformStamped> transforms;
+  const ros::Time now = ros::Time::now();
+  transforms.push_back(toTransform(world_->robotBasePose(), world_frame_, robot_->links()[0].name, now));
+  if (observer_enabled_) transforms.push_back(toTransform(observer_pose_, world_frame_, observer_.frame_id, now));
+  static_tf_.sendTransform(transforms);
+}
+
+}  // namespace bala

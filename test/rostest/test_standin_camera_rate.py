@@ -1,0 +1,53 @@
+#!/usr/bin/python3
+"""rostest: /cameras/head_camera/image arrives at >= 25 Hz, 640x400 bgra8, with camera_info."""
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from sensor_msgs.msg import CameraInfo, Image
+
+BUFF = 16 * 1024 * 1024
+
+
+class HeadCameraRate(unittest.TestCase):
+    def test_head_camera_streams_at_25_hz_or_more(self):
+        stamps, infos, lock = [], [], threading.Lock()
+        last = {}
+
+        def on_image(msg):
+            with lock:
+                stamps.append(time.monotonic())
+                last["image"] = msg
+
+        def on_info(msg):
+            with lock:
+                infos.append(msg)
+
+        rospy.Subscriber("/cameras/head_camera/image", Image, on_image, queue_size=1, buff_size=BUFF, tcp_nodelay=True)
+        rospy.Subscriber("/cameras/head_camera/camera_info", CameraInfo, on_info, queue_size=5)
+        rospy.wait_for_message("/cameras/head_camera/image", Image, timeout=30)
+        time.sleep(1.0)  # let the stream settle
+        with lock:
+            del stamps[:]
+        time.sleep(4.0)
+        with lock:
+            n = len(stamps)
+            span = stamps[-1] - stamps[0] if n > 1 else 0.0
+            image = last["image"]
+            info = infos[-1]
+        rate = (n - 1) / span if span > 0 else 0.0
+        rospy.loginfo("head camera: %d frames in %.2f s = %.1f Hz", n, span, rate)
+        self.assertGreaterEqual(rate, 25.0, "head camera at %.1f Hz" % rate)
+        self.assertEqual((image.width, image.height, image.encoding), (640, 400, "bgra8"))
+        self.assertEqual(image.step, 640 * 4)
+        self.assertEqual(image.header.frame_id, "head_camera")
+        self.assertEqual((info.width, info.height), (640, 400))
+        self.assertEqual(info.header.frame_id, "head_camera")
+        self.assertAlmostEqual(info.K[2], 319.5, places=3)
+
+
+if __name__ == "__main__":
+    rospy.init_node("test_standin_camera_rate")
+    rostest.rosrun("bala", "standin_camera_rate", HeadCameraRate)
