@@ -56,7 +56,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_standin_core
   CATKIN_DEPENDS baxter_core_msgs dynamic_reconfigure geometry_msgs image_transport message_runtime nodelet pluginlib roscpp roslib sensor_msgs std_msgs std_srvs tf2_ros
-  DEPENDS BULLET EIGEN3 OpenCV urdfdom YAML_CPP
+  DEPENDS EIGEN3 OpenCV
 )
 
 include_directories(include)
@@ -91,7 +91,8 @@ target_link_libraries(bench_frame_capture ${PROJECT_NAME}_frame_capture_core)
 # The Bullet stand-in for Baxter. ROS-free core: world (Bullet), robot (URDF via urdfdom),
 # renderer (bala's rasterizer), Baxter controller and camera rules.
 # Debian's BulletConfig.cmake gives paths relative to BULLET_ROOT_DIR.
-set(BALA_BULLET_INCLUDE_DIRS ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+get_filename_component(BALA_BULLET_INCLUDE_DIR "${BULLET_INCLUDE_DIR}" ABSOLUTE BASE_DIR "${BULLET_ROOT_DIR}")
+include_directories(SYSTEM ${BALA_BULLET_INCLUDE_DIR} ${EIGEN3_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 add_library(${PROJECT_NAME}_standin_core
   src/standin/baxter_controller.cpp
   src/standin/camera_manager.cpp
@@ -104,8 +105,6 @@ add_library(${PROJECT_NAME}_standin_core
   src/standin/world.cpp
   src/standin/world_settings.cpp
 )
-target_include_directories(${PROJECT_NAME}_standin_core SYSTEM PUBLIC
-  ${BALA_BULLET_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
 target_compile_definitions(${PROJECT_NAME}_standin_core PUBLIC ${BULLET_DEFINITIONS})
 target_compile_options(${PROJECT_NAME}_standin_core PRIVATE ${BALA_WARNINGS})
 target_link_libraries(${PROJECT_NAME}_standin_core ${BULLET_LIBRARIES} ${urdfdom_LIBRARIES} ${YAML_CPP_LIBRARIES}

@@ -44,8 +44,10 @@ lint: workspace
 test: build
 	bash tools/run_tests.sh $(WS)
 
+# Benchmarks: the commands listed in tools/benchmarks.txt (each prints a JSON object);
+# their keys are merged into results/bench.json. BENCH_ONLY=text runs a subset.
 bench: build
-	source $(DEVEL_SETUP) && $(PYTHON) scripts/bench --out results/bench.json
+	source $(DEVEL_SETUP) && $(PYTHON) tools/bench.py --list tools/benchmarks.txt --out results/bench.json --only "$(BENCH_ONLY)"
 
 clean:
 	rm -rf $(WS)

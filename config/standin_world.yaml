@@ -23,7 +23,7 @@ room:
   size: [-1.2, 3.8, -2.6, 2.6]  # x_min, x_max, y_min, y_max: inner faces of the walls
   height: 2.7                 # floor to ceiling
   wall_thickness: 0.1
-  floor:   {pattern: wood_planks, colour: [0.56, 0.38, 0.22], repeat: 1.6}
+  floor:   {pattern: wood_planks, colour: [0.56, 0.38, 0.22], repeat: 1.1}
   walls:   {pattern: plaster, colour: [0.85, 0.83, 0.76], repeat: 2.0}
   ceiling: {pattern: plaster, colour: [0.93, 0.93, 0.91], repeat: 2.0}
   hallway: {pattern: plaster, colour: [0.6, 0.62, 0.66], repeat: 2.0}  # seen through the open door
@@ -81,12 +81,12 @@ cabinet:                      # static, with a drawer on a slider at the top
   drawer_travel: 0.35         # how far the drawer slides out
   drawer_friction: 3.0        # N, slide friction
   drawer_mass: 2.0            # kg
-  body:  {pattern: wood_grain, colour: [0.9, 0.88, 0.84], repeat: 1.2}
-  front: {pattern: wood_grain, colour: [0.82, 0.8, 0.76], repeat: 1.2}
+  body:  {pattern: plaster, colour: [0.9, 0.89, 0.86], repeat: 1.0}
+  front: {pattern: plaster, colour: [0.86, 0.85, 0.82], repeat: 1.0}
 
 lighting:
   ambient_up: [0.36, 0.36, 0.37]    # ambient light on surfaces facing up
-  ambient_down: [0.2, 0.19, 0.18]   # ambient light on surfaces facing down (blended by the normal)
+  ambient_down: [0.28, 0.27, 0.26]  # ambient light on surfaces facing down (blended by the normal)
   lamp_intensity: 0.6               # brightness of a lit lamp (kind "lamp", see objects)
   lights:                           # Lambert lights; the first point light gets a ceiling fixture
     - {type: point, position: [1.4, 0.0, 2.55], colour: [0.78, 0.75, 0.68], range: 3.2}  # range: distance at which it halves

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -122,7 +123,14 @@ void Rasterizer::render(const std::vector<DrawItem>& items, const Lighting& ligh
     if (outside) continue;
     order.push_back({{item.layer, centre.z()}, i});
   }
-  std::sort(order.begin(), order.end());
+  // Shadow decals last: they darken the surfaces drawn before them.
+  std::stable_partition(order.begin(), order.end(), [&](const std::pair<std::pair<int, float>, std::size_t>& e) {
+    return !items[e.second].material->shadow_decal;
+  });
+  const auto decals = std::find_if(order.begin(), order.end(), [&](const std::pair<std::pair<int, float>, std::size_t>& e) {
+    return items[e.second].material->shadow_decal;
+  });
+  std::sort(order.begin(), decals);
 
   for (const auto& entry : order) {
     const DrawItem& item = items[entry.second];
@@ -141,7 +149,7 @@ void Rasterizer::render(const std::vector<DrawItem>& items, const Lighting& ligh
       Vertex& out = scratch_[k];
       out.p = mesh_to_camera * mesh.positions[k];
       Eigen::Vector3f light;
-      if (material.emissive) {
+      if (material.emissive || material.shadow_decal) {
         light = material.colour;
       } else {
         const Eigen::Vector3f n = rotation * mesh.normals[k];
@@ -267,17 +275,19 @@ void Rasterizer::drawTriangle(const Vertex& a, const Vertex& b, const Vertex& c,
 }
 
 namespace {
-template <bool kTextured, bool kClamp, bool kIds>
+template <bool kTextured, bool kClamp, bool kIds, bool kDecal = false>
 void fillSpans(int py0, int py1, int px_min, int px_max, const std::int64_t X[3], const std::int64_t Y[3],
                const Plane planes[6], const TextureLevel* level, std::uint16_t id, RenderTarget* target) {
   const int w = target->width;
   // Edge e runs from vertex e to e+1; inside is E >= bias. An edge owns the pixels
   // exactly on it only for one of its two directions, so neighbours never overlap.
   std::int64_t edge_a[3], edge_c[3], edge_step[3], bias[3];
+  double edge_inv_a[3];
   for (int e = 0; e < 3; ++e) {
     const int n = (e + 1) % 3;
     const std::int64_t dx = X[n] - X[e], dy = Y[n] - Y[e];
     edge_a[e] = -dy * kSub;
+    edge_inv_a[e] = edge_a[e] != 0 ? 1.0 / static_cast<double>(edge_a[e]) : 0.0;
     const std::int64_t py_fixed = static_cast<std::int64_t>(py0) * kSub + kSub / 2;
     edge_c[e] = dx * (py_fixed - Y[e]) - dy * (kSub / 2 - X[e]);
     edge_step[e] = dx * kSub;
@@ -292,9 +302,9 @@ void fillSpans(int py0, int py1, int px_min, int px_max, const std::int64_t X[3]
       const std::int64_t t = bias[e] - edge_c[e];  // need a * px >= t
       const std::int64_t a = edge_a[e];
       if (a != 0) {
-        // The exact integer bound, from a floating-point estimate corrected by one step
-        // (64-bit integer division would dominate the cost of small triangles).
-        std::int64_t bound = static_cast<std::int64_t>(static_cast<double>(t) / static_cast<double>(a));
+        // The exact integer bound, from a floating-point estimate corrected by a step or
+        // two (64-bit integer division would dominate the cost of small triangles).
+        std::int64_t bound = static_cast<std::int64_t>(static_cast<double>(t) * edge_inv_a[e]);
         if (a > 0) {
           while (a * bound < t) ++bound;        // smallest px with a px >= t
           while (a * (bound - 1) >= t) --bound;
@@ -334,6 +344,19 @@ void fillSpans(int py0, int py1, int px_min, int px_max, const std::int64_t X[3]
       for (int k = 0; k < kAttrs; ++k) current[k] = attr_iz[k] * z;
     }
     auto shade = [&](std::int64_t px, float pixel_iz, const float* attr) {
+      if (kDecal) {
+        // Darken what is drawn, where the decal is in front of it (it lies just above).
+        if (!(pixel_iz >= zrow[px] * 0.999f)) return;
+        int tu = static_cast<int>(attr[kTextured ? 3 : 0]), tv = static_cast<int>(attr[kTextured ? 4 : 0]);
+        tu = std::min(tex_w - 1, std::max(0, tu));
+        tv = std::min(tex_h - 1, std::max(0, tv));
+        const int shade_value = static_cast<int>(texels[static_cast<std::size_t>(tv) * tex_w + tu] & 0xff);
+        const int strength = std::max(0, std::min(256, static_cast<int>(attr[0] * 256.0f)));
+        const int factor = 256 - ((strength * (256 - shade_value)) >> 8);
+        std::uint8_t* out = crow + px * 3;
+        for (int c = 0; c < 3; ++c) out[c] = static_cast<std::uint8_t>((out[c] * factor) >> 8);
+        return;
+      }
       if (!(pixel_iz > zrow[px])) return;
       // Light in 8.8 fixed point times the texel byte: integer multiply and saturate.
       const int ir = std::max(0, static_cast<int>(attr[0] * 256.0f));
@@ -423,8 +446,13 @@ void Rasterizer::rasterize(const Vertex* const* v, const Material& material, std
         std::fabs((v[1]->u - v[0]->u) * (v[2]->v - v[0]->v) - (v[2]->u - v[0]->u) * (v[1]->v - v[0]->v));
     const float screen_area = static_cast<float>(area2) / (kSub * kSub);
     int lod = 0;
-    if (uv_area > screen_area && screen_area > 0.0f)
-      lod = static_cast<int>(std::floor(0.5f * std::log2(uv_area / screen_area) + 0.25f));
+    if (uv_area > screen_area && screen_area > 0.0f) {
+      // floor(log2(ratio * sqrt 2) / 2) from the float's exponent bits (no libm call).
+      const float ratio = uv_area / screen_area * 1.41421356f;
+      std::uint32_t bits;
+      std::memcpy(&bits, &ratio, sizeof bits);
+      lod = (static_cast<int>((bits >> 23) & 0xff) - 127) >> 1;
+    }
     lod = std::max(0, std::min(material.texture->levelCount() - 1, lod));
     level = &material.texture->level(lod);
     uv_scale = 1.0f / static_cast<float>(1 << lod);
@@ -466,6 +494,10 @@ void Rasterizer::rasterize(const Vertex* const* v, const Material& material, std
   planes[0] = plane(a.iz, b.iz, c.iz);
   for (int k = 0; k < 5; ++k) planes[k + 1] = plane(a.attr[k], b.attr[k], c.attr[k]);
 
+  if (material.shadow_decal) {
+    if (level) fillSpans<true, true, false, true>(py0, py1, px0, px1, Xo, Yo, planes, level, id, target);
+    return;
+  }
   if (level) {
     if (material.clamp_uv) {
       if (write_ids)

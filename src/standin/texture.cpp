@@ -79,11 +79,13 @@ Rgb texel(const TextureSpec& spec, int x, int y) {
       return scaled(spec.colour, shade);
     }
     case Pattern::kWoodGrain: {
+      // Fine grain lines along u, gently wavy, with darker streaks and soft figure.
       const float warp = fractal(u, v, n, 4, 3, seed);
-      const float rings = 0.5f + 0.5f * std::sin((v / n) * 2.0f * 3.14159265f * 9.0f + warp * 9.0f);
-      const float fine = periodicNoise(u * 4.0f / n, v * 128.0f / n, 128, seed + 5);
-      const float t = clamp01(0.6f * rings + 0.4f * fine);
-      return scaled(spec.colour, 1.0f + k * 0.25f * (t - 0.5f));
+      const float lines = 0.5f + 0.5f * std::sin((v / n) * 2.0f * 3.14159265f * 36.0f + warp * 5.0f);
+      const float streak = periodicNoise(u * 2.0f / n, v * 96.0f / n, 96, seed + 5);
+      const float figure = fractal(u, v, n, 2, 2, seed + 9);
+      const float t = 0.45f * lines * lines + 0.35f * streak + 0.2f * figure;
+      return scaled(spec.colour, 1.0f + k * 0.22f * (t - 0.45f));
     }
     case Pattern::kFabric: {
       const int weave = std::max(2, n / 64);

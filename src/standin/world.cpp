@@ -88,7 +88,7 @@ Eigen::Matrix3f facing(const V3& normal) {
   return r;
 }
 
-int segmentsFor(float radius) { return radius < 0.015f ? 8 : radius < 0.06f ? 14 : 20; }
+int segmentsFor(float radius) { return radius < 0.015f ? 8 : radius < 0.05f ? 12 : radius < 0.2f ? 16 : 20; }
 
 std::uint64_t mix64(std::uint64_t a, std::uint64_t b) {
   std::uint64_t z = a * 0x9e3779b97f4a7c15ull ^ (b + 0x632be59bd9b4e019ull + (a << 6) + (a >> 2));
@@ -161,6 +161,20 @@ World::World(const WorldSettings& settings, std::shared_ptr<const RobotModel> ro
   face_material_->emissive = true;
   face_material_->clamp_uv = true;
 
+  {
+    // Blob shadow profile: dark in the middle, fading to nothing at the rim.
+    const int n = 64;
+    std::vector<std::uint8_t> texels(n * n * 3);
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const float dx = (x + 0.5f) / n * 2.0f - 1.0f, dy = (y + 0.5f) / n * 2.0f - 1.0f;
+        const float r = std::min(1.0f, std::sqrt(dx * dx + dy * dy));
+        const float t = std::min(1.0f, std::max(0.0f, (1.0f - r) / 0.6f));
+        const float dark = t * t * (3.0f - 2.0f * t);
+        std::fill_n(&texels[(y * n + x) * 3], 3, static_cast<std::uint8_t>(std::lround(255.0f * (1.0f - dark))));
+      }
+    shadow_texture_ = std::make_shared<Texture>(n, n, std::move(texels));
+  }
   buildRoom();
   buildFurniture();
   for (const ObjectPlacement& placement : settings_.objects) addObject(placement);
@@ -363,9 +377,50 @@ std::uint16_t World::addBody(const std::string& name, const std::string& label, 
       body.kind = BodyKind::kVisual;  // nothing to collide with
     }
   }
+  if (body.kind == BodyKind::kDynamic) {
+    // Blob shadow from the collision parts' footprint.
+    Eigen::Vector2f lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
+    for (const PartSpec& part : parts) {
+      if (!part.collide) continue;
+      const float rx = part.shape == Shape::kBox ? part.size.x() / 2 : part.size.x() * part.ellipsoid.x();
+      const float ry = part.shape == Shape::kBox ? part.size.y() / 2 : part.size.x() * part.ellipsoid.y();
+      lo = lo.cwiseMin(part.pose.translation().head<2>() - Eigen::Vector2f(rx, ry));
+      hi = hi.cwiseMax(part.pose.translation().head<2>() + Eigen::Vector2f(rx, ry));
+    }
+    if (hi.x() > lo.x()) {
+      body.shadow_half_extent = 0.5f * (hi - lo);
+      body.shadow_material = std::make_shared<Material>();
+      body.shadow_material->texture = shadow_texture_;
+      body.shadow_material->clamp_uv = true;
+      body.shadow_material->shadow_decal = true;
+    }
+  }
   body_by_name_[name] = body.id;
   bodies_.push_back(std::move(body));
   return bodies_.back().id;
+}
+
+const Mesh* World::shadowMesh(float size_x, float size_y) {
+  // Cached by centimetre, so that moving shadows do not make new meshes every frame.
+  const int cx = std::max(1, static_cast<int>(std::lround(size_x * 100))), cy = std::max(1, static_cast<int>(std::lround(size_y * 100)));
+  auto& slot = mesh_cache_["shadow:" + std::to_string(cx) + "x" + std::to_string(cy)];
+  if (!slot) slot = std::make_shared<const Mesh>(makeQuad(cx / 100.0f, cy / 100.0f, 1e9f, true));
+  return slot.get();
+}
+
+void World::addShadowDecal(const std::string& name, const Eigen::Isometry3d& pose, float size_x, float size_y,
+                           float strength) {
+  shadowMesh(size_x, size_y);
+  const std::uint16_t id = addBody(name, "shadow", BodyKind::kVisual, {}, pose);
+  Visual visual;
+  visual.mesh = std::shared_ptr<const Mesh>(mesh_cache_.at("shadow:" + std::to_string(static_cast<int>(std::lround(size_x * 100))) + "x" +
+                                                        std::to_string(static_cast<int>(std::lround(size_y * 100)))));
+  visual.material = std::make_shared<Material>();
+  visual.material->texture = shadow_texture_;
+  visual.material->clamp_uv = true;
+  visual.material->shadow_decal = true;
+  visual.material->colour = V3(strength, 0, 0);
+  bodies_[id - 1].visuals.push_back(visual);
 }
 
 std::uint16_t World::addObject(const ObjectPlacement& placement) {
@@ -630,7 +685,10 @@ void World::buildRoom() {
     const float w = static_cast<float>(d.width) - 0.01f, th = static_cast<float>(d.thickness);
     const float panel_h = door_h - 0.01f;
     std::vector<PartSpec> parts;
-    PartSpec panel = box(V3(th, w, panel_h), at(0, 0, 0), d.surface, true);
+    // Built lying (its long side along the box's y) and turned upright, so that the
+    // wood grain, which runs along the texture's u, runs up the door.
+    PartSpec panel = box(V3(th, panel_h, w), at(0, 0, 0, Eigen::AngleAxisf(static_cast<float>(kPi / 2), V3::UnitX()).toRotationMatrix()),
+                         d.surface, true);
     panel.main_colour = true;
     parts.push_back(panel);
     const SurfaceSettings brass = plain(V3(0.78f, 0.66f, 0.35f));
@@ -651,6 +709,7 @@ void World::buildRoom() {
     physics.friction = 0.5;
     physics.angular_damping = 0.3;
     door_id_ = addBody("door", "door", BodyKind::kDynamic, parts, door_pose, physics);
+    bodies_[door_id_ - 1].shadow_material.reset();  // hinged: no blob shadow
     btRigidBody* door = bodies_[door_id_ - 1].rigid;
     btRigidBody* wall = bodies_[hinge_wall - 1].rigid;
     // Hinge axis: vertical, at the room-side face of the hinge edge. Bullet measures the
@@ -683,6 +742,7 @@ void World::buildFurniture() {
     parts.push_back(box(V3(sx - 0.14f, 0.02f, 0.08f), at(0, sy / 2 - 0.06f, h - 0.08f), s.legs, false));
     parts.push_back(box(V3(sx - 0.14f, 0.02f, 0.08f), at(0, -sy / 2 + 0.06f, h - 0.08f), s.legs, false));
     table_id_ = addBody("table", "table", BodyKind::kStatic, parts, pose2d(s.center.x(), s.center.y(), 0, s.yaw));
+    addShadowDecal("table_shadow", pose2d(s.center.x(), s.center.y(), 0.009, s.yaw), 1.3f * sx, 1.3f * sy, 0.45f);
   }
   // Chair: dynamic, can be pushed and tipped.
   {
@@ -725,6 +785,7 @@ void World::buildFurniture() {
     parts[0].main_colour = true;
     const Eigen::Isometry3d cabinet_pose = pose2d(s.position.x(), s.position.y(), 0, s.yaw);
     cabinet_id_ = addBody("cabinet", "cabinet", BodyKind::kStatic, parts, cabinet_pose);
+    addShadowDecal("cabinet_shadow", cabinet_pose * Eigen::Translation3d(0.06, 0, 0.004), D + 0.25f, W + 0.2f, 0.45f);
 
     // The drawer, in its own frame at its centre; closed, its front is flush with the cabinet's.
     const float dd = D - th - 0.03f, dw = W - 2 * th - 0.01f, box_h = drawer_h - 0.05f;
@@ -745,6 +806,7 @@ void World::buildFurniture() {
     physics.mass = s.drawer_mass;
     physics.friction = 0.4;
     drawer_id_ = addBody("drawer", "drawer", BodyKind::kDynamic, drawer, cabinet_pose * drawer_local, physics);
+    bodies_[drawer_id_ - 1].shadow_material.reset();  // inside the cabinet
     btRigidBody* cabinet = bodies_[cabinet_id_ - 1].rigid;
     btRigidBody* body = bodies_[drawer_id_ - 1].rigid;
     // Slider frame: x along the cabinet's front direction (Bullet slides along x).
@@ -794,6 +856,7 @@ void World::buildRobot() {
     joint_positions_[v] = std::min(joint.upper, std::max(joint.lower, joint_positions_[v]));
   }
   robot_->forwardKinematics(joint_positions_, &link_poses_);
+  addShadowDecal("robot_shadow", pose2d(p[0], p[1], 0.004, p[3]), 1.15f, 1.05f, 0.55f);
   link_bodies_.assign(robot_->links().size(), 0);
   for (std::size_t i = 0; i < robot_->links().size(); ++i) {
     const RobotLink& link = robot_->links()[i];
@@ -972,9 +1035,58 @@ RenderOptions World::renderOptions(const std::string& camera) const {
   return options;
 }
 
+namespace {
+// The closest surface straight below a point, ignoring one body.
+struct RayBelow : public btCollisionWorld::ClosestRayResultCallback {
+  RayBelow(const btVector3& from, const btVector3& to, const btCollisionObject* ignore)
+      : ClosestRayResultCallback(from, to), ignore_(ignore) {}
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    return proxy->m_clientObject != ignore_ && ClosestRayResultCallback::needsCollision(proxy);
+  }
+  const btCollisionObject* ignore_;
+};
+}  // namespace
+
 void World::collectDrawItems() {
   draw_items_.clear();
-  for (const Body& b : bodies_) {
+  for (Body& b : bodies_) {
+    if (b.shadow_material && b.rigid) {
+      // A soft blob on the surface below, fainter and wider the higher the object is.
+      const Eigen::Isometry3d pose = bodyFramePose(b);
+      const btVector3 from = b.rigid->getCenterOfMassPosition();
+      const btVector3 to = from - btVector3(0, 0, 3);
+      RayBelow ray(from, to, b.rigid);
+      physics_->world.rayTest(from, to, ray);
+      if (ray.hasHit()) {
+        const Eigen::Vector3d hit(ray.m_hitPointWorld.x(), ray.m_hitPointWorld.y(), ray.m_hitPointWorld.z());
+        Eigen::Vector3d normal(ray.m_hitNormalWorld.x(), ray.m_hitNormalWorld.y(), ray.m_hitNormalWorld.z());
+        normal.normalize();
+        const double height = std::max(0.0, pose.translation().z() - hit.z());
+        const float strength = static_cast<float>(0.55 * std::max(0.0, 1.0 - height / 0.8));
+        if (strength > 0.03f && normal.z() > 0.5) {
+          const float grow = static_cast<float>(1.3 + 0.8 * height);
+          const Mesh* mesh = shadowMesh(2.0f * grow * b.shadow_half_extent.x(), 2.0f * grow * b.shadow_half_extent.y());
+          Eigen::Vector3d x = pose.linear().col(0);
+          x = (x - x.dot(normal) * normal);
+          if (x.norm() < 1e-6) x = normal.unitOrthogonal();
+          x.normalize();
+          Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+          at.linear().col(0) = x;
+          at.linear().col(1) = normal.cross(x);
+          at.linear().col(2) = normal;
+          const Eigen::Vector3d centre = pose * Eigen::Vector3d(0, 0, 0);
+          // Just above the surface; on the floor above the rug's height (the rug has no collider).
+          const double lift = hit.z() < 0.02 ? 0.009 : 0.003;
+          at.translation() = Eigen::Vector3d(centre.x(), centre.y(), hit.z()) + lift * normal;
+          b.shadow_material->colour = V3(strength, 0, 0);
+          DrawItem item;
+          item.mesh = mesh;
+          item.material = b.shadow_material.get();
+          item.pose = at.cast<float>();
+          draw_items_.push_back(item);
+        }
+      }
+    }
     if (b.visuals.empty()) continue;
     const Eigen::Isometry3f pose = bodyFramePose(b).cast<float>();
     for (const Visual& v : b.visuals) {

@@ -161,7 +161,7 @@ WorldSettings defaults() {
   WorldSettings w;
   w.room.floor.pattern = "wood_planks";
   w.room.floor.colour = {0.56f, 0.38f, 0.22f};
-  w.room.floor.repeat = 1.6f;
+  w.room.floor.repeat = 1.1f;
   w.room.walls.pattern = "plaster";
   w.room.walls.colour = {0.85f, 0.83f, 0.76f};
   w.room.walls.repeat = 2.0f;
@@ -197,10 +197,11 @@ WorldSettings defaults() {
   w.chair.cushion.pattern = "fabric";
   w.chair.cushion.colour = {0.3f, 0.45f, 0.35f};
   w.chair.cushion.repeat = 0.3f;
-  w.cabinet.body.pattern = "wood_grain";
-  w.cabinet.body.colour = {0.9f, 0.88f, 0.84f};
+  w.cabinet.body.pattern = "plaster";
+  w.cabinet.body.colour = {0.9f, 0.89f, 0.86f};
+  w.cabinet.body.repeat = 1.0f;
   w.cabinet.front = w.cabinet.body;
-  w.cabinet.front.colour = {0.82f, 0.8f, 0.76f};
+  w.cabinet.front.colour = {0.86f, 0.85f, 0.82f};
   LightSettings ceiling;
   ceiling.position = {1.4f, 0.0f, 2.55f};
   ceiling.colour = {0.78f, 0.75f, 0.68f};

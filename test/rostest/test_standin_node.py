@@ -204,7 +204,7 @@ class StandinInterface(unittest.TestCase):
         self.head_pan.publish(HeadPanCommand(target=0.4, speed_ratio=1.0, enable_pan_request=1))
         h = self.head.get(5, lambda m: abs(m.pan - 0.4) < 0.01)
         self.assertTrue(h.isPanEnabled)
-        self.assertAlmostEqual(joint(self.joints.get(), "head_pan"), 0.4, places=2)
+        self.joints.get(2, lambda m: abs(joint(m, "head_pan") - 0.4) < 0.01)
         self.head_pan.publish(HeadPanCommand(target=0.0, speed_ratio=1.0, enable_pan_request=2))
         self.head.get(5, lambda m: abs(m.pan) < 0.01)
 

@@ -59,6 +59,10 @@ struct Material {
   bool emissive = false;                     // shows its colour/texture unlit (screens, window, lamp)
   bool double_sided = false;                 // no back-face culling
   bool clamp_uv = false;                     // clamp instead of repeating the texture (screens)
+  // A shadow decal: darkens what is already drawn beneath it by its texture (red channel:
+  // 255 = no change, 0 = black) times its strength (colour.x(), 0..1); drawn after all
+  // opaque items, writes neither depth nor ids. Blob shadows under objects and people.
+  bool shadow_decal = false;
 };
 
 // One mesh placed in the world, with the id reported in the object-id buffer (0 = none).

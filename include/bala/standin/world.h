@@ -74,6 +74,10 @@ struct Body {
   bool is_lamp = false;
   bool lit = false;
   Eigen::Vector3f bulb = Eigen::Vector3f::Zero();  // lamps: light position, object frame
+  // Half extents (object frame x, y) of the soft blob shadow it casts on what is below
+  // it; zero for none. Dynamic objects get one from their collision shape.
+  Eigen::Vector2f shadow_half_extent = Eigen::Vector2f::Zero();
+  std::shared_ptr<Material> shadow_material;
 };
 
 // Rigid-body properties for addBody().
@@ -198,6 +202,9 @@ class World {
   void buildRobot();
   void updateRobotBodies();
   void collectDrawItems();
+  void addShadowDecal(const std::string& name, const Eigen::Isometry3d& pose, float size_x, float size_y,
+                      float strength);
+  const Mesh* shadowMesh(float size_x, float size_y);
   Eigen::Isometry3d bodyFramePose(const Body& body) const;
 
   WorldSettings settings_;
@@ -210,6 +217,7 @@ class World {
   Lighting lighting_;
   std::shared_ptr<Texture> face_texture_;
   std::shared_ptr<Material> face_material_;
+  std::shared_ptr<Texture> shadow_texture_;
   Eigen::Isometry3d base_pose_ = Eigen::Isometry3d::Identity();
   std::vector<double> joint_positions_;
   std::vector<Eigen::Isometry3d> link_poses_;  // base <- link

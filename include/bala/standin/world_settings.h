@@ -131,7 +131,7 @@ struct WorldSettings {
   TableSettings table;
   ChairSettings chair;
   CabinetSettings cabinet;
-  Eigen::Vector3f ambient_up{0.36f, 0.36f, 0.37f}, ambient_down{0.2f, 0.19f, 0.18f};
+  Eigen::Vector3f ambient_up{0.36f, 0.36f, 0.37f}, ambient_down{0.28f, 0.27f, 0.26f};
   float lamp_intensity = 0.6f;  // colour scale of a lit lamp's light
   std::vector<LightSettings> lights;
   std::vector<ObjectPlacement> objects;
