@@ -1,6 +1,7 @@
 // standin_snapshot: renders the stand-in's world to PNG files without ROS (for docs,
 // checks and offline tools). Views: any world camera (head_camera, chest_camera, ...),
-// "front" (looking at the robot's face from 2.2 m) and "room" (from a corner).
+// "front" (the robot and its face screen, from in front and to its right) and "room"
+// (from a corner).
 //   standin_snapshot [--urdf FILE] [--world FILE] [--seed N] [--settle S] [--face IMAGE]
 //                    [--size WxH] VIEW:OUT.png ...
 // Chest depth: "chest_depth:OUT.png" writes depth as 16-bit millimetres.
@@ -81,8 +82,8 @@ int main(int argc, char** argv) {
       CameraIntrinsics intrinsics;
       Eigen::Isometry3d pose;
       if (view.first == "front" || view.first == "room") {
-        intrinsics = CameraIntrinsics::fromHorizontalFov(width ? width : 640, height ? height : 480, view.first == "front" ? 0.9 : 1.2);
-        pose = view.first == "front" ? lookAt({2.2, 0.0, 1.75}, {0.18, 0.0, 1.55})
+        intrinsics = CameraIntrinsics::fromHorizontalFov(width ? width : 640, height ? height : 480, view.first == "front" ? 1.0 : 1.2);
+        pose = view.first == "front" ? lookAt({1.7, -0.55, 1.8}, {0.1, 0.0, 1.3})
                                      : lookAt({3.5, -2.3, 2.3}, {0.9, 0.2, 0.8});
       } else {
         const std::string camera = view.first == "chest_depth" ? "chest_camera" : view.first;

@@ -198,6 +198,20 @@ class StandinInterface(unittest.TestCase):
         finally:
             self.set_enabled(True)
 
+    def test_joint_states_at_100_hz(self):
+        count = [0]
+        sub = rospy.Subscriber("/robot/joint_states", JointState, lambda m: count.__setitem__(0, count[0] + 1),
+                               queue_size=200)
+        time.sleep(0.5)
+        count[0] = 0
+        time.sleep(2.0)
+        sub.unregister()
+        self.assertGreater(count[0] / 2.0, 85.0)
+        names = self.joints.get().name
+        self.assertEqual(len(names), 15)
+        self.assertEqual(names, sorted(names))
+        self.assertIn("head_pan", names)
+
     # ---------------------------------------------------------------- head, navigators, tf
     def test_head_pans(self):
         self.set_enabled(True)
@@ -207,6 +221,13 @@ class StandinInterface(unittest.TestCase):
         self.joints.get(2, lambda m: abs(joint(m, "head_pan") - 0.4) < 0.01)
         self.head_pan.publish(HeadPanCommand(target=0.0, speed_ratio=1.0, enable_pan_request=2))
         self.head.get(5, lambda m: abs(m.pan) < 0.01)
+        nod = rospy.Publisher("/robot/head/command_head_nod", Bool, queue_size=1)
+        end = time.monotonic() + 5
+        while nod.get_num_connections() == 0 and time.monotonic() < end:
+            time.sleep(0.05)
+        nod.publish(Bool(True))
+        self.head.get(3, lambda m: m.isNodding)
+        self.head.get(3, lambda m: not m.isNodding)
 
     def test_navigator_button_press(self):
         nav = Latest("/robot/navigators/left_navigator/state", NavigatorState)
