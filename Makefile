@@ -30,7 +30,8 @@ workspace:
 	@[ -L $(WS)/src/bala ] || ln -s $(CURDIR) $(WS)/src/bala
 	@if [ -d compat/baxter_core_msgs ]; then \
 	  if [ ! -L $(WS)/src/baxter_core_msgs ] && ! env -u ROS_PACKAGE_PATH catkin_find --first-only baxter_core_msgs >/dev/null 2>&1 \
-	     && [ ! -e /usr/share/baxter_core_msgs ]; then \
+	     && [ ! -e /usr/share/baxter_core_msgs ] \
+	     && ! grep -rqs --include=package.xml '<name>baxter_core_msgs</name>' $(WS)/src; then \
 	    ln -s $(CURDIR)/compat/baxter_core_msgs $(WS)/src/baxter_core_msgs; echo "build: using compat/baxter_core_msgs"; fi; fi
 
 build: setup workspace

@@ -31,21 +31,6 @@ geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& pose, const
   return t;
 }
 
-// The optical frame (REP 103) of a camera at position looking at target, image up ~ +z.
-Eigen::Isometry3d lookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - position).normalized();
-  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
-  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY();
-  x.normalize();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear().col(0) = x;
-  pose.linear().col(1) = y;
-  pose.linear().col(2) = z;
-  pose.translation() = position;
-  return pose;
-}
-
 bool readVector3(const ros::NodeHandle& pnh, const std::string& name, Eigen::Vector3d* out) {
   std::vector<double> values;
   if (!pnh.getParam(name, values)) return true;  // keep the default
@@ -203,7 +188,7 @@ bool BaxterStandin::initialise() {
     observer_.info = nh_.advertise<sensor_msgs::CameraInfo>("standin/observer/camera_info", 1);
     observer_.next_due = now;
     observer_intrinsics_ = standin::CameraIntrinsics::fromHorizontalFov(observer_width, observer_height, observer_hfov);
-    observer_pose_ = lookAt(observer_position, observer_target);
+    observer_pose_ = standin::lookAt(observer_position, observer_target);
   }
 
   // ---- subscribers and services

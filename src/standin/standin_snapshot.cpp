@@ -17,23 +17,12 @@
 #include "bala/standin/world.h"
 
 namespace {
-Eigen::Isometry3d lookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - position).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear().col(0) = x;
-  pose.linear().col(1) = z.cross(x);
-  pose.linear().col(2) = z;
-  pose.translation() = position;
-  return pose;
-}
-
 int usage() {
   std::fprintf(stderr,
                "usage: standin_snapshot [--urdf FILE] [--world FILE] [--seed N] [--settle SECONDS] [--face IMAGE]\n"
                "                        [--size WxH] VIEW:OUT.png ...\n"
                "  VIEW: a world camera (head_camera, left_hand_camera, right_hand_camera, chest_camera),\n"
-               "        chest_depth (16-bit PNG, millimetres), front (the robot's face) or room (a corner view)\n");
+               "        chest_depth (16-bit PNG, millimetres), front (the robot and its face) or room (a corner view)\n");
   return 2;
 }
 }  // namespace

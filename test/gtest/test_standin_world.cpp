@@ -20,16 +20,6 @@ WorldSettings settings() {
   static const WorldSettings s = loadWorldSettings(kSource + "/config/standin_world.yaml");
   return s;
 }
-Eigen::Isometry3d lookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - position).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear().col(0) = x;
-  pose.linear().col(1) = z.cross(x);
-  pose.linear().col(2) = z;
-  pose.translation() = position;
-  return pose;
-}
 }  // namespace
 
 TEST(World, TheDoorsHingeTurnsWhenPushed) {

@@ -37,6 +37,10 @@ struct CameraIntrinsics {
   bool project(const Eigen::Vector3d& p, double* u, double* v) const;
 };
 
+// The pose (world <- optical frame, REP 103) of a camera at position looking at target,
+// with the image's up as close to the world's +z as the direction allows.
+Eigen::Isometry3d lookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target);
+
 struct Light {
   enum class Type { kPoint, kDirectional };
   Type type = Type::kPoint;
