@@ -68,8 +68,11 @@ bool BaxterStandin::initialise() {
   pnh_.param("lazy_cameras", lazy_cameras_, true);
   pnh_.param("warn_throttle", warn_throttle_, 5.0);
   pnh_.param("max_lag", max_lag_, 0.25);
-  std::vector<std::string> open_at_start;
-  if (!pnh_.getParam("cameras", open_at_start)) open_at_start = {"head_camera"};
+  std::vector<std::string> open_at_start = {"head_camera"};
+  if (pnh_.hasParam("cameras") && !pnh_.getParam("cameras", open_at_start)) {
+    ROS_FATAL("baxter_standin: ~cameras must be a list of camera names, for example [head_camera]");
+    return false;
+  }
   standin::ControllerSettings control;
   pnh_.param("speed_ratio", control.default_speed_ratio, control.default_speed_ratio);
   pnh_.param("command_timeout", control.command_timeout, control.command_timeout);
@@ -135,7 +138,9 @@ bool BaxterStandin::initialise() {
   if (start_enabled) controller_->setEnabled(true);
   cameras_.reset(new standin::CameraManager({"head_camera", "left_hand_camera", "right_hand_camera"}));
   for (const std::string& name : open_at_start) {
-    const standin::CameraSettingsSpec& spec = world_->cameraSpec(name == "" ? "head_camera" : name);
+    const auto& names = cameras_->cameras();
+    const bool known = std::find(names.begin(), names.end(), name) != names.end();
+    const standin::CameraSettingsSpec spec = known ? world_->cameraSpec(name) : standin::CameraSettingsSpec();
     std::string message;
     if (cameras_->open(name, spec.width, spec.height, spec.fps, &message) != 0) {
       ROS_FATAL("baxter_standin: ~cameras: %s", message.c_str());
