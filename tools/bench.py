@@ -25,6 +25,7 @@ BENCHMARKS = {
     "frame_capture": "rosrun bala bench_frame_capture 500",
     "knowledge_graph": "/usr/bin/python3 test/bench/bench_knowledge_graph.py",
     "q_learner": "rosrun bala bench_q_learner 200 build/ros_home",
+    "standin": "rosrun bala bench_standin",
 }
 
 
