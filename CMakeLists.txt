@@ -29,7 +29,7 @@ find_package(catkin REQUIRED COMPONENTS
   std_msgs
   std_srvs
 )
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 catkin_python_setup()
 
@@ -53,11 +53,15 @@ add_service_files(FILES
 generate_messages(DEPENDENCIES sensor_msgs std_msgs)
 generate_dynamic_reconfigure_options(cfg/FrameCapture.cfg)
 
+# The stand-in person and its scenes (section "person" below).
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_frame_capture_core
+  LIBRARIES ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_person_core
   CATKIN_DEPENDS dynamic_reconfigure image_transport message_runtime nodelet pluginlib roscpp sensor_msgs std_msgs std_srvs
-  DEPENDS OpenCV
+  DEPENDS EIGEN3 OpenCV
 )
 
 include_directories(include)
@@ -88,6 +92,34 @@ add_executable(bench_frame_capture test/bench/bench_frame_capture.cpp)
 target_compile_options(bench_frame_capture PRIVATE ${BALA_WARNINGS})
 target_link_libraries(bench_frame_capture ${PROJECT_NAME}_frame_capture_core)
 
+# ---------------------------------------------------------------- person
+# ROS-free core of the stand-in's person: body, IK, gait, scene scripts, captions,
+# variations, stream scheduler, and the kinematic reference world.
+add_library(${PROJECT_NAME}_person_core
+  src/person/body_model.cpp
+  src/person/captions.cpp
+  src/person/floor_map.cpp
+  src/person/gait.cpp
+  src/person/kinematic_world.cpp
+  src/person/person_actor.cpp
+  src/person/person_model.cpp
+  src/person/rng.cpp
+  src/person/scene_spec.cpp
+  src/person/stream_scheduler.cpp
+  src/person/two_link_ik.cpp
+  src/person/variations.cpp
+  src/person/walk_plan.cpp
+)
+target_include_directories(${PROJECT_NAME}_person_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS} PRIVATE ${YAML_CPP_INCLUDE_DIR})
+target_compile_options(${PROJECT_NAME}_person_core PRIVATE ${BALA_WARNINGS})
+target_link_libraries(${PROJECT_NAME}_person_core ${YAML_CPP_LIBRARIES})
+
+# Command-line tool: scene list, captions (JSON), timelines, checks, silhouette PNGs, streams.
+add_executable(person_scenes src/person/silhouette.cpp src/person/tools/person_scenes_main.cpp)
+target_compile_options(person_scenes PRIVATE ${BALA_WARNINGS})
+target_compile_definitions(person_scenes PRIVATE BALA_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+target_link_libraries(person_scenes ${PROJECT_NAME}_person_core ${OpenCV_LIBRARIES})
+
 # ---------------------------------------------------------------- teachers (rospy)
 catkin_install_python(PROGRAMS
   scripts/baxter_face
@@ -97,12 +129,12 @@ catkin_install_python(PROGRAMS
 )
 
 # ---------------------------------------------------------------- install
-install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet
+install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet ${PROJECT_NAME}_person_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS bench_frame_capture frame_capture
+install(TARGETS bench_frame_capture frame_capture person_scenes
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
@@ -118,6 +150,13 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_frame_capture_core test/gtest/test_frame_capture_core.cpp)
   target_compile_options(test_frame_capture_core PRIVATE ${BALA_WARNINGS})
   target_link_libraries(test_frame_capture_core ${PROJECT_NAME}_frame_capture_core)
+
+  foreach(person_test test_person_body test_person_scenes test_person_stream)
+    catkin_add_gtest(${person_test} test/gtest/${person_test}.cpp)
+    target_compile_options(${person_test} PRIVATE ${BALA_WARNINGS})
+    target_compile_definitions(${person_test} PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(${person_test} ${PROJECT_NAME}_person_core)
+  endforeach()
 
   add_rostest(test/rostest/frame_capture.test DEPENDENCIES frame_capture ${PROJECT_NAME}_frame_capture_nodelet
     ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg)

@@ -28,6 +28,8 @@
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>libopencv-dev</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
 
   <exec_depend>rospy</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
