@@ -16,6 +16,8 @@ set(BALA_WARNINGS -Wall -Wextra -Werror)
 if(NOT PYTHON_EXECUTABLE)
   set(PYTHON_EXECUTABLE /usr/bin/python3)
 endif()
+# (FindPython3 reads this exact cache name, so it cannot carry the project prefix.)
+#catkin_lint: ignore_once global_var_collision
 set(Python3_EXECUTABLE ${PYTHON_EXECUTABLE} CACHE FILEPATH "Python used by CMake's FindPython3 (ament helpers)")
 
 find_package(catkin REQUIRED COMPONENTS
@@ -95,6 +97,7 @@ target_link_libraries(bench_frame_capture ${PROJECT_NAME}_frame_capture_core)
 # ---------------------------------------------------------------- person
 # ROS-free core of the stand-in's person: body, IK, gait, scene scripts, captions,
 # variations, stream scheduler, and the kinematic reference world.
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS})
 add_library(${PROJECT_NAME}_person_core
   src/person/body_model.cpp
   src/person/captions.cpp
@@ -110,7 +113,7 @@ add_library(${PROJECT_NAME}_person_core
   src/person/variations.cpp
   src/person/walk_plan.cpp
 )
-target_include_directories(${PROJECT_NAME}_person_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS} PRIVATE ${YAML_CPP_INCLUDE_DIR})
+target_include_directories(${PROJECT_NAME}_person_core SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
 target_compile_options(${PROJECT_NAME}_person_core PRIVATE ${BALA_WARNINGS})
 target_link_libraries(${PROJECT_NAME}_person_core ${YAML_CPP_LIBRARIES})
 

@@ -70,7 +70,7 @@ scenes:
             - "{subject} is {standing} around doing nothing"
             - "nothing happens while {subject} {waits}"
             - "{subject} {waits} in the {room}"
-            - "{subject} is just {standing} in the {room}"
+            - "{subject} is {standing} quietly in the {room}"
             - "{subject} stands in the {room} and nothing happens"
           slots:
             standing: [standing, waiting, idling, staying]
@@ -79,7 +79,7 @@ scenes:
 
   - name: wipe_table
     description: Take the cloth from the table, wipe the table top with it, put it back.
-    verbs: [wipe, clean, scrub, polish]
+    verbs: [wipe, clean, scrub, polish, take]
     nouns: [table, desk, tabletop, cloth, rag, towel]
     objects: [cloth]
     start: {at: [table_edge, -1.3, -1.0], face: table_top}
@@ -122,7 +122,7 @@ scenes:
 
   - name: open_door
     description: Walk to the closed door, take the handle and pull the door open, stepping back.
-    verbs: [open, pull]
+    verbs: [open, pull, grab]
     nouns: [door, handle, doorway]
     objects: []
     setup: {door: 0.0}
@@ -189,7 +189,7 @@ scenes:
   # ------------------------------------------------------------------ neighbours of the four
   - name: close_door
     description: Walk to the open door, take the handle and push the door shut, stepping in.
-    verbs: [close, shut, push]
+    verbs: [close, shut, push, grab]
     nouns: [door, handle, doorway]
     objects: []
     setup: {door: 0.96}
@@ -266,7 +266,7 @@ scenes:
       - {name: grasp, duration: 0.3, grasp: {hand: right, object: phone}}
       - name: lift_to_ear
         duration: 1.2
-        right: {to: [body:ear_right, 0.03, -0.03, -0.02], tilt_deg: [-70, 0, 0], swivel_deg: 35}
+        right: {to: [body:ear_right, 0.03, -0.03, -0.02], tilt_deg: [-70, 0, 0]}
         look: ahead
       - name: talk
         duration: 3.6
@@ -288,7 +288,7 @@ scenes:
 
   - name: sweep_floor
     description: Take the broom from its holder, turn round and sweep the floor.
-    verbs: [sweep, clean, brush]
+    verbs: [sweep, clean, brush, take]
     nouns: [floor, broom, ground]
     objects: [broom]
     start: {at: [broom, -1.6, 0.8], face: broom}
@@ -430,7 +430,7 @@ scenes:
 
   - name: drink_from_cup
     description: Lift the cup from the table, drink from it, put it back.
-    verbs: [drink, sip]
+    verbs: [drink, sip, pick]
     nouns: [cup, mug, coffee, tea, water, glass]
     objects: [cup]
     start: {at: [table_edge, -1.3, -1.0], face: cup}
@@ -503,7 +503,7 @@ scenes:
 
   - name: eat_apple
     description: Take the apple from the table and eat it, bite after bite.
-    verbs: [eat, bite, chew, munch, take]
+    verbs: [eat, bite, chew, munch, take, pick]
     nouns: [apple, fruit, bite, table]
     objects: [apple]
     start: {at: [table_edge, -1.3, 1.0], face: apple}
@@ -535,7 +535,7 @@ scenes:
 
   - name: sit_down
     description: Walk to the chair, turn round and sit down on it.
-    verbs: [sit, rest, take]
+    verbs: [sit, rest, take, walk]
     nouns: [chair, seat]
     objects: [chair]
     start: {at: [chair_seat, 1.1, 0.95], face: chair_seat}
@@ -621,7 +621,7 @@ scenes:
 
   - name: wave_hand
     description: Walk to the middle of the room, face the robot and wave.
-    verbs: [wave, greet, say]
+    verbs: [wave, greet, raise, say]
     nouns: [hand, arm, hello, camera, robot]
     objects: []
     start: {at: [room_center, -0.4, 1.3], face: room_center}
@@ -642,11 +642,11 @@ scenes:
         - "{subject} is {waving} a {hand}"
         - "{subject} {waves} a {hand}"
         - "{subject} {waves} at the {camera}"
-        - "{subject} is {waving} hello"
+        - "{subject} is waving hello"
         - "{subject} {waves} at the {camera} with one {hand}"
       slots:
-        waving: [waving, greeting with]
-        waves: [waves, waves with]
+        waving: [waving, raising]
+        waves: [waves]
         hand: [hand, arm]
         camera: [camera, robot]
 
@@ -690,7 +690,7 @@ scenes:
 
   - name: throw_ball
     description: Take the ball from the table, turn, wind up and throw it across the room.
-    verbs: [throw, toss, pitch]
+    verbs: [throw, toss, pitch, pick]
     nouns: [ball, table]
     objects: [ball]
     start: {at: [table_edge, -1.4, -1.2], face: ball}

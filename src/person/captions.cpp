@@ -39,7 +39,9 @@ namespace {
 
 const std::string& pick(Rng& rng, const std::vector<std::string>& words) { return words[rng.below(words.size())]; }
 
-std::string subjectPhrase(Rng& rng, const SubjectWords& words, const BodyParams& body) {
+// with_appearance: the template goes on with " is ...", where "a man in a red shirt is
+// wiping" still reads (and tags) well.
+std::string subjectPhrase(Rng& rng, const SubjectWords& words, const BodyParams& body, bool with_appearance) {
   // Mostly gendered by appearance (as people write captions), sometimes neutral.
   const bool feminine = body.presentation == Presentation::Feminine;
   std::vector<std::string> gendered = feminine ? words.feminine : words.masculine;
@@ -49,9 +51,10 @@ std::string subjectPhrase(Rng& rng, const SubjectWords& words, const BodyParams&
   }
   std::string subject = rng.bernoulli(0.7) ? pick(rng, gendered) : pick(rng, words.neutral);
   const double extra = rng.uniform();
-  if (extra < 0.2) {
+  if (!with_appearance) return subject;
+  if (extra < 0.3) {
     subject += " in a " + colourName(body.shirt) + (rng.bernoulli(0.5) ? " shirt" : " top");
-  } else if (extra < 0.27 && body.long_hair) {
+  } else if (extra < 0.4 && body.long_hair) {
     subject += " with long hair";
   }
   return subject;
@@ -83,7 +86,8 @@ std::vector<std::string> CaptionGenerator::captions(const SceneSpec& scene, cons
     for (std::sregex_iterator it(templ.begin(), templ.end(), kSlot), end; it != end; ++it) {
       text += templ.substr(last, it->position() - last);
       const std::string slot = (*it)[1];
-      text += slot == "subject" ? subjectPhrase(rng, library_.subjects(), body) : pick(rng, spec->slots.at(slot));
+      const bool before_is = templ.compare(it->position() + it->length(), 4, " is ") == 0;
+      text += slot == "subject" ? subjectPhrase(rng, library_.subjects(), body, before_is) : pick(rng, spec->slots.at(slot));
       last = it->position() + it->length();
     }
     text += templ.substr(last);

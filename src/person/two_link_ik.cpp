@@ -51,7 +51,12 @@ TwoLinkSolution solveTwoLink(const Eigen::Vector3d& root, const Eigen::Vector3d&
 Eigen::Vector3d elbowPole(const Eigen::Matrix3d& torso_rotation, Hand hand, const Eigen::Vector3d& shoulder,
                           const Eigen::Vector3d& target, double swivel) {
   const double outward = hand == Hand::Left ? 1.0 : -1.0;
-  Eigen::Vector3d pole = torso_rotation * Eigen::Vector3d(-0.3, 0.45 * outward, -1.0);
+  // Hands below the shoulder: the elbow points down, a little out and back. Hands raised to
+  // the head: it comes forward (as when holding a phone to the ear).
+  const Eigen::Vector3d local_target = torso_rotation.transpose() * (target - shoulder);
+  const double raised = std::clamp(local_target.z() / 0.3, 0.0, 1.0);
+  const Eigen::Vector3d low(-0.3, 0.45 * outward, -1.0), high(0.9, 0.5 * outward, -0.7);
+  Eigen::Vector3d pole = torso_rotation * (low + (high - low) * raised);
   if (swivel != 0.0) {
     const Eigen::Vector3d axis = target - shoulder;
     if (axis.norm() > 1e-9) pole = Eigen::AngleAxisd(outward * swivel, axis.normalized()) * pole;

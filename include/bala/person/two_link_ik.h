@@ -24,8 +24,9 @@ struct TwoLinkSolution {
 TwoLinkSolution solveTwoLink(const Eigen::Vector3d& root, const Eigen::Vector3d& target, double a, double b,
                              const Eigen::Vector3d& pole, const Eigen::Vector3d& fallback);
 
-// The natural elbow direction: down, a little outward and back in the torso frame, turned by
-// `swivel` (rad, positive raises the elbow outward) about the shoulder-target axis.
+// The natural elbow direction: down, a little outward and back in the torso frame (forward
+// and out when the hand is raised to the head), turned by `swivel` (rad, positive raises the
+// elbow outward) about the shoulder-target axis.
 Eigen::Vector3d elbowPole(const Eigen::Matrix3d& torso_rotation, Hand hand, const Eigen::Vector3d& shoulder,
                           const Eigen::Vector3d& target, double swivel);
 

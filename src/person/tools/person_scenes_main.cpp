@@ -4,6 +4,7 @@
 //   person_scenes run SCENE SEED                phase timeline, script errors, object motion (text)
 //   person_scenes check [SEEDS]                 every scene for seeds 1..SEEDS: duration and errors
 //   person_scenes render SCENE SEED OUT.png [T1,T2,...]   front and side silhouettes at those times
+//   person_scenes render-scenes OUT.png S1,S2,... [SEED] [FRACTION]   one column per scene
 //   person_scenes stream SECONDS [random|list|repeat] [SCENES]   ground-truth changes of a stream
 // Options (before the subcommand): --scenes FILE, --variations FILE, --nominal (no variation).
 #include <cmath>
@@ -184,6 +185,32 @@ int render(const Context& c, const std::string& scene, std::uint32_t seed, const
   return 0;
 }
 
+// One column per scene: front and side at a fraction of each clip.
+int renderScenes(const Context& c, const std::vector<std::string>& scenes, std::uint32_t seed, double fraction,
+                 const std::string& out) {
+  const cv::Size cell(220, 300);
+  const double scale = 125.0;
+  cv::Mat sheet(cell.height * 2, cell.width * static_cast<int>(scenes.size()), CV_8UC3, cv::Scalar(255, 255, 255));
+  for (size_t k = 0; k < scenes.size(); ++k) {
+    const ClipVariation v = sampleClipVariation(c.ranges, seed + k);
+    KinematicWorld world = KinematicWorld::referenceRoom(&v);
+    ClipPlayer player(c.library, scenes[k], static_cast<std::uint32_t>(seed + k), v, world, world);
+    while (!player.finished() && player.time() < fraction * player.duration()) player.step(kDt);
+    const std::string label = scenes[k] + ": " + player.groundTruth().phase;
+    const auto m = markers(world);
+    drawSilhouette(player.pose(), SilhouetteView::Front, m, cell, scale, label)
+        .copyTo(sheet(cv::Rect(cell.width * static_cast<int>(k), 0, cell.width, cell.height)));
+    drawSilhouette(player.pose(), SilhouetteView::Side, m, cell, scale, "side")
+        .copyTo(sheet(cv::Rect(cell.width * static_cast<int>(k), cell.height, cell.width, cell.height)));
+  }
+  if (!cv::imwrite(out, sheet)) {
+    std::fprintf(stderr, "render-scenes: cannot write %s\n", out.c_str());
+    return 1;
+  }
+  std::printf("wrote %s (%d x %d)\n", out.c_str(), sheet.cols, sheet.rows);
+  return 0;
+}
+
 int stream(const Context& c, double seconds, const std::string& mode, const std::vector<std::string>& scenes) {
   ScheduleSpec spec;
   if (!parseScheduleMode(mode, &spec.mode)) {
@@ -215,7 +242,8 @@ int usage() {
   std::fprintf(stderr,
                "usage: person_scenes [--scenes FILE] [--variations FILE] [--nominal] COMMAND ...\n"
                "  list | captions SCENE SEED [COUNT] | run SCENE SEED | check [SEEDS]\n"
-               "  render SCENE SEED OUT.png [T1,T2,...] | stream SECONDS [random|list|repeat] [S1,S2,...]\n");
+               "  render SCENE SEED OUT.png [T1,T2,...] | render-scenes OUT.png S1,S2,... [SEED] [FRACTION]\n"
+               "  stream SECONDS [random|list|repeat] [S1,S2,...]\n");
   return 2;
 }
 
@@ -254,6 +282,9 @@ int main(int argc, char** argv) {
         for (const auto& t : split(args[4], ',')) times.push_back(std::stod(t));
       return render(c, args[1], static_cast<std::uint32_t>(std::stoul(args[2])), args[3], times);
     }
+    if (cmd == "render-scenes" && args.size() >= 3)
+      return renderScenes(c, split(args[2], ','), args.size() > 3 ? static_cast<std::uint32_t>(std::stoul(args[3])) : 1,
+                          args.size() > 4 ? std::stod(args[4]) : 0.55, args[1]);
     if (cmd == "stream" && args.size() >= 2)
       return stream(c, std::stod(args[1]), args.size() > 2 ? args[2] : "random",
                     args.size() > 3 ? split(args[3], ',') : std::vector<std::string>());
