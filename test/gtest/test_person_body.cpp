@@ -16,12 +16,14 @@
 #include "bala/person/stream_scheduler.h"
 #include "bala/person/two_link_ik.h"
 #include "bala/person/variations.h"
+#include "person_test_data.h"
 
 using namespace bala::person;
+using bala::person::test::kScenesFile;
+using bala::person::test::kVariationsFile;
 
 namespace {
 
-const std::string kVariations = std::string(BALA_SOURCE_DIR) + "/config/variations.yaml";
 
 std::string writeTemp(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/" + name;
@@ -190,8 +192,8 @@ TEST(Rng, StreamsAreDeterministicAndIndependent) {
 }
 
 TEST(Variations, ShippedFileLoadsAndTheSameSeedGivesTheSameValuesBitForBit) {
-  const VariationRanges r = loadVariationRanges(kVariations);
-  EXPECT_EQ(r.source, kVariations);
+  const VariationRanges r = loadVariationRanges(kVariationsFile);
+  EXPECT_EQ(r.source, kVariationsFile);
   for (std::uint64_t seed : {0ull, 1ull, 200000ull, 399999ull}) {
     const ClipVariation a = sampleClipVariation(r, seed), b = sampleClipVariation(r, seed);
     EXPECT_EQ(0, std::memcmp(&a.camera, &b.camera, sizeof(a.camera)));
@@ -237,7 +239,7 @@ TEST(Variations, ShippedFileLoadsAndTheSameSeedGivesTheSameValuesBitForBit) {
 }
 
 TEST(Variations, EveryKeyOfTheShippedFileIsDocumented) {
-  std::ifstream in(kVariations);
+  std::ifstream in(kVariationsFile);
   std::string line;
   int keys = 0;
   const std::regex leaf("^\\s+[a-z_]+:\\s*\\S.*$");  // an indented key with a value
@@ -291,8 +293,8 @@ TEST(FloorPlanner, PathsGoAroundFurnitureAndKeepTheirEnds) {
 }
 
 TEST(Gait, StanceFeetStayPlantedWhileWalking) {
-  const SceneLibrary library = SceneLibrary::load(std::string(BALA_SOURCE_DIR) + "/config/scenes.yaml");
-  const VariationRanges ranges = loadVariationRanges(kVariations).nominal();
+  const SceneLibrary library = SceneLibrary::load(kScenesFile);
+  const VariationRanges ranges = loadVariationRanges(kVariationsFile).nominal();
   const ClipVariation v = sampleClipVariation(ranges, 5);
   KinematicWorld world = KinematicWorld::referenceRoom(&v);
   ClipPlayer player(library, "walk_across", 5, v, world, world);

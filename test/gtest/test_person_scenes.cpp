@@ -12,24 +12,12 @@
 #include "bala/person/captions.h"
 #include "bala/person/kinematic_world.h"
 #include "bala/person/stream_scheduler.h"
+#include "person_test_data.h"
 
 using namespace bala::person;
+using namespace bala::person::test;
 
 namespace {
-
-const std::string kScenes = std::string(BALA_SOURCE_DIR) + "/config/scenes.yaml";
-const std::string kVariations = std::string(BALA_SOURCE_DIR) + "/config/variations.yaml";
-constexpr double kDt = 1.0 / 30.0;
-
-const SceneLibrary& library() {
-  static const SceneLibrary lib = SceneLibrary::load(kScenes);
-  return lib;
-}
-
-const VariationRanges& ranges() {
-  static const VariationRanges r = loadVariationRanges(kVariations);
-  return r;
-}
 
 struct ClipRun {
   double duration = 0.0;
