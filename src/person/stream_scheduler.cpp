@@ -231,6 +231,37 @@ std::vector<PhaseSpec> StreamScheduler::transitionPhases() {
     }
     phases.push_back(relax);
   }
+  // Pick up what the next scene starts with in hand, where it lies now (not conjured into the hand).
+  for (Hand h : kHands) {
+    const std::string& want = next.setup.held[index(h)];
+    if (want.empty() || actor_.held()[index(h)] == want) continue;
+    const auto object = anchors_.anchor(want);
+    if (!object) continue;  // the world's attach() will have to place it
+    double yaw;
+    const Eigen::Vector2d stand_at = standPoseNear(object->translation(), map, here, &yaw);
+    phases.push_back(walkTo(stand_at, yaw));
+    here = stand_at;
+    PhaseSpec reach = transitionPhase(1.0);
+    HandKey key;
+    key.point = AnchorPoint{want, Eigen::Vector3d::Zero()};
+    reach.hands[index(h)].keys.push_back(key);
+    reach.look = want;
+    phases.push_back(reach);
+    PhaseSpec grasp = transitionPhase(0.3);
+    PhaseEvent e;
+    e.type = EventType::Grasp;
+    e.hand = h;
+    e.object = want;
+    grasp.events.push_back(e);
+    phases.push_back(grasp);
+    PhaseSpec carry = transitionPhase(0.8);
+    HandKey held;
+    held.point = next.start.hands[index(h)]
+                     ? *next.start.hands[index(h)]
+                     : AnchorPoint{"body:base", Eigen::Vector3d(0.3, h == Hand::Left ? 0.2 : -0.2, 1.0)};
+    carry.hands[index(h)].keys.push_back(held);
+    phases.push_back(carry);
+  }
   if (!next.start.visible) {
     if (const auto exit = anchors_.anchor("room_exit")) {
       phases.push_back(walkTo(exit->translation().head<2>(), std::atan2(exit->linear()(1, 0), exit->linear()(0, 0))));

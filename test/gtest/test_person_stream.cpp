@@ -213,6 +213,28 @@ TEST(StreamScheduler, TransitionsPutThingsBackAndKeepWhatTheNextSceneNeeds) {
     EXPECT_TRUE(s.actor().errors().empty());
   }
   {
+    // A scene that starts with the phone in hand, after one that left it on the table: the
+    // transition walks over and picks it up (grasped where it lies, not teleported).
+    KinematicWorld world = KinematicWorld::referenceRoom();
+    StreamScheduler s(library(), ranges(), schedule(ScheduleSpec::Mode::List, {"wave_hand", "put_down_phone"}), world,
+                      world);
+    double max_phone_step = 0.0;
+    Eigen::Vector3d last(NAN, NAN, NAN);
+    bool held_in_transition = false, put_down = false;
+    run(s, 36.0, [&](const StreamScheduler& st) {
+      const Eigen::Vector3d phone = world.bodyPose("phone")->translation();
+      if (!std::isnan(last.x())) max_phone_step = std::max(max_phone_step, (phone - last).norm());
+      last = phone;
+      if (st.groundTruth().scene == "put_down_phone" && st.groundTruth().phase == "transition")
+        held_in_transition = held_in_transition || world.heldBy(Hand::Right) == "phone";
+      if (st.groundTruth().scene == "put_down_phone" && st.groundTruth().phase == "release") put_down = true;
+    });
+    EXPECT_TRUE(held_in_transition);
+    EXPECT_TRUE(put_down);
+    EXPECT_LT(max_phone_step, 0.06);
+    EXPECT_TRUE(s.actor().errors().empty());
+  }
+  {
     // From sitting to walking: the transition stands up first; a seated start sits down.
     KinematicWorld world = KinematicWorld::referenceRoom();
     StreamScheduler s(library(), ranges(), schedule(ScheduleSpec::Mode::List, {"sit_down", "walk_across", "stand_up"}),
