@@ -72,7 +72,7 @@ generate_dynamic_reconfigure_options(cfg/FrameCapture.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_q_core ${PROJECT_NAME}_standin_core
+  LIBRARIES ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_person_core ${PROJECT_NAME}_q_core ${PROJECT_NAME}_standin_core
   CATKIN_DEPENDS baxter_core_msgs dynamic_reconfigure geometry_msgs image_transport message_runtime nodelet pluginlib roscpp roslib sensor_msgs std_msgs std_srvs tf2_ros
   DEPENDS EIGEN3 OpenCV SQLite3
 )
@@ -115,6 +115,37 @@ catkin_install_python(PROGRAMS
 )
 
 # ---------------------------------------------------------------- teachers and demo (rospy)
+
+# ---------------------------------------------------------------- person
+# ROS-free core of the stand-in's person: body, IK, gait, scene scripts, captions,
+# variations, stream scheduler, and the kinematic reference world.
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS})
+add_library(${PROJECT_NAME}_person_core
+  src/person/body_model.cpp
+  src/person/captions.cpp
+  src/person/floor_map.cpp
+  src/person/gait.cpp
+  src/person/kinematic_world.cpp
+  src/person/person_actor.cpp
+  src/person/person_model.cpp
+  src/person/rng.cpp
+  src/person/scene_spec.cpp
+  src/person/stream_scheduler.cpp
+  src/person/two_link_ik.cpp
+  src/person/variations.cpp
+  src/person/walk_plan.cpp
+)
+target_include_directories(${PROJECT_NAME}_person_core SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
+target_compile_options(${PROJECT_NAME}_person_core PRIVATE ${BALA_WARNINGS})
+target_link_libraries(${PROJECT_NAME}_person_core ${YAML_CPP_LIBRARIES})
+
+# Command-line tool: scene list, captions (JSON), timelines, checks, silhouette PNGs, streams.
+add_executable(person_scenes src/person/silhouette.cpp src/person/tools/person_scenes_main.cpp)
+target_compile_options(person_scenes PRIVATE ${BALA_WARNINGS})
+target_compile_definitions(person_scenes PRIVATE BALA_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+target_link_libraries(person_scenes ${PROJECT_NAME}_person_core ${OpenCV_LIBRARIES})
+
+# ---------------------------------------------------------------- teachers (rospy)
 catkin_install_python(PROGRAMS
   scripts/baxter_face
   scripts/console_teacher
@@ -204,12 +235,13 @@ target_link_libraries(bench_standin ${PROJECT_NAME}_standin_core)
 # ---------------------------------------------------------------- install
 install(TARGETS ${PROJECT_NAME}_q_core_py LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(PROGRAMS tools/env_loader.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet ${PROJECT_NAME}_q_core ${PROJECT_NAME}_standin_core
+install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet ${PROJECT_NAME}_person_core ${PROJECT_NAME}_q_core ${PROJECT_NAME}_standin_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS baxter_standin bench_frame_capture bench_q_learner bench_standin frame_capture q_learner standin_snapshot
+install(TARGETS baxter_standin bench_frame_capture bench_q_learner bench_standin frame_capture person_scenes q_learner
+  standin_snapshot
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
@@ -225,6 +257,13 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_frame_capture_core test/gtest/test_frame_capture_core.cpp)
   target_compile_options(test_frame_capture_core PRIVATE ${BALA_WARNINGS})
   target_link_libraries(test_frame_capture_core ${PROJECT_NAME}_frame_capture_core)
+
+  foreach(person_test test_person_body test_person_scenes test_person_stream)
+    catkin_add_gtest(${person_test} test/gtest/${person_test}.cpp)
+    target_compile_options(${person_test} PRIVATE ${BALA_WARNINGS})
+    target_compile_definitions(${person_test} PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(${person_test} ${PROJECT_NAME}_person_core)
+  endforeach()
 
   add_rostest(test/rostest/frame_capture.test DEPENDENCIES frame_capture ${PROJECT_NAME}_frame_capture_nodelet
     ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg)

@@ -50,7 +50,7 @@ who whom which what where when how very just also too not no yet still again
 _AUXILIARIES = frozenset("is are was were be been being am 's 're do does did will would can "
                          "could may might shall should must starts start begins begin keeps "
                          "keep".split())
-_SUBJECTS = frozenset("he she they we you i someone somebody person man woman people "
+_SUBJECTS = frozenset("he she they we you i someone somebody person man woman people guy lady boy girl "
                       "everyone nobody".split())
 _DETERMINERS = frozenset("a an the this that these those his her its their my your our some "
                          "any another each every".split())
