@@ -182,20 +182,9 @@ class KnowledgeNode:
     def on_scene_event(self, msg):
         """Keeps the graph's scene nodes in step with q_learner's columns (its scene_events)."""
         try:
-            if msg.event in (SceneEvent.LEARNED, SceneEvent.REINFORCED):
-                links = [(i, w) for i, w in zip(msg.ids, msg.weights)
-                         if w > 0.0 and self.graph.has(i) and self.graph.node(i).kind != SCENE]
-                scene_id, _, note = self.core.learn_scene(msg.scene_name, [i for i, _ in links],
-                                                          [min(1.0, w) for _, w in links])
-                if msg.event == SceneEvent.LEARNED:
-                    rospy.loginfo("knowledge_node: %s (scene id %d)", note, scene_id)
-            elif msg.event == SceneEvent.FORGOTTEN:
-                self.core.forget_scene(msg.scene_name)
-                rospy.loginfo("knowledge_node: forgot scene %r with the learner", msg.scene_name)
-            elif msg.event == SceneEvent.RESET:
-                for name in list(self.graph.scenes()):
-                    self.core.forget_scene(name)
-                rospy.loginfo("knowledge_node: the learner was reset: forgot every scene")
+            note = self.core.apply_scene_event(msg.event, msg.scene_name, list(msg.ids), list(msg.weights))
+            if note and msg.event != SceneEvent.REINFORCED:
+                rospy.loginfo("knowledge_node: %s", note)
         except BadInput as e:
             self.warn("scene_events", "scene event %d for %r not applied: %s" % (msg.event, msg.scene_name, e))
         except Exception as e:  # the database failed: nothing was applied

@@ -191,3 +191,36 @@ def test_marker_positions_are_fixed_per_node():
     assert node_position(42, NOUN) != node_position(43, NOUN)
     x, y, z = node_position(7, VERB, radius=2.0)
     assert x * x + y * y <= 4.0 + 1e-9 and z > node_position(7, NOUN)[2]
+
+
+def test_scene_events_keep_the_graph_in_step_with_the_learner(core):
+    outputs = []
+    for k in range(10):
+        outputs += frame(core, k, {"table": 0.9, "cloth": 0.8}, {"wipe": 0.9})
+    window = [(e.id, e.weight) for e in outputs[-1].entries]
+    ids, weights = [i for i, _ in window], [w for _, w in window]
+    assert core.apply_scene_event(core.LEARNED, "wipe_table", ids, weights)
+    scenes = core.graph.scenes()
+    assert "wipe_table" in scenes
+    linked = {core.graph.node(i).name for i in core.graph.scene_words(scenes["wipe_table"])}
+    assert {"table", "wipe"} <= linked
+    # a scene id among the rewarded ids is skipped, not linked to itself
+    assert core.apply_scene_event(core.REINFORCED, "wipe_table", ids + [scenes["wipe_table"]], weights + [1.0])
+    core.apply_scene_event(core.FORGOTTEN, "wipe_table")
+    assert "wipe_table" not in core.graph.scenes()
+    with pytest.raises(BadInput):
+        core.apply_scene_event(core.FORGOTTEN, "wipe_table")  # nothing to forget
+    core.apply_scene_event(core.LEARNED, "a", ids, weights)
+    core.apply_scene_event(core.LEARNED, "b", ids, weights)
+    core.apply_scene_event(core.RESET, "")
+    assert not core.graph.scenes()
+    with pytest.raises(BadInput):
+        core.apply_scene_event(9, "x")
+
+
+def test_transfer_priors_are_the_name_words_and_their_associations(core):
+    priors = core.transfer_priors("wipe_table")
+    names = {core.graph.node(i).name: w for i, w in priors}
+    assert names["wipe"] == 1.0 and names["table"] == 1.0
+    assert len(priors) > 2 and all(0.0 < w <= 1.0 for _, w in priors)
+    assert core.transfer_priors("zzqx_qqzz") == []  # words the graph does not know: no priors

@@ -213,6 +213,39 @@ class SceneWordsCore:
                 note += "; name words not in WordNet or the graph: %s" % ", ".join(missing)
             return scene_id, result, note
 
+    # The learner's scene changes (q_learner's scene_events), applied to the graph: the one
+    # place this glue lives, for knowledge_node and the offline evaluation alike.
+    LEARNED, REINFORCED, FORGOTTEN, RESET = 0, 1, 2, 3  # SceneEvent constants
+
+    def apply_scene_event(self, event, name, ids=(), weights=()):
+        """Keeps the graph's scene nodes in step with the Q matrix's columns. Returns a note,
+        or None when nothing changed. LEARNED / REINFORCED link the scene to the rewarded
+        window's word nodes (scene nodes and non-positive weights are skipped), FORGOTTEN
+        removes it, RESET removes every scene. Raises BadInput for a refused change."""
+        with self._lock:
+            if event in (self.LEARNED, self.REINFORCED):
+                links = [(i, w) for i, w in zip(ids, weights)
+                         if w > 0.0 and self.graph.has(i) and self.graph.node(i).kind != SCENE]
+                _, _, note = self.learn_scene(name, [i for i, _ in links], [min(1.0, float(w)) for _, w in links])
+                return note
+            if event == self.FORGOTTEN:
+                self.forget_scene(name)
+                return "forgot scene %r with the learner" % name
+            if event == self.RESET:
+                for scene in list(self.graph.scenes()):
+                    self.forget_scene(scene)
+                return "the learner was reset: forgot every scene"
+            raise BadInput("unknown scene event %r" % (event,))
+
+    def transfer_priors(self, name):
+        """[(id, weight)] for a new scene called `name`: its words (weight 1) and what the graph
+        associates with them, as the q_learner asks knowledge_node's associate service."""
+        try:
+            seeds, associations, _ = self.associate(name.replace("_", " "))
+        except BadInput:
+            return []
+        return [(int(i), float(w)) for i, w in seeds] + [(int(a.id), float(a.weight)) for a in associations]
+
     def forget_scene(self, name):
         with self._lock:
             self._check_scene_name(name)
