@@ -96,6 +96,22 @@ catkin_install_python(PROGRAMS
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
+# ---------------------------------------------------------------- perception (rospy + torch)
+# cnn_node and lstm_node, pretraining, importers and the perception benchmark.
+catkin_install_python(PROGRAMS
+  scripts/bench_perception
+  scripts/cnn_node
+  scripts/import_alexnet
+  scripts/import_msvd
+  scripts/lstm_node
+  scripts/pretrain
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+# The shipped model set (written by `make pretrain`), when there is one.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models)
+  install(DIRECTORY models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+endif()
+
 # ---------------------------------------------------------------- install
 install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -123,6 +139,8 @@ if(CATKIN_ENABLE_TESTING)
     ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg)
 
   add_rostest(test/rostest/teachers.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
+
+  add_rostest(test/rostest/perception.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
 
   # pytest under Debian's /usr/bin/python3, with results in catkin's test_results folder.
   function(add_pytest_suite name path)

@@ -23,6 +23,8 @@ ROOT = os.path.dirname(HERE)
 # Keep each benchmark short (under a minute or two) on the 2-core reference machine.
 BENCHMARKS = {
     "frame_capture": "rosrun bala bench_frame_capture 500",
+    # Python scripts run by path: rosrun finds them twice (scripts/ and devel's relay) and asks.
+    "perception": "scripts/bench_perception --threads 2",
 }
 
 

@@ -1,0 +1,46 @@
+# Parameters of lstm_node (private namespace, ~name): noun vectors -> 80-d verb vector + verb candidates.
+# Every key, its meaning, unit and default.
+
+# Folder of the model set (manifest.json, lstm.pt, verbs.pt, ...). Empty = the package's models/.
+# Must be the set whose CNN cnn_node runs (checked, see check_feature_model). Default: "".
+model_dir: ""
+
+# Input topic (bala/FeatureVector from cnn_node), relative. Default: noun_vector.
+input_topic: noun_vector
+
+# Output topics, relative: the verb vector (bala/FeatureVector, the newest frame's header) and
+# the top-k verb candidates (bala/WordCandidates, kind VERB). Defaults: verb_vector, verb_candidates.
+vector_topic: verb_vector
+candidates_topic: verb_candidates
+
+# Input queue, messages. Noun vectors are small and every frame belongs in the window, so keep
+# a few rather than dropping. Default: 10.
+queue_size: 10
+
+# Output queues, messages. Default: 10.
+publish_queue_size: 10
+
+# Sliding window, frames: each frame, the LSTM runs from a zero state over the newest `window`
+# noun vectors; nothing is published until the window is full. 0 = the window the LSTM was
+# trained with (lstm.pt, recorded in the manifest). Default: 0.
+window: 0
+
+# Seconds between two frames' stamps above which the window is cleared (frames were lost).
+# A stamp older than the previous one (a looped bag) also clears it. Default: 1.0.
+max_gap: 1.0
+
+# Drop noun vectors whose `model` field names a CNN other than the one the LSTM was trained on.
+# Default: true.
+check_feature_model: true
+
+# Number of verb candidates per frame (best first, confidences in [0, 1]). Default: 5.
+top_k: 5
+
+# CPU threads for torch and OpenBLAS. Default: 1 (a window costs well under a millisecond).
+threads: 1
+
+# Device: auto (CUDA when available, else CPU), cpu, or cuda / cuda:N. Default: auto.
+device: auto
+
+# Minimum seconds between two warnings about dropped noun vectors. Default: 5.0.
+warn_throttle: 5.0

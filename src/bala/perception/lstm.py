@@ -1,0 +1,124 @@
+"""The LSTM of the paper's hippocampus pathway: noun vectors over time -> 80-d "verb vector".
+
+VerbLSTM: per-dimension standardisation of the 4096-d noun vector (mean and scale fitted on the
+pretraining features, stored with the weights), then one LSTM layer of 80 units (torch's nn.LSTM,
+gate order i, f, g, o). The verb vector is the LSTM's hidden state after the last frame.
+
+Temporal policy (the node's and the offline tools'): a sliding window of the last W frames
+(W is trained with the model, `window` in lstm.pt; the paper's scene is ~100 frames at 10 Hz).
+Each new frame, the LSTM runs from a zero state over the W newest frames. This is what the LSTM
+was trained on (windows cut from clips), so its input statistics never drift, and a scene change
+is fully forgotten after W frames, with no reset signal needed (the learner sees only frames).
+It stays cheap: each frame's input projection (4096 -> 4x80, the only large product) is computed
+once when the frame arrives and kept; a new window costs only the 80-unit recurrence over W
+cached projections (VerbWindow). The window is cleared when stamps go backwards or jump by more
+than a gap (see bala.ros.lstm_node).
+"""
+import collections
+
+import torch
+import torch.nn as nn
+
+INPUT_DIM = 4096
+HIDDEN = 80
+
+
+class VerbLSTM(nn.Module):
+    def __init__(self, input_dim=INPUT_DIM, hidden=HIDDEN, input_dropout=0.0):
+        super().__init__()
+        self.register_buffer("input_mean", torch.zeros(input_dim))
+        self.register_buffer("input_scale", torch.ones(input_dim))
+        self.dropout = nn.Dropout(input_dropout)
+        self.lstm = nn.LSTM(input_dim, hidden, batch_first=True)
+
+    @property
+    def hidden(self):
+        return self.lstm.hidden_size
+
+    @property
+    def input_dim(self):
+        return self.lstm.input_size
+
+    def forward(self, x):
+        """x: [B, T, 4096] noun vectors -> [B, T, 80] hidden states (the last one is the verb vector)."""
+        x = (x - self.input_mean) * self.input_scale
+        return self.lstm(self.dropout(x))[0]
+
+    def verb_vectors(self, x):
+        return self.forward(x)[:, -1]
+
+    def set_standardisation(self, mean, std, floor=1e-3):
+        with torch.no_grad():
+            self.input_mean.copy_(mean)
+            self.input_scale.copy_(1.0 / torch.clamp(std, min=floor))
+
+    def expected_shapes(self):
+        return {name: tuple(t.shape) for name, t in self.state_dict().items()}
+
+
+class VerbRecurrence:
+    """The LSTM split in two for fast inference: project() each frame once, recur() per window.
+
+    recur() runs torch's fused LSTM kernel on the cached projections through an input weight that
+    is the identity (so no 4096-wide product is repeated); the result equals VerbLSTM's."""
+
+    def __init__(self, model, device=torch.device("cpu")):
+        model = model.eval()
+        hidden = model.hidden
+        with torch.no_grad():
+            w_ih = model.lstm.weight_ih_l0 * model.input_scale[None, :]
+            self.w_proj = w_ih.to(device)  # [4H, D] standardisation folded in
+            self.b_proj = (model.lstm.bias_ih_l0 + model.lstm.bias_hh_l0
+                           - w_ih @ model.input_mean).to(device)
+            recurrence = nn.LSTM(4 * hidden, hidden, batch_first=True)
+            recurrence.weight_ih_l0.copy_(torch.eye(4 * hidden))
+            recurrence.bias_ih_l0.zero_()
+            recurrence.bias_hh_l0.zero_()
+            recurrence.weight_hh_l0.copy_(model.lstm.weight_hh_l0)
+        self.recurrence = recurrence.eval().to(device)
+        self.device = device
+        self.hidden = hidden
+
+    @torch.no_grad()
+    def project(self, noun_vectors):
+        """[N, 4096] -> [N, 4H] input projections."""
+        return torch.addmm(self.b_proj, noun_vectors.to(self.device, torch.float32), self.w_proj.t())
+
+    @torch.no_grad()
+    def recur(self, projections):
+        """[B, T, 4H] -> [B, H] hidden state after the last step, from a zero state."""
+        return self.recurrence(projections)[0][:, -1]
+
+    @torch.no_grad()
+    def windows(self, noun_vectors, window):
+        """Every full window of one sequence: [T, 4096] -> [T - W + 1, H] verb vectors (batched)."""
+        projections = self.project(noun_vectors)
+        count = projections.shape[0] - window + 1
+        if count <= 0:
+            return torch.zeros(0, self.hidden)
+        stacked = projections.unfold(0, window, 1).permute(0, 2, 1)  # [count, W, 4H]
+        return self.recur(stacked.contiguous()).cpu()
+
+
+class VerbWindow:
+    """Streaming state of the sliding-window policy: push one noun vector, get the verb vector
+    once W frames are in the window (None before)."""
+
+    def __init__(self, recurrence, window):
+        if window < 1:
+            raise ValueError("window must be >= 1 frame, got %d" % window)
+        self.recurrence = recurrence
+        self.window = int(window)
+        self.projections = collections.deque(maxlen=self.window)
+
+    def __len__(self):
+        return len(self.projections)
+
+    def reset(self):
+        self.projections.clear()
+
+    def push(self, noun_vector):
+        self.projections.append(self.recurrence.project(noun_vector.reshape(1, -1))[0])
+        if len(self.projections) < self.window:
+            return None
+        return self.recurrence.recur(torch.stack(tuple(self.projections)).unsqueeze(0))[0].cpu()

@@ -1,0 +1,652 @@
+"""Pretraining of the perception models on a clip corpus: deterministic, resumable, 2 cores.
+
+Stages (each one's results go to the work folder; a rerun resumes after the last finished step):
+  1. cnn       the CNN with BN and a temporary multi-label noun head on a pool of frames per clip
+               (labels: per-frame `visible` nouns, bala.perception.labels); one checkpoint per
+               epoch; BN folded and the head dropped at the end. Skipped with --cnn-weights FILE
+               (an imported CNN, e.g. scripts/import_alexnet).
+  2. features  the 4096-d noun vector of every frame of every clip (pretraining and held-out),
+               computed once with the inference encoder and cached (float16, one file per clip).
+  3. lstm      the LSTM on windows of W cached noun vectors, predicting the clip's caption verbs
+               through a temporary head; one checkpoint per epoch.
+  4. vocab     noun and verb vocabularies: caption lemmas with prototypes and calibrations.
+  5. eval      held-out metrics: noun top-1 per frame, verb top-1 per window (and baselines).
+  6. write     weights, vocabularies and manifest.json into the output folder.
+
+Every random choice comes from generators seeded by (seed, stage, epoch), so a run is
+reproducible, and a resumed run equals an uninterrupted one.
+"""
+import argparse
+import dataclasses
+import json
+import math
+import os
+import platform
+import sys
+import time
+
+import numpy as np
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+
+from bala.perception import cnn as cnn_module
+from bala.perception import labels as labels_module
+from bala.perception import lstm as lstm_module
+from bala.perception import model_files
+from bala.perception.corpus import Corpus, CorpusError
+from bala.perception.runtime import set_threads
+from bala.perception.vocabulary import build_vocabulary
+
+try:
+    from tqdm import tqdm
+except ImportError:  # python3-tqdm is in the package list; keep working without bars
+    def tqdm(iterable=None, **_):
+        return iterable
+
+# Documented seed ranges (doc/corpus_format.md); checked when a corpus states its range.
+PRETRAIN_SEEDS = (0, 99999)
+HELDOUT_SEEDS = (100000, 199999)
+
+
+@dataclasses.dataclass
+class PretrainConfig:
+    corpus: str
+    heldout: str
+    out: str = "models"
+    work: str = "data/pretrain_work"
+    name: str = "bala-standin"
+    seed: int = 0
+    threads: int = 2
+    progress: bool = True
+    variant: str = "bala"
+    cnn_weights: str = ""  # an imported CNN file: skips stage 1
+    cnn_epochs: int = 4
+    cnn_pool_per_clip: int = 24  # frames per clip kept for CNN training (spread over the clip)
+    cnn_frames_per_clip: int = 12  # of those, frames per clip per epoch
+    cnn_batch: int = 32
+    cnn_lr: float = 1e-3
+    min_visible: float = 0.002  # a noun counts as in view from this fraction of the image's pixels
+    feature_batch: int = 16
+    lstm_window: int = 40
+    lstm_epochs: int = 24
+    lstm_windows_per_clip: int = 8
+    lstm_batch: int = 64
+    lstm_lr: float = 2e-3
+    lstm_input_dropout: float = 0.2
+    min_word_clips: int = 2  # a caption word needs this many clips to become a class / vocabulary word
+    vocab_frame_stride: int = 2  # noun prototypes from every n-th frame
+    store_dtype: str = "float32"
+    commands: tuple = ()  # commands that produced the corpora (recorded in the manifest)
+
+    def stage_key(self, stage):
+        """The settings a stage's results depend on (a resumed stage must match them)."""
+        common = ["seed", "min_visible", "min_word_clips"]
+        fields = {"cnn": common + ["variant", "cnn_weights", "cnn_epochs", "cnn_pool_per_clip",
+                                   "cnn_frames_per_clip", "cnn_batch", "cnn_lr"],
+                  "lstm": common + ["variant", "cnn_weights", "cnn_epochs", "cnn_pool_per_clip",
+                                    "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "lstm_window", "lstm_epochs",
+                                    "lstm_windows_per_clip", "lstm_batch", "lstm_lr", "lstm_input_dropout"]}[stage]
+        return {f: getattr(self, f) for f in fields}
+
+
+class PretrainError(RuntimeError):
+    pass
+
+
+def _log(message):
+    print("pretrain: %s" % message, file=sys.stderr, flush=True)
+
+
+def _rng(*key):
+    return np.random.default_rng([int(k) for k in key])
+
+
+def _torch_seed(*key):
+    torch.manual_seed(int(_rng(*key).integers(0, 2 ** 62)))
+
+
+def _atomic_save(data, path):
+    torch.save(data, path + ".tmp")
+    os.replace(path + ".tmp", path)
+
+
+def _optimizer_tensors(optimizer):
+    """The optimizer's per-parameter state only: its hyperparameters are floats, which torch 1.13's
+    weights_only loader cannot read, and they come from the config anyway."""
+    return optimizer.state_dict()["state"]
+
+
+def _restore_optimizer(optimizer, state):
+    full = optimizer.state_dict()
+    full["state"] = state
+    optimizer.load_state_dict(full)
+
+
+def _cosine_lr(base, step, total):
+    return base * 0.5 * (1.0 + math.cos(math.pi * min(step, total) / max(total, 1)))
+
+
+class CorpusLabels:
+    """Caption words and visibility of every clip of a corpus."""
+
+    def __init__(self, corpus, progress):
+        self.corpus = corpus
+        self.metas = []
+        self.words = []
+        self.visibility = []
+        for clip in tqdm(corpus.clips, desc="labels %s" % os.path.basename(corpus.root), disable=not progress,
+                         leave=False):
+            meta = corpus.meta(clip)
+            self.metas.append(meta)
+            self.words.append(labels_module.ClipWords(meta.get("captions") or clip.captions))
+            self.visibility.append(labels_module.frame_visibility(meta))
+
+
+class Pretrainer:
+    def __init__(self, config):
+        self.config = config
+        self.train = Corpus(config.corpus)
+        self.heldout = Corpus(config.heldout)
+        self._check_corpora()
+        os.makedirs(config.work, exist_ok=True)
+        self.timing = {}
+        self.train_labels = CorpusLabels(self.train, config.progress)
+        self.heldout_labels = CorpusLabels(self.heldout, config.progress)
+        self.noun_classes, self.noun_class_source = labels_module.cnn_classes(
+            self.train_labels.visibility, self.train_labels.words, config.min_word_clips)
+        self.noun_words, self.noun_counts = labels_module.frequent_words(self.train_labels.words, "nouns",
+                                                                         config.min_word_clips)
+        self.verb_words, self.verb_counts = labels_module.frequent_words(self.train_labels.words, "verbs",
+                                                                         config.min_word_clips)
+        if not self.noun_classes or not self.verb_words:
+            raise PretrainError("%s: the captions give %d noun classes and %d verbs (min_word_clips=%d); need both"
+                                % (self.train.index_path, len(self.noun_classes), len(self.verb_words),
+                                   config.min_word_clips))
+        shortest = min(c.frames for c in self.train.clips + self.heldout.clips)
+        if shortest < config.lstm_window:
+            raise PretrainError("the shortest clip has %d frames, fewer than the LSTM window %d (--window)"
+                                % (shortest, config.lstm_window))
+        _log("%d pretraining clips, %d held-out clips; %d CNN noun classes (from %s), %d noun words, %d verbs"
+             % (len(self.train.clips), len(self.heldout.clips), len(self.noun_classes), self.noun_class_source,
+                len(self.noun_words), len(self.verb_words)))
+
+    # ------------------------------------------------------------ checks and bookkeeping
+    def _check_corpora(self):
+        overlap = {c.id for c in self.train.clips} & {c.id for c in self.heldout.clips}
+        if overlap:
+            raise PretrainError("held-out corpus %s shares %d clip ids with the pretraining corpus (e.g. %s)"
+                                % (self.heldout.root, len(overlap), sorted(overlap)[0]))
+        a, b = self.train.seed_range, self.heldout.seed_range
+        if a and b and not (a[1] < b[0] or b[1] < a[0]):
+            raise PretrainError("seed ranges overlap: pretraining %s, held-out %s" % (a, b))
+        for name, corpus, documented in (("pretraining", self.train, PRETRAIN_SEEDS),
+                                         ("held-out", self.heldout, HELDOUT_SEEDS)):
+            r = corpus.seed_range
+            if r and corpus.source == "standin" and not (documented[0] <= r[0] and r[1] <= documented[1]):
+                _log("warning: %s seeds %s are outside the documented range %s" % (name, r, documented))
+        for corpus in (self.train, self.heldout):
+            if (corpus.width, corpus.height) != (cnn_module.INPUT_SIZE, cnn_module.INPUT_SIZE):
+                raise PretrainError("%s: frames are %dx%d, the CNN takes %dx%d (re-export or re-import at 227)"
+                                    % (corpus.index_path, corpus.width, corpus.height, cnn_module.INPUT_SIZE,
+                                       cnn_module.INPUT_SIZE))
+
+    def _stage_dir(self, stage):
+        path = os.path.join(self.config.work, stage)
+        os.makedirs(path, exist_ok=True)
+        key = {"settings": self.config.stage_key(stage), "corpus": self.train.sha256()}
+        key_path = os.path.join(path, "settings.json")
+        if os.path.exists(key_path):
+            with open(key_path) as stream:
+                previous = json.load(stream)
+            if previous != key:
+                differ = sorted(k for k in set(previous["settings"]) | set(key["settings"])
+                                if previous["settings"].get(k) != key["settings"].get(k))
+                if previous["corpus"] != key["corpus"]:
+                    differ.append("corpus")
+                raise PretrainError("%s holds a %s stage made with other settings (%s); remove it or choose "
+                                    "another --work folder" % (path, stage, ", ".join(differ)))
+        else:
+            with open(key_path, "w") as stream:
+                json.dump(key, stream, indent=1, sort_keys=True)
+        return path
+
+    @staticmethod
+    def _latest_epoch(folder, epochs):
+        for epoch in range(epochs, 0, -1):
+            if os.path.exists(os.path.join(folder, "epoch_%03d.pt" % epoch)):
+                return epoch
+        return 0
+
+    # ------------------------------------------------------------ stage 1: CNN
+    def _frame_pool(self, folder):
+        """A fixed pool of frames per clip (uint8 memmap) with the CNN's targets and masks."""
+        cfg = self.config
+        pool_path = os.path.join(folder, "pool.u8")
+        labels_path = os.path.join(folder, "pool_labels.pt")
+        size = cnn_module.INPUT_SIZE
+        entries = []
+        for number, clip in enumerate(self.train.clips):
+            count = min(cfg.cnn_pool_per_clip, clip.frames)
+            rng = _rng(cfg.seed, 1, number)
+            edges = np.linspace(0, clip.frames, count + 1)
+            picks = [int(rng.integers(int(edges[i]), max(int(edges[i]) + 1, int(edges[i + 1]))))
+                     for i in range(count)]
+            entries += [(number, p) for p in picks]
+        if os.path.exists(labels_path):
+            data = torch.load(labels_path, weights_only=True)
+            pool = np.memmap(pool_path, np.uint8, "r", shape=(len(entries), size, size, 3))
+            return pool, data["targets"], data["masks"]
+        pool = np.memmap(pool_path, np.uint8, "w+", shape=(len(entries), size, size, 3))
+        targets, masks = [], []
+        row = 0
+        by_clip = {}
+        for number, frame in entries:
+            by_clip.setdefault(number, []).append(frame)
+        for number in tqdm(sorted(by_clip), desc="cnn frame pool", disable=not cfg.progress):
+            clip = self.train.clips[number]
+            frames = self.train.frames(clip)
+            for frame in by_clip[number]:
+                pool[row] = frames[frame]
+                target, mask = labels_module.cnn_targets(self.noun_classes, self.train_labels.visibility[number][frame],
+                                                         self.train_labels.words[number], cfg.min_visible)
+                targets.append(target)
+                masks.append(mask)
+                row += 1
+        pool.flush()
+        targets = torch.tensor(targets)
+        masks = torch.tensor(masks)
+        _atomic_save({"targets": targets, "masks": masks}, labels_path)
+        return pool, targets, masks
+
+    def train_cnn(self):
+        """Returns the path of the trained (or imported) CNN file."""
+        cfg = self.config
+        if cfg.cnn_weights:
+            model_files.load_cnn_file(cfg.cnn_weights)  # fail early if it is not a usable CNN file
+            return cfg.cnn_weights
+        folder = self._stage_dir("cnn")
+        final = os.path.join(folder, "cnn.pt")
+        if os.path.exists(final):
+            _log("cnn: done before (%s)" % final)
+            return final
+        started = time.time()
+        pool, targets, masks = self._frame_pool(folder)
+        _torch_seed(cfg.seed, 10)
+        model = cnn_module.NounCNNTrainer(len(self.noun_classes), cfg.variant)  # seeded initialisation
+        model = model.to(memory_format=torch.channels_last)
+        optimizer = torch.optim.AdamW(model.parameters(), lr=cfg.cnn_lr, weight_decay=1e-4)
+        rows_of_clip = self._pool_rows()
+        steps_per_epoch = math.ceil(sum(min(cfg.cnn_frames_per_clip, len(r)) for r in rows_of_clip) / cfg.cnn_batch)
+        total_steps = steps_per_epoch * cfg.cnn_epochs
+        start_epoch = self._latest_epoch(folder, cfg.cnn_epochs)
+        if start_epoch:
+            state = torch.load(os.path.join(folder, "epoch_%03d.pt" % start_epoch), weights_only=True)
+            model.load_state_dict(state["model"])
+            _restore_optimizer(optimizer, state["optimizer"])
+            _log("cnn: resuming after epoch %d of %d" % (start_epoch, cfg.cnn_epochs))
+        for epoch in range(start_epoch + 1, cfg.cnn_epochs + 1):
+            rng = _rng(cfg.seed, 11, epoch)
+            _torch_seed(cfg.seed, 12, epoch)
+            chosen = []
+            for rows in rows_of_clip:
+                chosen += list(rng.choice(rows, size=min(cfg.cnn_frames_per_clip, len(rows)), replace=False))
+            chosen = np.array(chosen)[rng.permutation(len(chosen))]
+            flips = rng.random(len(chosen)) < 0.5
+            model.train()
+            bar = tqdm(range(steps_per_epoch), desc="cnn epoch %d/%d" % (epoch, cfg.cnn_epochs),
+                       disable=not cfg.progress)
+            running = None
+            for step in bar:
+                rows = chosen[step * cfg.cnn_batch:(step + 1) * cfg.cnn_batch]
+                batch = np.stack([pool[r][:, ::-1] if f else pool[r] for r, f in
+                                  zip(rows, flips[step * cfg.cnn_batch:(step + 1) * cfg.cnn_batch])])
+                x = cnn_module.normalise(batch).contiguous(memory_format=torch.channels_last)
+                y, m = targets[rows], masks[rows]
+                global_step = (epoch - 1) * steps_per_epoch + step
+                for group in optimizer.param_groups:
+                    group["lr"] = _cosine_lr(cfg.cnn_lr, global_step, total_steps)
+                logits = model(x)
+                loss = (F.binary_cross_entropy_with_logits(logits, y, reduction="none") * m).sum() / m.sum().clamp(min=1)
+                optimizer.zero_grad(set_to_none=True)
+                loss.backward()
+                optimizer.step()
+                running = loss.item() if running is None else 0.9 * running + 0.1 * loss.item()
+                if hasattr(bar, "set_postfix"):
+                    bar.set_postfix(loss="%.4f" % running)
+            _atomic_save({"model": model.state_dict(), "optimizer": _optimizer_tensors(optimizer), "epoch": epoch},
+                         os.path.join(folder, "epoch_%03d.pt" % epoch))
+            _log("cnn: epoch %d/%d, training loss %.4f" % (epoch, cfg.cnn_epochs, running))
+        model.eval()
+        folded = cnn_module.fold_batch_norm(model.to(memory_format=torch.contiguous_format))
+        model_files.save_cnn(final, folded)
+        self.timing["cnn_s"] = round(time.time() - started, 1)
+        return final
+
+    def _pool_rows(self):
+        rows, start = [], 0
+        for clip in self.train.clips:
+            count = min(self.config.cnn_pool_per_clip, clip.frames)
+            rows.append(list(range(start, start + count)))
+            start += count
+        return rows
+
+    # ------------------------------------------------------------ stage 2: features
+    def extract_features(self, cnn_path):
+        """Noun vectors of every frame: {split: [float16 tensor [T, 4096] per clip]}."""
+        cfg = self.config
+        cnn_sha = model_files.file_sha256(cnn_path)
+        folder = os.path.join(cfg.work, "features", cnn_sha[:16])
+        encoder = None
+        started = time.time()
+        result = {}
+        for split, corpus in (("train", self.train), ("heldout", self.heldout)):
+            os.makedirs(os.path.join(folder, split), exist_ok=True)
+            vectors = []
+            for clip in tqdm(corpus.clips, desc="features %s" % split, disable=not cfg.progress):
+                path = os.path.join(folder, split, clip.id + ".pt")
+                if os.path.exists(path):
+                    vectors.append(torch.load(path, weights_only=True))
+                    continue
+                if encoder is None:
+                    encoder = cnn_module.NounEncoder(model_files.load_cnn_file(cnn_path))
+                frames = corpus.frames(clip)
+                parts = [encoder.encode(frames[i:i + cfg.feature_batch])
+                         for i in range(0, len(frames), cfg.feature_batch)]
+                clip_vectors = torch.cat(parts).half()
+                _atomic_save(clip_vectors, path)
+                vectors.append(clip_vectors)
+            result[split] = vectors
+        if encoder is not None:
+            self.timing["features_s"] = round(time.time() - started, 1)
+        return result, cnn_sha
+
+    # ------------------------------------------------------------ stage 3: LSTM
+    def train_lstm(self, features, cnn_sha):
+        cfg = self.config
+        folder = self._stage_dir("lstm")
+        folder = os.path.join(folder, cnn_sha[:16])
+        os.makedirs(folder, exist_ok=True)
+        final = os.path.join(folder, "lstm_final.pt")
+        window = cfg.lstm_window
+        targets = torch.tensor([labels_module.verb_positives(self.verb_words, w) for w in self.train_labels.words],
+                               dtype=torch.float32)
+        _torch_seed(cfg.seed, 20)
+        model = lstm_module.VerbLSTM(input_dropout=cfg.lstm_input_dropout)
+        head = nn.Linear(model.hidden, len(self.verb_words))
+        train = features["train"]
+        total = sum(v.shape[0] for v in train)
+        mean = sum(v.double().sum(0) for v in train) / total
+        var = sum(((v.double() - mean) ** 2).sum(0) for v in train) / total
+        model.set_standardisation(mean.float(), var.sqrt().float())
+        if os.path.exists(final):
+            model.load_state_dict(torch.load(final, weights_only=True))
+            _log("lstm: done before (%s)" % final)
+            return model.eval()
+        started = time.time()
+        parameters = list(model.parameters()) + list(head.parameters())
+        optimizer = torch.optim.AdamW(parameters, lr=cfg.lstm_lr, weight_decay=1e-4)
+        per_epoch = len(train) * cfg.lstm_windows_per_clip
+        steps_per_epoch = math.ceil(per_epoch / cfg.lstm_batch)
+        total_steps = steps_per_epoch * cfg.lstm_epochs
+        start_epoch = self._latest_epoch(folder, cfg.lstm_epochs)
+        if start_epoch:
+            state = torch.load(os.path.join(folder, "epoch_%03d.pt" % start_epoch), weights_only=True)
+            model.load_state_dict(state["model"])
+            head.load_state_dict(state["head"])
+            _restore_optimizer(optimizer, state["optimizer"])
+            _log("lstm: resuming after epoch %d of %d" % (start_epoch, cfg.lstm_epochs))
+        bar = tqdm(range(start_epoch + 1, cfg.lstm_epochs + 1), desc="lstm epochs", disable=not cfg.progress)
+        for epoch in bar:
+            rng = _rng(cfg.seed, 21, epoch)
+            _torch_seed(cfg.seed, 22, epoch)
+            samples = [(c, int(rng.integers(0, train[c].shape[0] - window + 1)))
+                       for c in range(len(train)) for _ in range(cfg.lstm_windows_per_clip)]
+            order = rng.permutation(len(samples))
+            model.train()
+            losses = []
+            for step in range(steps_per_epoch):
+                chosen = [samples[i] for i in order[step * cfg.lstm_batch:(step + 1) * cfg.lstm_batch]]
+                x = torch.stack([train[c][s:s + window] for c, s in chosen]).float()
+                y = targets[[c for c, _ in chosen]]
+                global_step = (epoch - 1) * steps_per_epoch + step
+                for group in optimizer.param_groups:
+                    group["lr"] = _cosine_lr(cfg.lstm_lr, global_step, total_steps)
+                loss = F.binary_cross_entropy_with_logits(head(model.verb_vectors(x)), y)
+                optimizer.zero_grad(set_to_none=True)
+                loss.backward()
+                nn.utils.clip_grad_norm_(parameters, 1.0)
+                optimizer.step()
+                losses.append(loss.item())
+            if hasattr(bar, "set_postfix"):
+                bar.set_postfix(loss="%.4f" % np.mean(losses))
+            _atomic_save({"model": model.state_dict(), "head": head.state_dict(),
+                          "optimizer": _optimizer_tensors(optimizer), "epoch": epoch},
+                         os.path.join(folder, "epoch_%03d.pt" % epoch))
+            if epoch == cfg.lstm_epochs:
+                _log("lstm: epoch %d/%d, training loss %.4f" % (epoch, cfg.lstm_epochs, float(np.mean(losses))))
+        _atomic_save(model.state_dict(), final)
+        self.timing["lstm_s"] = round(time.time() - started, 1)
+        return model.eval()
+
+    # ------------------------------------------------------------ stage 4: vocabularies
+    def _noun_samples(self, labels, vectors, stride):
+        rows, positives = [], []
+        for number, clip_vectors in enumerate(vectors):
+            for frame in range(0, clip_vectors.shape[0], stride):
+                rows.append(clip_vectors[frame])
+                positives.append(labels_module.noun_positives(self.noun_words, labels.visibility[number][frame],
+                                                              labels.words[number], self.config.min_visible))
+        return torch.stack(rows).float(), torch.tensor(positives, dtype=torch.bool)
+
+    def _verb_samples(self, labels, vectors, recurrence, last_only=False):
+        rows, positives, clip_of = [], [], []
+        for number, clip_vectors in enumerate(vectors):
+            verbs = recurrence.windows(clip_vectors.float(), self.config.lstm_window)
+            if last_only:
+                verbs = verbs[-1:]
+            rows.append(verbs)
+            positives += [labels_module.verb_positives(self.verb_words, labels.words[number])] * verbs.shape[0]
+            clip_of += [number] * verbs.shape[0]
+        return torch.cat(rows), torch.tensor(positives, dtype=torch.bool), clip_of
+
+    def build_vocabularies(self, features, lstm):
+        cfg = self.config
+        started = time.time()
+        vectors, positives = self._noun_samples(self.train_labels, features["train"], cfg.vocab_frame_stride)
+        nouns = build_vocabulary("noun", self.noun_words, vectors, positives, self.noun_counts, seed=cfg.seed)
+        recurrence = lstm_module.VerbRecurrence(lstm)
+        verb_vectors, verb_positive, _ = self._verb_samples(self.train_labels, features["train"], recurrence)
+        verbs = build_vocabulary("verb", self.verb_words, verb_vectors, verb_positive, self.verb_counts, seed=cfg.seed)
+        majority = {"noun": nouns.words[int(torch.argmax(positives[:, [self.noun_words.index(w) for w in nouns.words]]
+                                                         .sum(0)))],
+                    "verb": verbs.words[int(torch.argmax(verb_positive[:, [self.verb_words.index(w) for w in verbs.words]]
+                                                         .sum(0)))]}
+        self.timing["vocab_s"] = round(time.time() - started, 1)
+        return nouns, verbs, majority
+
+    # ------------------------------------------------------------ stage 5: held-out evaluation
+    def evaluate(self, features, lstm, nouns, verbs, majority):
+        cfg = self.config
+        started = time.time()
+        metrics = {}
+        vectors, positives = self._noun_samples(self.heldout_labels, features["heldout"], 1)
+        positives = positives[:, [self.noun_words.index(w) for w in nouns.words]]
+        metrics.update(top1_metrics("noun", nouns.confidences(vectors), positives, nouns.words.index(majority["noun"])))
+        recurrence = lstm_module.VerbRecurrence(lstm)
+        for suffix, last_only in (("", False), ("_clip_end", True)):
+            verb_vectors, verb_positive, _ = self._verb_samples(self.heldout_labels, features["heldout"], recurrence,
+                                                                last_only)
+            verb_positive = verb_positive[:, [self.verb_words.index(w) for w in verbs.words]]
+            result = top1_metrics("verb", verbs.confidences(verb_vectors), verb_positive,
+                                  verbs.words.index(majority["verb"]))
+            metrics.update({k.replace("verb_", "verb%s_" % suffix, 1) if suffix else k: v for k, v in result.items()})
+        metrics["noun_majority_word"] = majority["noun"]
+        metrics["verb_majority_word"] = majority["verb"]
+        metrics["heldout_clips"] = len(self.heldout.clips)
+        self.timing["eval_s"] = round(time.time() - started, 1)
+        return metrics
+
+    # ------------------------------------------------------------ stage 6: output
+    def write(self, cnn_path, cnn_sha, lstm, nouns, verbs, metrics, started):
+        cfg = self.config
+        dtype = {"float32": torch.float32, "float16": torch.float16}[cfg.store_dtype]
+        os.makedirs(cfg.out, exist_ok=True)
+        cnn = model_files.load_cnn_file(cnn_path)
+        files = {"cnn": model_files.save_cnn(os.path.join(cfg.out, "cnn.pt"), cnn, dtype)}
+        # The LSTM names the CNN it was trained on (the file as written, so the node can check).
+        files["lstm"] = model_files.save_lstm(os.path.join(cfg.out, "lstm.pt"), lstm, cfg.lstm_window,
+                                              files["cnn"]["sha256"], dtype)
+        files["nouns"] = model_files.save_vocabulary(os.path.join(cfg.out, "nouns.pt"), nouns, dtype)
+        files["verbs"] = model_files.save_vocabulary(os.path.join(cfg.out, "verbs.pt"), verbs, dtype)
+        self.timing["total_s"] = round(time.time() - started, 1)
+        manifest = {
+            "format": model_files.MANIFEST_FORMAT,
+            "name": cfg.name,
+            "created": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+            "files": files,
+            "total_bytes": sum(f["bytes"] for f in files.values()),
+            "cnn": {"variant": cnn.variant, "input_size": cnn_module.INPUT_SIZE, "output_dim": cnn_module.OUTPUT_DIM,
+                    "normalisation": {"mean": list(cnn_module.MEAN), "std": list(cnn_module.STD),
+                                      "formula": "(rgb / 255 - mean) / std per channel; RGB; NCHW; 227x227"},
+                    "source": ("imported: %s (sha256 %s)" % (cfg.cnn_weights, cnn_sha)) if cfg.cnn_weights
+                    else "trained by bala.perception.pretrain (BN folded, noun head dropped)",
+                    "training_classes": self.noun_classes, "training_labels": self.noun_class_source},
+            "lstm": {"input_dim": lstm_module.INPUT_DIM, "hidden": lstm_module.HIDDEN, "window": cfg.lstm_window,
+                     "policy": "sliding window of the last `window` frames, from a zero state each frame",
+                     "training_classes": self.verb_words},
+            "vocabularies": {"nouns": len(nouns), "verbs": len(verbs)},
+            "data": {"pretraining": _corpus_record(self.train), "heldout": _corpus_record(self.heldout),
+                     "seed_ranges": {"pretraining": list(PRETRAIN_SEEDS), "heldout": list(HELDOUT_SEEDS)}},
+            "seed": cfg.seed,
+            "config": {k: v for k, v in dataclasses.asdict(self.config).items() if k not in ("commands", "progress")},
+            "commands": list(cfg.commands) + [" ".join(["scripts/pretrain"] + sys.argv[1:])
+                                              if os.path.basename(sys.argv[0]) == "pretrain" else "bala.perception.pretrain"],
+            "metrics": metrics,
+            "timing": self.timing,
+            "software": {"torch": torch.__version__, "numpy": np.__version__, "python": platform.python_version(),
+                         "threads": cfg.threads},
+        }
+        path = model_files.write_manifest(cfg.out, manifest)
+        return path, manifest
+
+    def run(self):
+        started = time.time()
+        cnn_path = self.train_cnn()
+        features, cnn_sha = self.extract_features(cnn_path)
+        lstm = self.train_lstm(features, cnn_sha)
+        nouns, verbs, majority = self.build_vocabularies(features, lstm)
+        metrics = self.evaluate(features, lstm, nouns, verbs, majority)
+        path, manifest = self.write(cnn_path, cnn_sha, lstm, nouns, verbs, metrics, started)
+        return path, manifest
+
+
+def _corpus_record(corpus):
+    return {"path": os.path.relpath(corpus.root), "index_sha256": corpus.sha256(), "source": corpus.source,
+            "seed_range": corpus.seed_range, "clips": len(corpus.clips), "frames": sum(c.frames for c in corpus.clips),
+            "scenes": sorted({c.scene for c in corpus.clips if c.scene}),
+            "variations": corpus.index.get("variations")}
+
+
+def average_precision(scores, positives):
+    """Mean over columns with a positive of the average precision of ranking rows by score."""
+    values = []
+    for column in range(scores.shape[1]):
+        truth = positives[:, column]
+        if not truth.any():
+            continue
+        order = torch.argsort(scores[:, column], descending=True)
+        hits = truth[order].float()
+        precision = torch.cumsum(hits, 0) / torch.arange(1, len(hits) + 1)
+        values.append(float((precision * hits).sum() / hits.sum()))
+    return float(np.mean(values)) if values else float("nan")
+
+
+def r_precision(confidences, positives):
+    """Mean over samples of the fraction of positives among the sample's top-|positives| words."""
+    counts = positives.sum(1)
+    order = torch.argsort(confidences, 1, descending=True)
+    ranked = torch.gather(positives, 1, order).float()
+    within = torch.arange(positives.shape[1])[None, :] < counts[:, None]
+    return float(((ranked * within).sum(1) / counts.clamp(min=1)).mean())
+
+
+def top1_metrics(kind, confidences, positives, majority_index):
+    """Top-1 accuracy (the most confident word describes the sample) with the constant-word baseline
+    (always the word with the most pretraining samples), and two ranking metrics a constant word
+    cannot game: mean average precision per word, and R-precision per sample."""
+    has_label = positives.any(1)
+    confidences, positives = confidences[has_label], positives[has_label]
+    top = torch.argmax(confidences, 1)
+    empty = not len(top)
+    top1 = float("nan") if empty else positives[torch.arange(len(top)), top].float().mean().item()
+    majority = float("nan") if empty else positives[:, majority_index].float().mean().item()
+    return {"%s_top1" % kind: round(top1, 4), "%s_top1_majority_baseline" % kind: round(majority, 4),
+            "%s_map" % kind: round(average_precision(confidences, positives), 4),
+            "%s_rprecision" % kind: round(float("nan") if empty else r_precision(confidences, positives), 4),
+            "%s_samples" % kind: int(len(top)), "%s_unlabelled_samples" % kind: int((~has_label).sum())}
+
+
+def parse_args(argv=None):
+    defaults = PretrainConfig(corpus="", heldout="")
+    parser = argparse.ArgumentParser(prog="pretrain", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--corpus", required=True, help="pretraining corpus folder (bala-corpus/1)")
+    parser.add_argument("--heldout", required=True, help="held-out corpus folder (disjoint seeds)")
+    parser.add_argument("--out", default=defaults.out, help="output model folder (default %(default)s)")
+    parser.add_argument("--work", default=defaults.work, help="checkpoints and caches (default %(default)s)")
+    parser.add_argument("--name", default=defaults.name, help="model set name in the manifest")
+    parser.add_argument("--seed", type=int, default=defaults.seed)
+    parser.add_argument("--threads", type=int, default=defaults.threads, help="CPU threads (default %(default)s)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bars")
+    parser.add_argument("--variant", default=defaults.variant, choices=sorted(cnn_module.VARIANTS))
+    parser.add_argument("--cnn-weights", default="", help="use this CNN file (e.g. from import_alexnet) instead of training")
+    parser.add_argument("--cnn-epochs", type=int, default=defaults.cnn_epochs)
+    parser.add_argument("--cnn-pool-per-clip", type=int, default=defaults.cnn_pool_per_clip)
+    parser.add_argument("--cnn-frames-per-clip", type=int, default=defaults.cnn_frames_per_clip)
+    parser.add_argument("--cnn-batch", type=int, default=defaults.cnn_batch)
+    parser.add_argument("--cnn-lr", type=float, default=defaults.cnn_lr)
+    parser.add_argument("--min-visible", type=float, default=defaults.min_visible)
+    parser.add_argument("--window", type=int, default=defaults.lstm_window, help="LSTM window, frames")
+    parser.add_argument("--lstm-epochs", type=int, default=defaults.lstm_epochs)
+    parser.add_argument("--lstm-windows-per-clip", type=int, default=defaults.lstm_windows_per_clip)
+    parser.add_argument("--lstm-batch", type=int, default=defaults.lstm_batch)
+    parser.add_argument("--lstm-lr", type=float, default=defaults.lstm_lr)
+    parser.add_argument("--min-word-clips", type=int, default=defaults.min_word_clips)
+    parser.add_argument("--store-dtype", default=defaults.store_dtype, choices=["float32", "float16"])
+    parser.add_argument("--record-command", action="append", default=[],
+                        help="a command that made the corpora, recorded in the manifest (repeatable)")
+    args = parser.parse_args(argv)
+    return PretrainConfig(corpus=args.corpus, heldout=args.heldout, out=args.out, work=args.work, name=args.name,
+                          seed=args.seed, threads=args.threads, progress=not args.no_progress, variant=args.variant,
+                          cnn_weights=args.cnn_weights, cnn_epochs=args.cnn_epochs,
+                          cnn_pool_per_clip=args.cnn_pool_per_clip, cnn_frames_per_clip=args.cnn_frames_per_clip,
+                          cnn_batch=args.cnn_batch, cnn_lr=args.cnn_lr, min_visible=args.min_visible,
+                          lstm_window=args.window, lstm_epochs=args.lstm_epochs,
+                          lstm_windows_per_clip=args.lstm_windows_per_clip, lstm_batch=args.lstm_batch,
+                          lstm_lr=args.lstm_lr, min_word_clips=args.min_word_clips, store_dtype=args.store_dtype,
+                          commands=tuple(args.record_command))
+
+
+def run(config):
+    _log(set_threads(config.threads))
+    path, manifest = Pretrainer(config).run()
+    return path, manifest
+
+
+def main(argv=None):
+    config = parse_args(argv)
+    try:
+        path, manifest = run(config)
+    except (PretrainError, CorpusError, model_files.ModelFileError) as error:
+        _log("error: %s" % error)
+        return 2
+    metrics = manifest["metrics"]
+    print("held-out: noun top-1 %.4f (constant-word baseline %.4f, mAP %.4f, %d frames); "
+          "verb top-1 %.4f per window (baseline %.4f), %.4f at clip end (%d windows)" % (
+              metrics["noun_top1"], metrics["noun_top1_majority_baseline"], metrics["noun_map"],
+              metrics["noun_samples"], metrics["verb_top1"], metrics["verb_top1_majority_baseline"],
+              metrics["verb_clip_end_top1"], metrics["verb_samples"]))
+    print("wrote %s (%d files, %.1f MB) in %.0f s" % (path, len(manifest["files"]), manifest["total_bytes"] / 1e6,
+                                                     manifest["timing"]["total_s"]))
+    return 0

@@ -1,0 +1,133 @@
+"""Bag-of-words vocabularies of the paper's Eq. (1): words with prototype vectors, and the top-k
+candidate words of a noun vector (4096-d) or a verb vector (80-d) with confidences in [0, 1].
+
+Words are lemmas from the pretraining captions (bala.text). A word's prototype is the mean of the
+unit-normalised vectors of the samples it describes (frames for nouns, windows for verbs, from the
+clips whose captions contain it; see bala.perception.pretrain for which samples exactly).
+
+Scoring a vector v (unit-normalised, like the prototypes), with c the mean of all samples:
+    s_w(v) = cos(v - c, p_w - c)
+p_w - c points from the average scene towards the scenes the word describes (it is proportional
+to the difference of the word's positive and negative means), so words that are in every scene do
+not win by default. The confidence is a per-word logistic calibration of that score,
+    conf_w(v) = sigmoid(a_w * s_w(v) + b_w),
+fitted on the pretraining samples: it estimates the probability that the word applies, so it is
+comparable across words and frames (several nouns can apply to one frame at once).
+"""
+import torch
+
+FORMAT = "bala-vocabulary/1"
+KINDS = ("noun", "verb")
+
+
+def unit(vectors):
+    return vectors / torch.clamp(vectors.norm(dim=-1, keepdim=True), min=1e-12)
+
+
+class Vocabulary:
+    def __init__(self, kind, words, prototypes, center, calibration, clip_counts=None):
+        if kind not in KINDS:
+            raise ValueError("vocabulary kind must be one of %s, got %r" % (KINDS, kind))
+        prototypes = torch.as_tensor(prototypes, dtype=torch.float32)
+        center = torch.as_tensor(center, dtype=torch.float32)
+        calibration = torch.as_tensor(calibration, dtype=torch.float32)
+        if prototypes.ndim != 2 or prototypes.shape[0] != len(words):
+            raise ValueError("prototypes %s do not match %d words" % (tuple(prototypes.shape), len(words)))
+        if center.shape != (prototypes.shape[1],) or calibration.shape != (len(words), 2):
+            raise ValueError("center %s / calibration %s do not match prototypes %s" % (
+                tuple(center.shape), tuple(calibration.shape), tuple(prototypes.shape)))
+        self.kind = kind
+        self.words = list(words)
+        self.ids = {word: i for i, word in enumerate(self.words)}
+        self.prototypes = prototypes
+        self.center = center
+        self.calibration = calibration
+        self.clip_counts = list(clip_counts) if clip_counts is not None else [0] * len(self.words)
+        self._directions = unit(prototypes - center)
+
+    @property
+    def dim(self):
+        return self.prototypes.shape[1]
+
+    def __len__(self):
+        return len(self.words)
+
+    def scores(self, vectors):
+        """[N, D] -> [N, V] cosine scores s_w(v)."""
+        vectors = torch.as_tensor(vectors, dtype=torch.float32)
+        return unit(unit(vectors) - self.center) @ self._directions.t()
+
+    def confidences(self, vectors):
+        """[N, D] -> [N, V] calibrated confidences in [0, 1]."""
+        return torch.sigmoid(self.scores(vectors) * self.calibration[:, 0] + self.calibration[:, 1])
+
+    def top_k(self, vector, k):
+        """One vector -> (ids, words, confidences) of the k most confident words, best first."""
+        confidences = self.confidences(torch.as_tensor(vector).reshape(1, -1))[0]
+        values, ids = torch.topk(confidences, min(int(k), len(self.words)))
+        ids = ids.tolist()
+        return ids, [self.words[i] for i in ids], values.tolist()
+
+    def to_dict(self, dtype=torch.float32):
+        return {"format": FORMAT, "kind": self.kind, "words": self.words, "dim": self.dim,
+                "prototypes": self.prototypes.to(dtype), "center": self.center.to(dtype),
+                "calibration": self.calibration, "clip_counts": [int(c) for c in self.clip_counts]}
+
+    @classmethod
+    def from_dict(cls, data):
+        return cls(data["kind"], data["words"], data["prototypes"].float(), data["center"].float(),
+                   data["calibration"].float(), data.get("clip_counts"))
+
+
+def fit_calibration(scores, labels, iterations=60, ridge=1e-3):
+    """Per-word logistic regression of labels [N, V] (0/1) on scores [N, V]: returns [V, 2] (a, b).
+
+    Newton's method on each word's two parameters at once (vectorised over words); the small ridge
+    keeps a perfectly separated word from diverging."""
+    scores = scores.double()
+    labels = labels.double()
+    words = scores.shape[1]
+    positive = labels.mean(0).clamp(1e-4, 1 - 1e-4)
+    params = torch.stack([torch.full((words,), 4.0, dtype=torch.float64), torch.log(positive / (1 - positive))], 1)
+    for _ in range(iterations):
+        logits = scores * params[:, 0] + params[:, 1]
+        p = torch.sigmoid(logits)
+        r = p - labels
+        w = p * (1 - p)
+        n = scores.shape[0]
+        grad = torch.stack([(r * scores).sum(0), r.sum(0)], 1) / n + ridge * params * torch.tensor([1.0, 0.0],
+                                                                                                   dtype=torch.float64)
+        h_aa = (w * scores * scores).sum(0) / n + ridge
+        h_ab = (w * scores).sum(0) / n
+        h_bb = w.sum(0) / n + 1e-9
+        det = h_aa * h_bb - h_ab * h_ab
+        step_a = (h_bb * grad[:, 0] - h_ab * grad[:, 1]) / det
+        step_b = (h_aa * grad[:, 1] - h_ab * grad[:, 0]) / det
+        step = torch.stack([step_a, step_b], 1).clamp(-10, 10)
+        params = params - step
+        if step.abs().max() < 1e-7:
+            break
+    return params.float()
+
+
+def build_vocabulary(kind, words, vectors, positives, clip_counts=None, calibration_samples=20000, seed=0):
+    """words: V lemmas; vectors: [N, D]; positives: [N, V] bool, which words describe each sample.
+
+    Words with no positive sample are dropped (they have no prototype). The calibration is fitted
+    on at most `calibration_samples` samples (a seeded random subset), which bounds its memory."""
+    vectors = unit(torch.as_tensor(vectors, dtype=torch.float32))
+    positives = torch.as_tensor(positives, dtype=torch.bool)
+    keep = positives.any(0)
+    kept = [i for i in range(len(words)) if keep[i]]
+    words = [words[i] for i in kept]
+    positives = positives[:, kept]
+    counts = [clip_counts[i] for i in kept] if clip_counts is not None else None
+    center = vectors.mean(0)
+    weights = positives.float()
+    prototypes = (weights.t() @ vectors) / weights.sum(0)[:, None]
+    draft = Vocabulary(kind, words, prototypes, center, torch.zeros(len(words), 2), counts)
+    if vectors.shape[0] > calibration_samples:
+        subset = torch.randperm(vectors.shape[0], generator=torch.Generator().manual_seed(seed))[:calibration_samples]
+        vectors, weights = vectors[subset], weights[subset]
+    calibration = fit_calibration(draft.scores(vectors), weights)
+    return Vocabulary(kind, words, prototypes, center, calibration, counts)
