@@ -49,3 +49,43 @@ bench: build
 
 clean:
 	rm -rf $(WS)
+
+# ---------------------------------------------------------------- perception pretraining
+# `make pretrain` exports the stand-in's pretraining and held-out corpora (once; skipped when
+# their index.json exists), then trains the CNN, the LSTM and the vocabularies into models/
+# (scripts/pretrain: deterministic given PRETRAIN_SEED, resumable: rerun it after an interruption).
+# `make pretrain-train CORPUS=DIR HELDOUT=DIR` trains on any existing corpora (stand-in or
+# imported with scripts/import_msvd). Extra options: PRETRAIN_ARGS="--window 50 ...".
+#
+# EXPORT_CMD: the stand-in's offline exporter, called as $(call EXPORT_CMD,FIRST_SEED,LAST_SEED,OUT_DIR):
+# it renders every scene's clips for seeds FIRST_SEED..LAST_SEED into OUT_DIR (doc/corpus_format.md).
+EXPORT_CMD ?= $(error EXPORT_CMD is not wired to the stand-in exporter yet; train on existing corpora with `make pretrain-train CORPUS=DIR HELDOUT=DIR`)
+# Seed ranges (doc/corpus_format.md): pretraining within 0-99,999, held-out within 100,000-199,999.
+# 20 pretraining + 3 held-out clips per scene fit the 45-minute budget on the 2-core machine.
+PRETRAIN_SEEDS ?= 0 19
+HELDOUT_SEEDS ?= 100000 100002
+PRETRAIN_CORPUS ?= data/corpus/pretrain
+HELDOUT_CORPUS ?= data/corpus/heldout
+PRETRAIN_WORK ?= data/pretrain_work
+MODELS ?= models
+PRETRAIN_SEED ?= 0
+PRETRAIN_THREADS ?= 2
+PRETRAIN_ARGS ?=
+PRETRAIN_PY = PYTHONPATH=$(CURDIR)/src $(PYTHON) scripts/pretrain --corpus $(1) --heldout $(2) --out $(MODELS) \
+  --work $(PRETRAIN_WORK) --seed $(PRETRAIN_SEED) --threads $(PRETRAIN_THREADS) $(PRETRAIN_ARGS)
+
+.PHONY: pretrain pretrain-train
+pretrain: setup $(PRETRAIN_CORPUS)/index.json $(HELDOUT_CORPUS)/index.json
+	$(call PRETRAIN_PY,$(PRETRAIN_CORPUS),$(HELDOUT_CORPUS)) --record-command "make pretrain" \
+	  --record-command '$(call EXPORT_CMD,$(word 1,$(PRETRAIN_SEEDS)),$(word 2,$(PRETRAIN_SEEDS)),$(PRETRAIN_CORPUS))' \
+	  --record-command '$(call EXPORT_CMD,$(word 1,$(HELDOUT_SEEDS)),$(word 2,$(HELDOUT_SEEDS)),$(HELDOUT_CORPUS))'
+
+$(PRETRAIN_CORPUS)/index.json:
+	$(call EXPORT_CMD,$(word 1,$(PRETRAIN_SEEDS)),$(word 2,$(PRETRAIN_SEEDS)),$(PRETRAIN_CORPUS))
+
+$(HELDOUT_CORPUS)/index.json:
+	$(call EXPORT_CMD,$(word 1,$(HELDOUT_SEEDS)),$(word 2,$(HELDOUT_SEEDS)),$(HELDOUT_CORPUS))
+
+pretrain-train: setup
+	@[ -n "$(CORPUS)" ] && [ -n "$(HELDOUT)" ] || { echo "usage: make pretrain-train CORPUS=DIR HELDOUT=DIR" >&2; exit 2; }
+	$(call PRETRAIN_PY,$(CORPUS),$(HELDOUT)) --record-command "make pretrain-train CORPUS=$(CORPUS) HELDOUT=$(HELDOUT)"

@@ -22,6 +22,7 @@ import json
 import math
 import os
 import platform
+import shlex
 import sys
 import time
 
@@ -520,8 +521,7 @@ class Pretrainer:
                      "seed_ranges": {"pretraining": list(PRETRAIN_SEEDS), "heldout": list(HELDOUT_SEEDS)}},
             "seed": cfg.seed,
             "config": {k: v for k, v in dataclasses.asdict(self.config).items() if k not in ("commands", "progress")},
-            "commands": list(cfg.commands) + [" ".join(["scripts/pretrain"] + sys.argv[1:])
-                                              if os.path.basename(sys.argv[0]) == "pretrain" else "bala.perception.pretrain"],
+            "commands": list(cfg.commands) + [_this_command()],
             "metrics": metrics,
             "timing": self.timing,
             "software": {"torch": torch.__version__, "numpy": np.__version__, "python": platform.python_version(),
@@ -539,6 +539,21 @@ class Pretrainer:
         metrics = self.evaluate(features, lstm, nouns, verbs, majority)
         path, manifest = self.write(cnn_path, cnn_sha, lstm, nouns, verbs, metrics, started)
         return path, manifest
+
+
+def _this_command():
+    """This process's command line, without the --record-command options (they are listed apart)."""
+    if os.path.basename(sys.argv[0]) != "pretrain":
+        return "bala.perception.pretrain.run(PretrainConfig(...))"
+    args, skip = [], False
+    for arg in sys.argv[1:]:
+        if skip:
+            skip = False
+        elif arg == "--record-command":
+            skip = True
+        elif not arg.startswith("--record-command="):
+            args.append(arg)
+    return shlex.join(["scripts/pretrain"] + args)
 
 
 def _corpus_record(corpus):

@@ -1,0 +1,149 @@
+"""Model files: round trips, and a clear error naming the file for every way a file can be bad."""
+import json
+import os
+import shutil
+
+import pytest
+import torch
+
+from bala.perception import cnn as cnn_module
+from bala.perception import lstm as lstm_module
+from bala.perception import model_files
+from bala.perception.model_files import ModelFileError, ModelSet
+from bala.perception.synthetic import write_untrained_model_set
+
+
+@pytest.fixture(scope="module")
+def model_set(tmp_path_factory):
+    folder = str(tmp_path_factory.mktemp("models"))
+    write_untrained_model_set(folder, seed=1, window=6)
+    return folder
+
+
+def fresh_copy(model_set, tmp_path):
+    target = str(tmp_path / "models")
+    shutil.copytree(model_set, target)
+    return target
+
+
+def test_round_trip_all_parts(model_set):
+    models = ModelSet(model_set)
+    assert isinstance(models.cnn, cnn_module.NounCNN) and models.cnn.variant == "bala"
+    assert isinstance(models.lstm, lstm_module.VerbLSTM) and models.window == 6
+    assert models.nouns.words == ["ball", "box", "table"] and models.nouns.dim == 4096
+    assert models.verbs.dim == 80 and len(models.verbs) == 4
+    assert models.feature_sha == models.manifest["files"]["cnn"]["sha256"]
+    assert models.id("cnn") == "untrained/cnn@" + models.manifest["files"]["cnn"]["sha256"][:12]
+    # only the parts a node needs
+    partial = ModelSet(model_set, ("lstm", "verbs"))
+    assert partial.cnn is None and partial.nouns is None and partial.lstm is not None
+
+
+def test_float16_storage_round_trip(tmp_path):
+    torch.manual_seed(0)
+    cnn = cnn_module.NounCNN().eval()
+    entry = model_files.save_cnn(str(tmp_path / "cnn16.pt"), cnn, torch.float16)
+    assert entry["bytes"] < 6e6  # half of the float32 file
+    loaded = model_files.load_cnn_file(str(tmp_path / "cnn16.pt"))
+    for name, tensor in cnn.state_dict().items():
+        assert loaded.state_dict()[name].dtype == torch.float32
+        assert torch.allclose(loaded.state_dict()[name], tensor, rtol=1e-3, atol=1e-4)
+
+
+def test_missing_manifest_names_it(tmp_path):
+    with pytest.raises(ModelFileError) as error:
+        ModelSet(str(tmp_path))
+    assert str(error.value).startswith(str(tmp_path / "manifest.json") + ": missing")
+
+
+def test_missing_part(model_set, tmp_path):
+    folder = fresh_copy(model_set, tmp_path)
+    os.remove(os.path.join(folder, "lstm.pt"))
+    with pytest.raises(ModelFileError, match=r"lstm\.pt: missing"):
+        ModelSet(folder)
+    ModelSet(folder, ("cnn", "nouns"))  # cnn_node does not need it
+
+
+def test_corrupted_byte_fails_the_sha256(model_set, tmp_path):
+    folder = fresh_copy(model_set, tmp_path)
+    path = os.path.join(folder, "cnn.pt")
+    with open(path, "r+b") as stream:
+        stream.seek(5000)
+        byte = stream.read(1)
+        stream.seek(5000)
+        stream.write(bytes([byte[0] ^ 0xFF]))
+    with pytest.raises(ModelFileError) as error:
+        ModelSet(folder, ("cnn",))
+    assert error.value.path == path and "sha256" in error.value.problem
+
+
+def test_truncated_file_is_corrupt(model_set, tmp_path):
+    path = str(tmp_path / "cnn.pt")
+    with open(os.path.join(model_set, "cnn.pt"), "rb") as stream:
+        data = stream.read()
+    with open(path, "wb") as stream:
+        stream.write(data[:len(data) // 2])
+    with pytest.raises(ModelFileError, match=r"cnn\.pt: corrupt: torch.load\(weights_only=True\) failed"):
+        model_files.load_cnn_file(path)
+
+
+def test_pickled_code_is_refused(tmp_path):
+    path = str(tmp_path / "evil.pt")
+    torch.save({"format": model_files.CNN_FORMAT, "payload": shutil.rmtree}, path)  # a global, not data
+    with pytest.raises(ModelFileError, match="corrupt"):
+        model_files.load_cnn_file(path)
+
+
+def test_mismatched_shapes_and_format(tmp_path):
+    path = str(tmp_path / "cnn.pt")
+    data = model_files.cnn_to_dict(cnn_module.NounCNN("alexnet"))
+    data["variant"] = "bala"  # AlexNet channels claimed to be the paper's layout
+    torch.save(data, path)
+    with pytest.raises(ModelFileError, match=r"mismatched: features.0.weight has shape \(64, 3, 11, 11\), "
+                                             r"expected \(128, 3, 11, 11\)"):
+        model_files.load_cnn_file(path)
+    torch.save({"format": "something-else"}, path)
+    with pytest.raises(ModelFileError, match="mismatched: format 'something-else'"):
+        model_files.load_cnn_file(path)
+    data = model_files.cnn_to_dict(cnn_module.NounCNN())
+    del data["state_dict"]["features.3.bias"]
+    torch.save(data, path)
+    with pytest.raises(ModelFileError, match=r"missing tensors \['features.3.bias'\]"):
+        model_files.load_cnn_file(path)
+
+
+def test_nan_weights_are_corrupt(tmp_path):
+    path = str(tmp_path / "lstm.pt")
+    model = lstm_module.VerbLSTM()
+    with torch.no_grad():
+        model.lstm.weight_hh_l0[0, 0] = float("nan")
+    model_files.save_lstm(path, model, 10, "0" * 64)
+    with pytest.raises(ModelFileError, match="corrupt: lstm.weight_hh_l0 holds NaN"):
+        model_files.load_lstm_file(path)
+
+
+def test_lstm_trained_on_another_cnn_is_mismatched(model_set, tmp_path):
+    folder = fresh_copy(model_set, tmp_path)
+    lstm, window, _ = model_files.load_lstm_file(os.path.join(folder, "lstm.pt"))
+    entry = model_files.save_lstm(os.path.join(folder, "lstm.pt"), lstm, window, "f" * 64)
+    with open(os.path.join(folder, "manifest.json")) as stream:
+        manifest = json.load(stream)
+    manifest["files"]["lstm"] = entry
+    model_files.write_manifest(folder, manifest)
+    with pytest.raises(ModelFileError, match=r"lstm\.pt: mismatched: trained on features of CNN ffffffffffff"):
+        ModelSet(folder)
+
+
+def test_vocabulary_of_the_wrong_kind_or_dim(model_set):
+    with pytest.raises(ModelFileError, match="mismatched: a 'verb' vocabulary, expected 'noun'"):
+        model_files.load_vocabulary_file(os.path.join(model_set, "verbs.pt"), "noun", 4096)
+    with pytest.raises(ModelFileError, match=r"prototypes has shape \(3, 4096\), expected \(3, 80\)"):
+        model_files.load_vocabulary_file(os.path.join(model_set, "nouns.pt"), "noun", 80)
+
+
+def test_corrupt_manifest(model_set, tmp_path):
+    folder = fresh_copy(model_set, tmp_path)
+    with open(os.path.join(folder, "manifest.json"), "w") as stream:
+        stream.write("{not json")
+    with pytest.raises(ModelFileError, match=r"manifest\.json: corrupt: not readable JSON"):
+        ModelSet(folder)

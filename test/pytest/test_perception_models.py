@@ -1,0 +1,134 @@
+"""CNN and LSTM: shapes, dtypes, the paper's layout, backends, BN folding, the window policy."""
+import numpy as np
+import pytest
+import torch
+
+from bala.perception import cnn as cnn_module
+from bala.perception import lstm as lstm_module
+from bala.perception.runtime import select_device, set_threads
+
+set_threads(2)
+
+
+def frames(n, seed=0):
+    return np.random.default_rng(seed).integers(0, 256, (n, 227, 227, 3), dtype=np.uint8)
+
+
+def test_paper_layout():
+    cnn = cnn_module.NounCNN("bala")
+    convs = [m for m in cnn.features if isinstance(m, torch.nn.Conv2d)]
+    assert [(c.out_channels, c.kernel_size, c.stride) for c in convs] == [
+        (128, (11, 11), (4, 4)), (256, (5, 5), (1, 1)), (256, (3, 3), (1, 1)), (256, (3, 3), (1, 1)),
+        (256, (3, 3), (1, 1))]
+    pools = [m for m in list(cnn.features) + [cnn.reduce] if isinstance(m, torch.nn.MaxPool2d)]
+    assert all(p.kernel_size == 3 for p in pools) and len(pools) == 4
+    assert not any(isinstance(m, torch.nn.Linear) for m in cnn.modules())  # no FC layer at inference
+    weights = 11 * 11 * 3 * 128 + 5 * 5 * 128 * 256 + 3 * (3 * 3 * 256 * 256)
+    assert sum(p.numel() for p in cnn.parameters()) == weights + 128 + 4 * 256  # ~2.6M: 10.5 MB in float32
+    x = torch.zeros(1, 3, 227, 227)
+    assert tuple(cnn.features(x).shape) == (1, 256, 6, 6)
+    assert tuple(cnn.reduce(cnn.features(x)).shape) == (1, 256, 4, 4)
+
+
+@pytest.mark.parametrize("variant", ["bala", "alexnet"])
+def test_noun_vector_shape_dtype(variant):
+    encoder = cnn_module.NounEncoder(cnn_module.NounCNN(variant).eval())
+    vectors = encoder.encode(frames(2))
+    assert vectors.shape == (2, 4096) and vectors.dtype == torch.float32
+    assert torch.isfinite(vectors).all() and (vectors >= 0).all()  # ReLU then max pooling
+
+
+def test_normalisation_is_documented_imagenet_convention():
+    x = cnn_module.normalise(np.full((1, 2, 2, 3), 255, np.uint8))
+    expected = [(1.0 - m) / s for m, s in zip(cnn_module.MEAN, cnn_module.STD)]
+    assert x.shape == (1, 3, 2, 2)
+    assert torch.allclose(x[0, :, 0, 0], torch.tensor(expected))
+    rgb = np.zeros((1, 1, 1, 3), np.uint8)
+    rgb[..., 0] = 255  # red goes to channel 0
+    assert cnn_module.normalise(rgb)[0, 0, 0, 0] > cnn_module.normalise(rgb)[0, 1, 0, 0]
+
+
+def test_backends_agree():
+    torch.manual_seed(0)
+    cnn = cnn_module.NounCNN().eval()
+    batch = frames(2, seed=1)
+    reference = cnn_module.NounEncoder(cnn, backend="plain").encode(batch)
+    for backend in ("mkldnn", "channels_last"):
+        other = cnn_module.NounEncoder(cnn, backend=backend).encode(batch)
+        assert torch.allclose(reference, other, rtol=1e-3, atol=1e-4 * reference.abs().max().item()), backend
+
+
+def test_fold_batch_norm_is_exact():
+    torch.manual_seed(1)
+    trainer = cnn_module.NounCNNTrainer(classes=5)
+    with torch.no_grad():  # non-trivial BN statistics
+        for module in trainer.modules():
+            if isinstance(module, torch.nn.BatchNorm2d):
+                module.running_mean.uniform_(-0.2, 0.2)
+                module.running_var.uniform_(0.5, 2.0)
+                module.weight.uniform_(0.5, 1.5)
+                module.bias.uniform_(-0.1, 0.1)
+    trainer.eval()
+    x = cnn_module.normalise(frames(2, seed=2)).contiguous()
+    folded = cnn_module.fold_batch_norm(trainer)
+    with torch.no_grad():
+        expected, got = trainer.embed(x), folded(x)
+    assert torch.allclose(expected, got, rtol=1e-4, atol=1e-4 * expected.abs().max().item())
+
+
+def test_conv_flops():
+    # conv1 55x55x128x(11*11*3) + conv2 27x27x256x(5*5*128) + 3 x 13x13x256x(3*3*256), 2 FLOPs per MAC
+    assert cnn_module.conv_flops("bala") == 2 * (55 * 55 * 128 * 363 + 27 * 27 * 256 * 3200 + 3 * 13 * 13 * 256 * 2304)
+
+
+def test_determinism_under_a_seed():
+    torch.manual_seed(5)
+    a = cnn_module.NounCNNTrainer(3).state_dict()
+    torch.manual_seed(5)
+    b = cnn_module.NounCNNTrainer(3).state_dict()
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    encoder = cnn_module.NounEncoder(cnn_module.fold_batch_norm(cnn_module.NounCNNTrainer(3).eval()))
+    batch = frames(1, seed=3)
+    assert torch.equal(encoder.encode(batch), encoder.encode(batch))
+
+
+def test_lstm_shapes_and_recurrence_equals_lstm():
+    torch.manual_seed(2)
+    model = lstm_module.VerbLSTM().eval()
+    model.set_standardisation(torch.rand(4096), torch.rand(4096) + 0.5)
+    x = torch.rand(3, 7, 4096)
+    with torch.no_grad():
+        hidden = model(x)
+        verbs = model.verb_vectors(x)
+    assert hidden.shape == (3, 7, 80) and verbs.shape == (3, 80) and verbs.dtype == torch.float32
+    recurrence = lstm_module.VerbRecurrence(model)
+    fast = recurrence.recur(torch.stack([recurrence.project(s) for s in x]))
+    assert torch.allclose(fast, verbs, atol=1e-5)
+
+
+def test_window_streaming_equals_batch_windows():
+    torch.manual_seed(3)
+    model = lstm_module.VerbLSTM().eval()
+    recurrence = lstm_module.VerbRecurrence(model)
+    sequence = torch.rand(9, 4096)
+    window = lstm_module.VerbWindow(recurrence, 4)
+    streamed = [window.push(v) for v in sequence]
+    assert all(s is None for s in streamed[:3])  # nothing until the window is full
+    batch = recurrence.windows(sequence, 4)
+    assert batch.shape == (6, 80)
+    for i, s in enumerate(streamed[3:]):
+        with torch.no_grad():
+            direct = model.verb_vectors(sequence[i:i + 4][None])[0]
+        assert torch.allclose(s, batch[i], atol=1e-5) and torch.allclose(s, direct, atol=1e-5)
+    window.reset()
+    assert len(window) == 0 and window.push(sequence[0]) is None
+
+
+def test_device_selection():
+    assert select_device("cpu").type == "cpu"
+    assert select_device("auto").type == ("cuda" if torch.cuda.is_available() else "cpu")
+    if not torch.cuda.is_available():
+        with pytest.raises(RuntimeError, match="CUDA is not available"):
+            select_device("cuda")
+    with pytest.raises(ValueError):
+        set_threads(0)

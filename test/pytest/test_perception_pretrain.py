@@ -1,0 +1,130 @@
+"""Pretraining end to end on a tiny synthetic corpus (coloured moving shapes written here):
+it trains in seconds, computes held-out metrics, is deterministic under a seed, resumes exactly."""
+import dataclasses
+import json
+import os
+import shutil
+
+import pytest
+
+from bala.perception import model_files, pretrain, synthetic
+from bala.perception.corpus import Corpus
+
+
+@pytest.fixture(scope="module")
+def corpora(tmp_path_factory):
+    root = tmp_path_factory.mktemp("corpus")
+    synthetic.write_corpus(str(root / "train"), seeds=range(0, 3), frames=10)
+    synthetic.write_corpus(str(root / "heldout"), seeds=range(100, 102), frames=10)
+    return str(root / "train"), str(root / "heldout")
+
+
+def tiny_config(corpora, folder, **changes):
+    config = pretrain.PretrainConfig(
+        corpus=corpora[0], heldout=corpora[1], out=os.path.join(folder, "models"), work=os.path.join(folder, "work"),
+        name="tiny", seed=7, threads=2, progress=False, cnn_epochs=2, cnn_pool_per_clip=4, cnn_frames_per_clip=1,
+        cnn_batch=6, lstm_window=4, lstm_epochs=20, lstm_windows_per_clip=4, lstm_batch=24, min_word_clips=1)
+    return dataclasses.replace(config, **changes)
+
+
+@pytest.fixture(scope="module")
+def trained(corpora, tmp_path_factory):
+    folder = str(tmp_path_factory.mktemp("run1"))
+    path, manifest = pretrain.run(tiny_config(corpora, folder))
+    return folder, path, manifest
+
+
+def test_corpus_format(corpora):
+    corpus = Corpus(corpora[0])
+    assert len(corpus.clips) == 12 and corpus.seed_range == [0, 2]
+    clip = corpus.clips[0]
+    assert corpus.frames(clip).shape == (10, 227, 227, 3)
+    meta = corpus.meta(clip)
+    assert set(meta["frames"][0]["visible"]) == {"box", "table"} or set(meta["frames"][0]["visible"]) == {"ball",
+                                                                                                          "table"}
+
+
+def test_end_to_end_trains_and_measures_heldout(trained):
+    folder, path, manifest = trained
+    metrics = manifest["metrics"]
+    for key in ("noun_top1", "noun_map", "verb_top1", "verb_clip_end_top1"):
+        assert 0.0 <= metrics[key] <= 1.0, key
+    assert metrics["noun_samples"] == 8 * 10 and metrics["verb_samples"] == 8 * (10 - 4 + 1)
+    # It learned something: well above always saying the most frequent word (4 verbs: chance 0.25).
+    assert metrics["verb_top1"] >= metrics["verb_top1_majority_baseline"] + 0.25
+    assert metrics["noun_top1"] >= metrics["noun_top1_majority_baseline"] + 0.2
+    models = model_files.ModelSet(os.path.dirname(path))
+    assert models.window == 4 and set(models.verbs.words) == {"bounce", "drop", "roll", "slide"}
+    assert {"ball", "box", "table"} <= set(models.nouns.words)
+    assert manifest["total_bytes"] <= 25e6
+    assert manifest["data"]["pretraining"]["seed_range"] == [0, 2]
+    assert manifest["data"]["heldout"]["seed_range"] == [100, 101]
+    assert manifest["seed"] == 7 and manifest["cnn"]["training_classes"] == ["ball", "box", "table"]
+    for part, entry in manifest["files"].items():
+        assert model_files.file_sha256(os.path.join(folder, "models", entry["path"])) == entry["sha256"], part
+
+
+def test_deterministic_and_resumable(corpora, trained, tmp_path, monkeypatch):
+    """A second run from scratch with the same seed, killed right after the CNN's first epoch
+    checkpoint and then resumed, gives bit-identical files: determinism and exact resume at once."""
+    _, _, first = trained
+    config = tiny_config(corpora, str(tmp_path))
+    original = pretrain._atomic_save
+
+    def save_then_die(data, path):
+        original(data, path)
+        if path.endswith(os.path.join("cnn", "epoch_001.pt")):
+            raise KeyboardInterrupt("simulated kill")
+    monkeypatch.setattr(pretrain, "_atomic_save", save_then_die)
+    with pytest.raises(KeyboardInterrupt):
+        pretrain.run(config)
+    monkeypatch.setattr(pretrain, "_atomic_save", original)
+    assert not os.path.exists(os.path.join(config.work, "cnn", "cnn.pt"))
+    _, resumed = pretrain.run(config)
+    for part in model_files.PARTS:
+        assert first["files"][part]["sha256"] == resumed["files"][part]["sha256"], part
+    assert first["metrics"] == resumed["metrics"]
+
+
+def test_resume_refuses_other_settings(corpora, trained):
+    folder, _, _ = trained
+    with pytest.raises(pretrain.PretrainError, match=r"other settings \(cnn_lr\)"):
+        pretrain.run(tiny_config(corpora, folder, cnn_lr=0.5))
+
+
+def test_overlapping_corpora_are_refused(corpora, tmp_path):
+    with pytest.raises(pretrain.PretrainError, match="shares 12 clip ids"):
+        pretrain.Pretrainer(tiny_config((corpora[0], corpora[0]), str(tmp_path)))
+    index_path = os.path.join(corpora[1], "index.json")
+    other = str(tmp_path / "heldout")
+    shutil.copytree(corpora[1], other)
+    with open(index_path) as stream:
+        index = json.load(stream)
+    index["seed_range"] = [1, 50]
+    with open(os.path.join(other, "index.json"), "w") as stream:
+        json.dump(index, stream)
+    with pytest.raises(pretrain.PretrainError, match="seed ranges overlap"):
+        pretrain.Pretrainer(tiny_config((corpora[0], other), str(tmp_path)))
+
+
+def test_window_longer_than_clips_is_refused(corpora, tmp_path):
+    with pytest.raises(pretrain.PretrainError, match="fewer than the LSTM window 40"):
+        pretrain.Pretrainer(tiny_config(corpora, str(tmp_path), lstm_window=40))
+
+
+def test_command_line(corpora, trained, tmp_path, capsys):
+    folder, _, first = trained
+    out = str(tmp_path / "models")
+    code = pretrain.main(["--corpus", corpora[0], "--heldout", corpora[1], "--out", out, "--work",
+                          os.path.join(folder, "work"), "--name", "tiny", "--seed", "7", "--no-progress",
+                          "--cnn-epochs", "2", "--cnn-pool-per-clip", "4", "--cnn-frames-per-clip", "1",
+                          "--cnn-batch", "6", "--window", "4", "--lstm-epochs", "20", "--lstm-windows-per-clip", "4",
+                          "--lstm-batch", "24", "--min-word-clips", "1", "--record-command", "export ..."])
+    assert code == 0
+    printed = capsys.readouterr().out
+    assert "held-out: noun top-1" in printed and "verb top-1" in printed
+    with open(os.path.join(out, "manifest.json")) as stream:
+        manifest = json.load(stream)
+    assert manifest["commands"][0] == "export ..."
+    assert manifest["files"]["cnn"]["sha256"] == first["files"]["cnn"]["sha256"]  # reused the finished stages
+    assert pretrain.main(["--corpus", str(tmp_path / "none"), "--heldout", corpora[1], "--no-progress"]) == 2

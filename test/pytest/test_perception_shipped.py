@@ -1,0 +1,74 @@
+"""The shipped model set (models/, written by `make pretrain`): loadable, within the size budget,
+its recorded held-out metrics meet the issue's targets, and it still meets a slightly lower floor
+on a small held-out set recomputed here (when the held-out corpus from `make pretrain` exists).
+
+Skipped, with the reason, while no model set has been shipped yet."""
+import os
+
+import pytest
+import torch
+
+from bala.perception import cnn as cnn_module
+from bala.perception import labels, lstm as lstm_module
+from bala.perception.corpus import Corpus
+from bala.perception.model_files import ModelSet
+from bala.perception.pretrain import top1_metrics
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+MODELS = os.environ.get("BALA_MODEL_DIR", os.path.join(ROOT, "models"))
+HELDOUT = os.environ.get("BALA_HELDOUT_CORPUS", os.path.join(ROOT, "data", "corpus", "heldout"))
+TARGETS = {"noun_top1": 0.90, "verb_top1": 0.85}
+FLOORS = {"noun_top1": 0.85, "verb_top1": 0.80}
+
+needs_models = pytest.mark.skipif(not os.path.exists(os.path.join(MODELS, "manifest.json")),
+                                  reason="no shipped model set in models/ yet (make pretrain)")
+
+
+@pytest.fixture(scope="module")
+def models():
+    return ModelSet(MODELS)
+
+
+@needs_models
+def test_shipped_models_load_and_fit_the_budget(models):
+    assert sum(f["bytes"] for f in models.manifest["files"].values()) <= 25e6
+    assert models.manifest["data"]["pretraining"]["seed_range"] is not None
+    assert models.manifest["commands"], "the manifest must say how the models were made"
+
+
+@needs_models
+def test_recorded_heldout_metrics_meet_the_targets(models):
+    metrics = models.manifest["metrics"]
+    for key, target in TARGETS.items():
+        assert metrics[key] >= target, "%s %.4f < %.2f" % (key, metrics[key], target)
+
+
+@needs_models
+@pytest.mark.skipif(not os.path.exists(os.path.join(HELDOUT, "index.json")),
+                    reason="no held-out corpus at %s (make pretrain exports it)" % HELDOUT)
+def test_still_above_the_floor_on_a_small_heldout_set(models):
+    corpus = Corpus(HELDOUT)
+    chosen, seen = [], set()
+    for clip in corpus.clips:  # the first clip of each scene
+        if clip.scene not in seen:
+            seen.add(clip.scene)
+            chosen.append(clip)
+    encoder = cnn_module.NounEncoder(models.cnn)
+    recurrence = lstm_module.VerbRecurrence(models.lstm)
+    min_visible = models.manifest["config"]["min_visible"]
+    noun_conf, noun_pos, verb_conf, verb_pos = [], [], [], []
+    for clip in chosen:
+        meta = corpus.meta(clip)
+        words = labels.ClipWords(meta.get("captions") or clip.captions)
+        visibility = labels.frame_visibility(meta)
+        frames = corpus.frames(clip)
+        vectors = torch.cat([encoder.encode(frames[i:i + 16]) for i in range(0, len(frames), 16)])
+        noun_conf.append(models.nouns.confidences(vectors))
+        noun_pos += [labels.noun_positives(models.nouns.words, v, words, min_visible) for v in visibility]
+        verbs = recurrence.windows(vectors, models.window)
+        verb_conf.append(models.verbs.confidences(verbs))
+        verb_pos += [labels.verb_positives(models.verbs.words, words)] * len(verbs)
+    nouns = top1_metrics("noun", torch.cat(noun_conf), torch.tensor(noun_pos), 0)
+    verbs = top1_metrics("verb", torch.cat(verb_conf), torch.tensor(verb_pos), 0)
+    assert nouns["noun_top1"] >= FLOORS["noun_top1"], nouns
+    assert verbs["verb_top1"] >= FLOORS["verb_top1"], verbs

@@ -1,0 +1,77 @@
+"""Vocabularies: lemmatised caption words, prototypes, calibrated top-k candidates; the labels."""
+import torch
+
+from bala.perception import labels
+from bala.perception.vocabulary import Vocabulary, build_vocabulary, fit_calibration
+
+
+def test_caption_words_are_lemmatised():
+    words = labels.ClipWords(["a man is wiping the tables", "someone wipes a desk with cloths"])
+    assert {"table", "desk", "cloth", "man"} <= words.nouns
+    assert "wipe" in words.verbs and "wiping" not in words.verbs and "tables" not in words.nouns
+
+
+def test_frequent_words_and_cnn_classes():
+    clips = [labels.ClipWords(["a man is wiping the table"]), labels.ClipWords(["a woman opens the door"]),
+             labels.ClipWords(["the man opens a table drawer"])]
+    verbs, counts = labels.frequent_words(clips, "verbs", 2)
+    assert verbs == ["open"] and counts == [2]
+    visibility = [[{"person": 0.2, "table": 0.1}], [{"door": 0.3}]]
+    assert labels.cnn_classes(visibility, clips, 2) == (["door", "person", "table"], "visible")
+    assert labels.cnn_classes([[{}], [{}]], clips, 2) == (["man", "table"], "captions")
+
+
+def test_frame_labels():
+    words = labels.ClipWords(["a man is wiping the table with a cloth"])
+    targets, mask = labels.cnn_targets(["cloth", "person", "table"], {"person": 0.2, "cloth": 0.001}, words, 0.002)
+    assert targets == [0.0, 1.0, 0.0] and mask == [1.0, 1.0, 1.0]  # cloth too small, table not reported
+    # nouns of a frame: in the captions (and in view where the frame reports them)
+    assert labels.noun_positives(["cloth", "man", "table", "door"], {"cloth": 0.001, "table": 0.3}, words,
+                                 0.002) == [False, True, True, False]
+    assert labels.verb_positives(["open", "wipe"], words) == [False, True]
+
+
+def clustered(n_per, centres, seed=0):
+    generator = torch.Generator().manual_seed(seed)
+    rows, truth = [], []
+    for index, centre in enumerate(centres):
+        rows.append(centre + 0.05 * torch.randn(n_per, centre.shape[0], generator=generator))
+        truth += [index] * n_per
+    return torch.cat(rows).abs(), torch.tensor(truth)
+
+
+def test_build_vocabulary_prototypes_and_top_k():
+    generator = torch.Generator().manual_seed(1)
+    centres = [torch.rand(32, generator=generator) for _ in range(3)]
+    vectors, truth = clustered(40, centres)
+    positives = torch.zeros(len(truth), 4, dtype=torch.bool)
+    positives[torch.arange(len(truth)), truth] = True
+    positives[:, 3] = True  # a word that describes every sample ("person")
+    vocabulary = build_vocabulary("noun", ["ball", "box", "cup", "person"], vectors, positives, [5, 5, 5, 15])
+    assert vocabulary.words == ["ball", "box", "cup", "person"] and vocabulary.dim == 32
+    confidences = vocabulary.confidences(vectors)
+    assert confidences.shape == (120, 4) and ((confidences >= 0) & (confidences <= 1)).all()
+    # the right object word is the most confident of the three object words
+    assert (confidences[:, :3].argmax(1) == truth).float().mean() > 0.95
+    assert confidences[:, 3].min() > 0.9  # calibrated: it always applies
+    ids, words, values = vocabulary.top_k(vectors[0], 2)
+    assert len(ids) == 2 and words == [vocabulary.words[i] for i in ids] and values == sorted(values, reverse=True)
+    restored = Vocabulary.from_dict(vocabulary.to_dict())
+    assert torch.allclose(restored.confidences(vectors), confidences)
+
+
+def test_word_without_samples_is_dropped():
+    vectors = torch.rand(10, 8)
+    positives = torch.zeros(10, 2, dtype=torch.bool)
+    positives[:5, 0] = True
+    vocabulary = build_vocabulary("verb", ["wipe", "fly"], vectors, positives)
+    assert vocabulary.words == ["wipe"]
+
+
+def test_calibration_orders_positives_above_negatives():
+    scores = torch.cat([torch.linspace(-1, 0.2, 50), torch.linspace(0.0, 1.0, 50)])[:, None]
+    labels_ = torch.cat([torch.zeros(50), torch.ones(50)])[:, None]
+    a, b = fit_calibration(scores, labels_)[0].tolist()
+    assert a > 0
+    p = torch.sigmoid(scores * a + b)
+    assert p[:50].mean() < 0.3 and p[50:].mean() > 0.7
