@@ -107,10 +107,8 @@ catkin_install_python(PROGRAMS
   scripts/pretrain
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
-# The shipped model set (written by `make pretrain`), when there is one.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models)
-  install(DIRECTORY models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-endif()
+# The shipped model set (written by `make pretrain`; models/README.md describes it).
+install(DIRECTORY models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---------------------------------------------------------------- install
 install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet

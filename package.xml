@@ -34,11 +34,17 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-nltk</exec_depend>
   <exec_depend>wordnet-base</exec_depend>
+  <!-- perception: cnn_node, lstm_node, pretraining, importers -->
+  <exec_depend>python3-opencv</exec_depend>
+  <exec_depend>python3-torch</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-torchvision</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
