@@ -16,6 +16,8 @@ set(BALA_WARNINGS -Wall -Wextra -Werror)
 if(NOT PYTHON_EXECUTABLE)
   set(PYTHON_EXECUTABLE /usr/bin/python3)
 endif()
+# (FindPython3 reads this exact cache name, so it cannot carry the project prefix.)
+#catkin_lint: ignore_once global_var_collision
 set(Python3_EXECUTABLE ${PYTHON_EXECUTABLE} CACHE FILEPATH "Python used by CMake's FindPython3 (ament helpers)")
 
 find_package(catkin REQUIRED COMPONENTS
@@ -36,6 +38,7 @@ catkin_python_setup()
 add_message_files(FILES
   FeatureVector.msg
   FrameCaptureStats.msg
+  Interaction.msg
   SceneBelief.msg
   SceneWords.msg
   StandinScene.msg
@@ -43,9 +46,11 @@ add_message_files(FILES
 )
 add_service_files(FILES
   AskHuman.srv
+  Associate.srv
   Demonstrate.srv
   Forget.srv
   Label.srv
+  LearnScene.srv
   ListScenes.srv
   Reset.srv
   SetScene.srv
@@ -88,10 +93,21 @@ add_executable(bench_frame_capture test/bench/bench_frame_capture.cpp)
 target_compile_options(bench_frame_capture PRIVATE ${BALA_WARNINGS})
 target_link_libraries(bench_frame_capture ${PROJECT_NAME}_frame_capture_core)
 
-# ---------------------------------------------------------------- teachers (rospy)
+# ---------------------------------------------------------------- knowledge_node (Python)
+# bala.knowledge (ROS-free) + bala.knowledge_node (rospy); scripts are thin entry points.
+catkin_install_python(PROGRAMS
+  scripts/build_knowledge_graph
+  scripts/knowledge_node
+  test/bench/bench_knowledge_graph.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+
+# ---------------------------------------------------------------- teachers and demo (rospy)
 catkin_install_python(PROGRAMS
   scripts/baxter_face
   scripts/console_teacher
+  scripts/demo_director
+  scripts/replay_teacher
   scripts/simulated_cooperator
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
@@ -136,6 +152,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/frame_capture.test DEPENDENCIES frame_capture ${PROJECT_NAME}_frame_capture_nodelet
     ${PROJECT_NAME}_generate_messages_py ${PROJECT_NAME}_gencfg)
 
+  add_rostest(test/rostest/knowledge_node.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/rostest/teachers.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
 
   add_rostest(test/rostest/perception.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)

@@ -33,12 +33,17 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-nltk</exec_depend>
+  <exec_depend>python3-torch</exec_depend>
   <exec_depend>wordnet-base</exec_depend>
   <!-- perception: cnn_node, lstm_node, pretraining, importers -->
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-torch</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-rospkg</exec_depend>
+
+  <!-- knowledge_node (rospy): graph markers for rviz -->
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

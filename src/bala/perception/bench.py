@@ -102,7 +102,7 @@ def offline_fps(models, corpus_root, batch=16):
 
 
 def package_script(name):
-    """Path of one of bala's scripts (rosrun would find two: scripts/ and devel's relay, and ask)."""
+    """Path of one of bala's scripts in the package's source folder (no rosrun lookup needed)."""
     import rospkg
     return os.path.join(rospkg.RosPack().get_path("bala"), "scripts", name)
 
