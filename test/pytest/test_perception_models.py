@@ -58,6 +58,21 @@ def test_backends_agree():
         assert torch.allclose(reference, other, rtol=1e-3, atol=1e-4 * reference.abs().max().item()), backend
 
 
+@pytest.mark.parametrize("variant", ["bala", "alexnet"])
+def test_encoder_equals_the_documented_network(variant):
+    """The encoder (normalisation folded into conv1 for the paper layout) computes
+    cnn(normalise(frames)) exactly as documented."""
+    torch.manual_seed(4)
+    cnn = cnn_module.NounCNN(variant).eval()
+    batch = frames(2, seed=5)
+    with torch.no_grad():
+        expected = cnn(cnn_module.normalise(batch).contiguous())
+    encoder = cnn_module.NounEncoder(cnn, backend="plain")
+    assert encoder.folded == (variant == "bala")
+    got = encoder.encode(batch)
+    assert torch.allclose(expected, got, rtol=1e-3, atol=1e-4 * expected.abs().max().item())
+
+
 def test_fold_batch_norm_is_exact():
     torch.manual_seed(1)
     trainer = cnn_module.NounCNNTrainer(classes=5)

@@ -2,7 +2,8 @@
 results/bench.json.
 
   gemm_gflops              a 2048^3 float32 torch matmul on the same threads (the practical peak)
-  cnn_forward_ms           raw CNN forward, batch 1, median (the selected CPU backend, default mkldnn)
+  cnn_forward_ms           raw CNN forward, batch 1, median (the selected CPU backend, default mkldnn),
+                           on a prepared input tensor: the network alone
   cnn_forward_<backend>_ms the same for every CPU backend (what was tried)
   cnn_gflops               the CNN's convolution FLOPs / cnn_forward_ms
   cnn_node_ms              frame published -> noun vector received, through ROS and cnn_node, median
@@ -57,19 +58,8 @@ def cnn_forward_ms(cnn, backend, repeats=60):
     """Median forward of a normalised batch-1 frame (for mkldnn including the layout conversions)."""
     encoder = cnn_module.NounEncoder(cnn, torch.device("cpu"), backend)
     frame = np.random.default_rng(0).integers(0, 256, (1, 227, 227, 3), dtype=np.uint8)
-    x = cnn_module.normalise(frame)
-    net = encoder.net
-    with torch.no_grad():
-        if encoder.backend == "mkldnn":
-            x = x.contiguous()
-            run = lambda: net.reduce(net.features(x.to_mkldnn())).to_dense()  # noqa: E731
-        elif encoder.backend == "plain":
-            x = x.contiguous()
-            run = lambda: net.reduce(net.features(x))  # noqa: E731
-        else:
-            x = x.contiguous(memory_format=torch.channels_last)
-            run = lambda: net.reduce(net.features(x))  # noqa: E731
-        return _median_ms(run, repeats)
+    x = encoder.prepare(frame)
+    return _median_ms(lambda: encoder.forward(x), repeats)
 
 
 def lstm_step_ms(models, repeats=200):

@@ -140,12 +140,28 @@ def normalise(frames, device=torch.device("cpu")):
     return x.mul_(scale).sub_(shift)
 
 
+def fold_input_normalisation(cnn):
+    """Folds the input normalisation into conv1 in place, so that the network takes rgb values
+    0..255 directly (one pass less over every frame). Exact only without padding in conv1 (the
+    paper layout): padded zeros would mean black instead of the mean colour. Returns whether it folded."""
+    conv1 = cnn.features[0]
+    if tuple(conv1.padding) != (0, 0):
+        return False
+    with torch.no_grad():
+        mean = torch.tensor(MEAN).view(1, 3, 1, 1)
+        std = torch.tensor(STD).view(1, 3, 1, 1)
+        conv1.bias -= (conv1.weight * (mean / std)).sum((1, 2, 3))
+        conv1.weight /= 255.0 * std
+    return True
+
+
 class NounEncoder:
     """Runs a NounCNN for inference: frames -> noun vectors, on the chosen device and CPU backend.
 
     CPU backends: "mkldnn" (oneDNN blocked layout, the fastest here: the weights are reordered once
     at construction), "channels_last" (NHWC tensors), "plain" (NCHW). On CUDA the network runs as is.
-    All give the same vectors up to float rounding."""
+    All give the same vectors up to float rounding. For the paper layout the input normalisation
+    is folded into conv1's weights (fold_input_normalisation): frames go in as plain 0..255 floats."""
 
     BACKENDS = ("mkldnn", "channels_last", "plain")
 
@@ -156,7 +172,9 @@ class NounEncoder:
             backend = "channels_last"
         self.device = device
         self.backend = backend if device.type == "cpu" else "cuda"
-        net = copy.deepcopy(cnn).eval().to(device)
+        net = copy.deepcopy(cnn).eval()
+        self.folded = fold_input_normalisation(net)
+        net = net.to(device)
         if self.backend == "mkldnn":
             from torch.utils import mkldnn as mkldnn_utils
             net = mkldnn_utils.to_mkldnn(net)
@@ -164,14 +182,34 @@ class NounEncoder:
             net = net.to(memory_format=torch.channels_last)
         self.net = net
 
+    def prepare(self, frames):
+        """uint8 [N, H, W, 3] RGB -> the network's input tensor for this backend."""
+        if not self.folded:
+            x = normalise(frames, self.device)
+        else:
+            if isinstance(frames, np.ndarray):
+                with warnings.catch_warnings():  # see normalise()
+                    warnings.filterwarnings("ignore", message="The given NumPy array is not writable")
+                    frames = torch.from_numpy(np.ascontiguousarray(frames))
+            x = frames.to(self.device).permute(0, 3, 1, 2)
+            if self.backend in ("mkldnn", "plain"):
+                x = x.contiguous()  # NCHW, transposed as bytes: cheaper than as floats
+            x = x.float()
+        if self.backend == "mkldnn":
+            return x.contiguous().to_mkldnn()
+        if self.backend == "plain":
+            return x.contiguous()
+        return x.contiguous(memory_format=torch.channels_last)
+
+    @torch.no_grad()
+    def forward(self, x):
+        """The network on a prepared input -> float32 [N, 4096] (on the device)."""
+        y = self.net.reduce(self.net.features(x))
+        if self.backend == "mkldnn":
+            y = y.to_dense()
+        return torch.flatten(y, 1)
+
     @torch.no_grad()
     def encode(self, frames):
         """uint8 [N, H, W, 3] RGB -> float32 [N, 4096] on the CPU."""
-        x = normalise(frames, self.device)
-        if self.backend == "mkldnn":
-            y = self.net.reduce(self.net.features(x.contiguous().to_mkldnn())).to_dense()
-        elif self.backend == "plain":
-            y = self.net.reduce(self.net.features(x.contiguous()))
-        else:
-            y = self.net.reduce(self.net.features(x.contiguous(memory_format=torch.channels_last)))
-        return torch.flatten(y, 1).float().cpu()
+        return self.forward(self.prepare(frames)).float().cpu()
