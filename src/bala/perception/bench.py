@@ -6,8 +6,12 @@ results/bench.json.
                            on a prepared input tensor: the network alone
   cnn_forward_<backend>_ms the same for every CPU backend (what was tried)
   cnn_gflops               the CNN's convolution FLOPs / cnn_forward_ms
-  cnn_node_ms              frame published -> noun vector received, through ROS and cnn_node, median
-  cnn_node_overhead_ratio  cnn_node_ms / cnn_forward_ms
+  cnn_node_ms              frame published -> noun vector received, through ROS and cnn_node, median,
+                           frames back to back
+  cnn_forward_interleaved_ms  the raw forward timed in this process, in blocks alternating with the node's
+  cnn_node_overhead_ratio  cnn_node_ms / cnn_forward_interleaved_ms (same moments, same conditions)
+  cnn_node_10hz_ms         the same round trip with 100 ms between frames (the camera's cadence),
+  cnn_forward_10hz_ms      and the raw forward at that cadence
   lstm_step_ms             one frame through lstm_node's logic: projection, window recurrence, candidates
   offline_fps              frames per second through CNN + LSTM in batch mode over a corpus
                            (read + decode + CNN + LSTM windows), a real one if given, else synthetic
@@ -103,8 +107,12 @@ def _free_port():
         return s.getsockname()[1]
 
 
-def cnn_node_ms(model_dir, threads, frames=60, warmup=10):
-    """Starts a private roscore and cnn_node; publishes frames one at a time and times each round trip."""
+def cnn_node_ms(model_dir, threads, cnn, backend, runs=((60, 10, 0.0),)):
+    """Starts a private roscore and cnn_node; publishes frames one at a time and times each round
+    trip; in alternating blocks of 10, this process times the same CNN forward (raw, prepared
+    input), so that both see the same conditions on a machine shared with other jobs and their
+    ratio is the node's own overhead. runs: (frames, warmup, gap seconds between frames) each;
+    returns one (node ms, raw ms) pair of medians per run."""
     import rosgraph
     env = dict(os.environ)
     env["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % _free_port()
@@ -144,22 +152,56 @@ def cnn_node_ms(model_dir, threads, frames=60, warmup=10):
                 raise RuntimeError("cnn_node did not come up: %s" % (node.stderr.read() if node.poll() is not None
                                                                       else "timeout"))
             time.sleep(0.1)
-        rgb = np.random.default_rng(1).integers(0, 256, (227, 227, 3), dtype=np.uint8).tobytes()
-        latencies = []
-        for i in range(warmup + frames):
-            msg = Image(height=227, width=227, encoding="rgb8", step=227 * 3, data=rgb)
-            msg.header.stamp = rospy.Time(1000 + i)
-            key = msg.header.stamp.to_nsec()
-            sent = time.perf_counter()
-            pub.publish(msg)
-            with condition:
-                if not condition.wait_for(lambda: key in received, timeout=5.0):
-                    raise RuntimeError("no noun vector for frame %d within 5 s" % i)
-            if i >= warmup:
-                latencies.append(received[key] - sent)
-            time.sleep(0.02)  # let the node go idle, as between camera frames
+        frame = np.random.default_rng(1).integers(0, 256, (1, 227, 227, 3), dtype=np.uint8)
+        rgb = frame.tobytes()
+        encoder = cnn_module.NounEncoder(cnn, torch.device("cpu"), backend)
+        prepared = encoder.prepare(frame)
+
+        def settle():
+            time.sleep(0.01)  # let the other process's OpenMP threads stop spinning
+
+        def raw_block(count, gap_s=0.0):
+            times = []
+            for _ in range(count):
+                start = time.perf_counter()
+                encoder.forward(prepared)
+                times.append(time.perf_counter() - start)
+                if gap_s:
+                    time.sleep(gap_s)
+            return times
+
+        stamps = iter(range(1000, 1 << 30))
+
+        def node_block(count, gap_s):
+            times = []
+            for _ in range(count):
+                msg = Image(height=227, width=227, encoding="rgb8", step=227 * 3, data=rgb)
+                msg.header.stamp = rospy.Time(next(stamps))
+                key = msg.header.stamp.to_nsec()
+                sent = time.perf_counter()
+                pub.publish(msg)
+                with condition:
+                    if not condition.wait_for(lambda: key in received, timeout=5.0):
+                        raise RuntimeError("no noun vector within 5 s")
+                times.append(received[key] - sent)
+                if gap_s:
+                    time.sleep(gap_s)
+            return times
+
+        medians = []
+        for frames, warmup, gap_s in runs:
+            node_block(warmup, gap_s)
+            raw_block(warmup)
+            latencies, raw = [], []
+            block = 10
+            for _ in range(max(1, frames // block)):  # alternate blocks: both see the same load
+                settle()
+                raw += raw_block(block, gap_s)
+                settle()
+                latencies += node_block(block, gap_s)
+            medians.append((statistics.median(latencies) * 1e3, statistics.median(raw) * 1e3))
         rospy.signal_shutdown("benchmark done")
-        return statistics.median(latencies) * 1e3
+        return medians
     finally:
         for proc in (node, core):
             if proc is not None and proc.poll() is None:
@@ -217,8 +259,14 @@ def main(argv=None):
         results["offline_fps"] = round(fps, 1)
         results["offline_frames"] = frames
         if not args.no_node:
-            results["cnn_node_ms"] = round(cnn_node_ms(model_dir, args.threads, args.node_frames), 3)
-            results["cnn_node_overhead_ratio"] = round(results["cnn_node_ms"] / results["cnn_forward_ms"], 3)
+            # Back to back, then at the camera's 10 Hz (the node idles ~90 ms between frames).
+            (node, raw), (node_10hz, raw_10hz) = cnn_node_ms(model_dir, args.threads, models.cnn, args.backend,
+                                                             ((args.node_frames, 10, 0.0), (20, 5, 0.1)))
+            results["cnn_node_ms"] = round(node, 3)
+            results["cnn_forward_interleaved_ms"] = round(raw, 3)
+            results["cnn_node_overhead_ratio"] = round(node / raw, 3)
+            results["cnn_node_10hz_ms"] = round(node_10hz, 3)
+            results["cnn_forward_10hz_ms"] = round(raw_10hz, 3)
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
     width = max(len(k) for k in results)
