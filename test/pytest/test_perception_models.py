@@ -147,3 +147,18 @@ def test_device_selection():
             select_device("cuda")
     with pytest.raises(ValueError):
         set_threads(0)
+
+
+def test_training_path_equals_nn_lstm():
+    torch.manual_seed(6)
+    model = lstm_module.VerbLSTM(input_dropout=0.3)
+    model.set_standardisation(torch.rand(4096), torch.rand(4096) + 0.5)
+    x = torch.rand(2, 5, 4096)
+    model.eval()  # no dropout: the written-out recurrence equals torch's LSTM
+    with torch.no_grad():
+        assert torch.allclose(model.verb_vectors(x), model(x)[:, -1], atol=1e-5)
+    model.train()  # dropout: one mask per sample, the same for every frame of the window
+    torch.manual_seed(0)
+    dropped = model._standardised(torch.ones(3, 4, 4096))
+    assert torch.equal(dropped[:, 0] == 0, dropped[:, 3] == 0)
+    assert 0.2 < (dropped == 0).float().mean() < 0.4

@@ -11,5 +11,14 @@ Modules:
   synthetic   a corpus of coloured moving shapes, for tests and benchmarks
   runtime     torch threads and device selection shared by nodes, scripts and benchmarks
   bench       the perception benchmark (scripts/bench_perception)
-The ROS wrappers (cnn_node, lstm_node) live in bala.ros.
+The ROS wrappers are cnn_node.py and lstm_node.py (the only modules here that import rospy).
+
+OpenMP wait policy: importing this package sets OMP_WAIT_POLICY=PASSIVE unless the environment
+already sets it (it must be set before torch loads libgomp). With the default (spinning) policy a
+2-thread CNN forward on this 2-core machine, shared with other processes, measured 70 to 240 ms
+instead of 10 ms: a thread waiting at a barrier spins on the core its preempted partner needs.
+PASSIVE measured 20 to 30 ms under the same load (see README, Perception benchmark).
 """
+import os
+
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")

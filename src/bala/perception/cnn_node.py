@@ -53,7 +53,9 @@ class CnnNode:
                                    % (problem, self.rejected))
             return
         rgb = np.frombuffer(msg.data, np.uint8).reshape(msg.height, msg.width, 3)
-        vector, ids, words, confidences = self.stream.process(rgb)
-        self.vector_pub.publish(FeatureVector(header=msg.header, model=self.stream.model_id, data=vector))
+        vector = self.stream.vector(rgb)
+        # The vector first: lstm_node waits for it; the candidates follow within a fraction of a ms.
+        self.vector_pub.publish(FeatureVector(header=msg.header, model=self.stream.model_id, data=vector.numpy()))
+        ids, words, confidences = self.stream.candidates(vector)
         self.candidates_pub.publish(WordCandidates(header=msg.header, kind=WordCandidates.NOUN, ids=ids, words=words,
                                                    confidences=confidences))

@@ -18,6 +18,7 @@ import collections
 
 import torch
 import torch.nn as nn
+import torch.nn.functional as F
 
 INPUT_DIM = 4096
 HIDDEN = 80
@@ -28,7 +29,7 @@ class VerbLSTM(nn.Module):
         super().__init__()
         self.register_buffer("input_mean", torch.zeros(input_dim))
         self.register_buffer("input_scale", torch.ones(input_dim))
-        self.dropout = nn.Dropout(input_dropout)
+        self.input_dropout = float(input_dropout)
         self.lstm = nn.LSTM(input_dim, hidden, batch_first=True)
 
     @property
@@ -39,13 +40,39 @@ class VerbLSTM(nn.Module):
     def input_dim(self):
         return self.lstm.input_size
 
+    def standardise(self, x):
+        return (x - self.input_mean) * self.input_scale
+
+    def _standardised(self, x, already=False):
+        if not already:
+            x = self.standardise(x)
+        if self.training and self.input_dropout > 0:
+            # The same noun-vector dimensions dropped over the whole window (one mask per sample):
+            # a strong regulariser for 4096 inputs, and 40x fewer random draws than per frame.
+            keep = 1.0 - self.input_dropout
+            x = x * (torch.bernoulli(torch.full((x.shape[0], 1, x.shape[2]), keep, device=x.device)) / keep)
+        return x
+
     def forward(self, x):
         """x: [B, T, 4096] noun vectors -> [B, T, 80] hidden states (the last one is the verb vector)."""
-        x = (x - self.input_mean) * self.input_scale
-        return self.lstm(self.dropout(x))[0]
+        return self.lstm(self._standardised(x))[0]
 
-    def verb_vectors(self, x):
-        return self.forward(x)[:, -1]
+    def verb_vectors(self, x, standardised=False):
+        """x: [B, T, 4096] -> [B, 80], the hidden state after the last frame; equal to forward(x)[:, -1].
+        standardised: x went through standardise() already (pretraining does it once, not per batch).
+
+        Written out for training speed: the input projection of all frames is one matrix product
+        (nn.LSTM on the CPU does one per time step), then only the small recurrence loops."""
+        x = self._standardised(x, standardised)
+        lstm = self.lstm
+        projections = F.linear(x, lstm.weight_ih_l0, lstm.bias_ih_l0 + lstm.bias_hh_l0)
+        h = x.new_zeros(x.shape[0], lstm.hidden_size)
+        c = h
+        for step in projections.unbind(1):  # unbind: one gradient buffer, not one per time step
+            i, f, g, o = (step + F.linear(h, lstm.weight_hh_l0)).chunk(4, 1)
+            c = torch.sigmoid(f) * c + torch.sigmoid(i) * torch.tanh(g)
+            h = torch.sigmoid(o) * torch.tanh(c)
+        return h
 
     def set_standardisation(self, mean, std, floor=1e-3):
         with torch.no_grad():

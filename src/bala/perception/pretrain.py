@@ -59,6 +59,9 @@ class PretrainConfig:
     name: str = "bala-standin"
     seed: int = 0
     threads: int = 2
+    # The LSTM step is many small operations after one matrix product: one thread measured
+    # faster than two here (0.19 s vs 0.46-0.8 s per batch of 64 windows with other jobs running).
+    lstm_threads: int = 1
     progress: bool = True
     variant: str = "bala"
     cnn_weights: str = ""  # an imported CNN file: skips stage 1
@@ -82,12 +85,13 @@ class PretrainConfig:
 
     def stage_key(self, stage):
         """The settings a stage's results depend on (a resumed stage must match them)."""
-        common = ["seed", "min_visible", "min_word_clips"]
+        common = ["seed", "threads", "min_visible", "min_word_clips"]  # float sums depend on the thread count
         fields = {"cnn": common + ["variant", "cnn_weights", "cnn_epochs", "cnn_pool_per_clip",
                                    "cnn_frames_per_clip", "cnn_batch", "cnn_lr"],
                   "lstm": common + ["variant", "cnn_weights", "cnn_epochs", "cnn_pool_per_clip",
                                     "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "lstm_window", "lstm_epochs",
-                                    "lstm_windows_per_clip", "lstm_batch", "lstm_lr", "lstm_input_dropout"]}[stage]
+                                    "lstm_windows_per_clip", "lstm_batch", "lstm_lr", "lstm_input_dropout",
+                                    "lstm_threads"]}[stage]
         return {f: getattr(self, f) for f in fields}
 
 
@@ -380,11 +384,19 @@ class Pretrainer:
         mean = sum(v.double().sum(0) for v in train) / total
         var = sum(((v.double() - mean) ** 2).sum(0) for v in train) / total
         model.set_standardisation(mean.float(), var.sqrt().float())
+        # Standardised once here instead of in every batch; float16 like the cache unless a value
+        # would not fit (a near-constant dimension with an outlier).
+        standardised = []
+        for vectors in train:
+            vectors = model.standardise(vectors.float())
+            standardised.append(vectors.half() if vectors.abs().max() < 6e4 else vectors)
+        train = standardised
         if os.path.exists(final):
             model.load_state_dict(torch.load(final, weights_only=True))
             _log("lstm: done before (%s)" % final)
             return model.eval()
         started = time.time()
+        _log("lstm: " + set_threads(cfg.lstm_threads))
         parameters = list(model.parameters()) + list(head.parameters())
         optimizer = torch.optim.AdamW(parameters, lr=cfg.lstm_lr, weight_decay=1e-4)
         per_epoch = len(train) * cfg.lstm_windows_per_clip
@@ -408,12 +420,12 @@ class Pretrainer:
             losses = []
             for step in range(steps_per_epoch):
                 chosen = [samples[i] for i in order[step * cfg.lstm_batch:(step + 1) * cfg.lstm_batch]]
-                x = torch.stack([train[c][s:s + window] for c, s in chosen]).float()
+                x = torch.stack([train[c][s:s + window].float() for c, s in chosen])
                 y = targets[[c for c, _ in chosen]]
                 global_step = (epoch - 1) * steps_per_epoch + step
                 for group in optimizer.param_groups:
                     group["lr"] = _cosine_lr(cfg.lstm_lr, global_step, total_steps)
-                loss = F.binary_cross_entropy_with_logits(head(model.verb_vectors(x)), y)
+                loss = F.binary_cross_entropy_with_logits(head(model.verb_vectors(x, standardised=True)), y)
                 optimizer.zero_grad(set_to_none=True)
                 loss.backward()
                 nn.utils.clip_grad_norm_(parameters, 1.0)
@@ -427,6 +439,7 @@ class Pretrainer:
             if epoch == cfg.lstm_epochs:
                 _log("lstm: epoch %d/%d, training loss %.4f" % (epoch, cfg.lstm_epochs, float(np.mean(losses))))
         _atomic_save(model.state_dict(), final)
+        set_threads(cfg.threads)
         self.timing["lstm_s"] = round(time.time() - started, 1)
         return model.eval()
 
@@ -613,6 +626,8 @@ def parse_args(argv=None):
     parser.add_argument("--name", default=defaults.name, help="model set name in the manifest")
     parser.add_argument("--seed", type=int, default=defaults.seed)
     parser.add_argument("--threads", type=int, default=defaults.threads, help="CPU threads (default %(default)s)")
+    parser.add_argument("--lstm-threads", type=int, default=defaults.lstm_threads,
+                        help="CPU threads while training the LSTM (default %(default)s)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bars")
     parser.add_argument("--variant", default=defaults.variant, choices=sorted(cnn_module.VARIANTS))
     parser.add_argument("--cnn-weights", default="", help="use this CNN file (e.g. from import_alexnet) instead of training")
@@ -633,7 +648,8 @@ def parse_args(argv=None):
                         help="a command that made the corpora, recorded in the manifest (repeatable)")
     args = parser.parse_args(argv)
     return PretrainConfig(corpus=args.corpus, heldout=args.heldout, out=args.out, work=args.work, name=args.name,
-                          seed=args.seed, threads=args.threads, progress=not args.no_progress, variant=args.variant,
+                          seed=args.seed, threads=args.threads, lstm_threads=args.lstm_threads,
+                          progress=not args.no_progress, variant=args.variant,
                           cnn_weights=args.cnn_weights, cnn_epochs=args.cnn_epochs,
                           cnn_pool_per_clip=args.cnn_pool_per_clip, cnn_frames_per_clip=args.cnn_frames_per_clip,
                           cnn_batch=args.cnn_batch, cnn_lr=args.cnn_lr, min_visible=args.min_visible,

@@ -37,11 +37,18 @@ class NounStream:
         self.top_k = int(top_k)
         self.model_id = models.id("cnn")
 
+    def vector(self, rgb):
+        """uint8 [227, 227, 3] -> float32 [4096] noun vector (a tensor)."""
+        return self.encoder.encode(rgb[None])[0]
+
+    def candidates(self, vector):
+        """noun vector -> (ids, words, confidences) of the top-k nouns."""
+        return self.nouns.top_k(vector, self.top_k)
+
     def process(self, rgb):
         """uint8 [227, 227, 3] -> (float32 [4096] vector, ids, words, confidences)."""
-        vector = self.encoder.encode(rgb[None])[0]
-        ids, words, confidences = self.nouns.top_k(vector, self.top_k)
-        return vector.numpy(), ids, words, confidences
+        vector = self.vector(rgb)
+        return (vector.numpy(),) + tuple(self.candidates(vector))
 
 
 class VerbStream:
