@@ -16,6 +16,7 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <build_depend>message_generation</build_depend>
+  <build_depend>pybind11-dev</build_depend>
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
 
@@ -28,6 +29,18 @@
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>libopencv-dev</depend>
+  <depend>sqlite3</depend>  <!-- rosdep key of libsqlite3-dev: q_learner's memory -->
+  <!-- standin -->
+  <depend>baxter_core_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>roslib</depend>
+  <depend>tf2_ros</depend>
+  <depend>bullet</depend>
+  <depend>eigen</depend>
+  <depend>urdfdom</depend>
+  <depend>yaml-cpp</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
 
   <exec_depend>rospy</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
@@ -42,7 +55,6 @@
   <exec_depend>python3-rospkg</exec_depend>
 
   <!-- knowledge_node (rospy): graph markers for rviz -->
-  <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
 
   <test_depend>rostest</test_depend>

@@ -24,6 +24,8 @@ ROOT = os.path.dirname(HERE)
 BENCHMARKS = {
     "frame_capture": "rosrun bala bench_frame_capture 500",
     "knowledge_graph": "/usr/bin/python3 test/bench/bench_knowledge_graph.py",
+    "q_learner": "rosrun bala bench_q_learner 200 build/ros_home",
+    "standin": "rosrun bala bench_standin",
     "perception": "rosrun bala bench_perception --threads 2",
 }
 
@@ -58,18 +60,29 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", default=os.path.join(ROOT, "results", "bench.json"))
     parser.add_argument("--only", nargs="*", default=None, help="benchmark names (default: all)")
+    parser.add_argument("commands", nargs="*",
+                        help="ad-hoc benchmark commands to run instead of the registered ones")
     args = parser.parse_args(argv)
-    names = args.only or list(BENCHMARKS)
-    unknown = [n for n in names if n not in BENCHMARKS]
+    if args.commands:
+        benchmarks = {"command%d" % i: c for i, c in enumerate(args.commands)}
+    else:
+        benchmarks = BENCHMARKS
+    names = args.only or list(benchmarks)
+    unknown = [n for n in names if n not in benchmarks]
     if unknown:
-        parser.error("unknown benchmark(s) %s; known: %s" % (", ".join(unknown), ", ".join(BENCHMARKS)))
+        parser.error("unknown benchmark(s) %s; known: %s" % (", ".join(unknown), ", ".join(benchmarks)))
 
     results = {}
     if os.path.exists(args.out):
         with open(args.out) as f:
             results = json.load(f)
+    # Every benchmark must succeed before anything is written: a failure changes nothing.
+    meta = results.setdefault("bench_meta", {})
     for name in names:
-        results.update(run(name, BENCHMARKS[name]))
+        values = run(name, benchmarks[name])
+        results.update(values)
+        for key in values:
+            meta[key] = {"benchmark": name, "command": benchmarks[name], "date": time.strftime("%Y-%m-%d")}
     results["machine"] = {"cpu": _cpu_model(), "cores": os.cpu_count(), "python": platform.python_version(),
                           "date": time.strftime("%Y-%m-%d")}
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
@@ -78,7 +91,7 @@ def main(argv=None):
         f.write("\n")
     width = max(len(k) for k in results)
     for key in sorted(results):
-        if key != "machine":
+        if key not in ("machine", "bench_meta"):
             print("%-*s  %s" % (width, key, results[key]))
     print("bench: wrote %s" % os.path.relpath(args.out, os.getcwd()))
 
