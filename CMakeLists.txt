@@ -232,6 +232,20 @@ target_compile_definitions(bench_standin PRIVATE BALA_SOURCE_DIR="${PROJECT_SOUR
 target_compile_definitions(standin_snapshot PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_standin ${PROJECT_NAME}_standin_core)
 
+# ---------------------------------------------------------------- perception (rospy + torch)
+# cnn_node and lstm_node, pretraining, importers and the perception benchmark.
+catkin_install_python(PROGRAMS
+  scripts/bench_perception
+  scripts/cnn_node
+  scripts/import_alexnet
+  scripts/import_msvd
+  scripts/lstm_node
+  scripts/pretrain
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+# The shipped model set (written by `make pretrain`; models/README.md describes it).
+install(DIRECTORY models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 # ---------------------------------------------------------------- install
 install(TARGETS ${PROJECT_NAME}_q_core_py LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(PROGRAMS tools/env_loader.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -287,6 +301,8 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_rostest(test/rostest/standin.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/rostest/standin_camera_rate.test DEPENDENCIES baxter_standin)
+
+  add_rostest(test/rostest/perception.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
 
   # pytest under Debian's /usr/bin/python3, with results in catkin's test_results folder.
   function(add_pytest_suite name path)
