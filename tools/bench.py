@@ -26,7 +26,7 @@ BENCHMARKS = {
     "knowledge_graph": "/usr/bin/python3 test/bench/bench_knowledge_graph.py",
     "q_learner": "rosrun bala bench_q_learner 200 build/ros_home",
     "standin": "rosrun bala bench_standin",
-    "perception": "scripts/bench_perception --threads 2",  # by path: rosrun may find it twice
+    "perception": "rosrun bala bench_perception --threads 2",
 }
 
 
