@@ -18,7 +18,7 @@ from rospy.numpy_msg import numpy_msg
 from sensor_msgs.msg import Image
 
 from bala.msg import FeatureVector, WordCandidates
-from bala.perception.bench import package_script
+from bala.perception.bench import package_command
 from bala.perception.synthetic import render_clip, write_untrained_model_set
 
 WINDOW = 5
@@ -147,7 +147,7 @@ class TestPerceptionNodes(unittest.TestCase):
 
     def test_3_missing_model_stops_the_node_naming_the_file(self):
         missing = os.path.join(self.model_dir, "nowhere")
-        proc = subprocess.run([package_script("cnn_node"), "__name:=cnn_node_missing", "_model_dir:=" + missing],
+        proc = subprocess.run(package_command("cnn_node") + ["__name:=cnn_node_missing", "_model_dir:=" + missing],
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
         self.assertNotEqual(proc.returncode, 0)
         self.assertIn(os.path.join(missing, "manifest.json") + ": missing", proc.stdout)

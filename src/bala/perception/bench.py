@@ -95,10 +95,11 @@ def offline_fps(models, corpus_root, batch=16):
     return frames_done / (time.perf_counter() - start), frames_done
 
 
-def package_script(name):
-    """Path of one of bala's scripts in the package's source folder (no rosrun lookup needed)."""
+def package_command(name):
+    """Command that runs one of bala's Python entry points from the package's source folder
+    (they are not executable themselves: catkin's devel relays are)."""
     import rospkg
-    return os.path.join(rospkg.RosPack().get_path("bala"), "scripts", name)
+    return [sys.executable, os.path.join(rospkg.RosPack().get_path("bala"), "scripts", name)]
 
 
 def _free_port():
@@ -127,7 +128,7 @@ def cnn_node_ms(model_dir, threads, cnn, backend, runs=((60, 10, 0.0),)):
             if time.time() > deadline or core.poll() is not None:
                 raise RuntimeError("roscore did not start")
             time.sleep(0.2)
-        node = subprocess.Popen([package_script("cnn_node"), "__ns:=/bala", "_model_dir:=" + model_dir,
+        node = subprocess.Popen(package_command("cnn_node") + ["__ns:=/bala", "_model_dir:=" + model_dir,
                                  "_threads:=%d" % threads, "_device:=cpu"], env=env,
                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         import rospy
