@@ -1,0 +1,174 @@
+"""The paper's interactive protocol, offline (documented once here; metrics.py defines the numbers).
+
+Scenes are introduced one at a time, in a given order. Step k introduces scene s_k into a
+continuous stream that alternates clips of s_k with clips of already-learned scenes (drawn
+from their interactive clips, seeded). Frames are played at the corpus rate, back to back,
+with a short gap between clips; the learner asks the simulated cooperator whenever its
+policy says so, and each question is one interaction. The answer arrives after
+``answer_delay_s`` of stream time, about the frame the question named (its stamp).
+
+Step k ends when s_k is recognised stably: the last ``stable_clips`` clips of s_k were each
+decided as s_k (metrics.clip_decision over the clip's frames after ``skip_s``) and no
+question was asked during them; or when ``max_step_clips`` clips of s_k were shown (the step
+is then recorded as not stable). The step's cost is every question asked during it.
+
+After each step, learning is frozen (questions are not answered) and every learned scene's
+test clips are played: their clip decisions give row k of the accuracy matrix; the test
+clips of the next, not yet learned scene give the positive windows of novelty detection,
+those of learned scenes the negatives (per-frame novelty scores after ``skip_s``).
+"""
+import random
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from bala.evaluation.metrics import clip_decision
+from bala.teachers.answers import Question
+from bala.teachers.simulated import SimulatedCooperator
+
+
+@dataclass
+class ProtocolParams:
+    rate_hz: float = 10.0
+    gap_s: float = 1.0             # stream time between two clips (the stand-in's walk between scenes)
+    skip_s: float = 3.0            # frames of a clip before this are not used for its decision
+    stable_clips: int = 2
+    max_step_clips: int = 8        # clips of the new scene per step at most
+    answer_delay_s: float = 0.5
+    error_rate: float = 0.0        # cooperator's wrong answers
+    seed: int = 0
+
+
+@dataclass
+class StepResult:
+    scene: str
+    interactions: int
+    stable: bool
+    clips_shown: int
+    questions: list = field(default_factory=list)
+
+
+@dataclass
+class RunResult:
+    order: list
+    steps: list
+    accuracy_rows: list            # after step k: {scene: accuracy on its test clips}
+    novelty_positive: list
+    novelty_negative: list
+    confidence_trace: list         # (t, truth, {scene: confidence}, novelty, asked) for plots
+    final_decisions: list          # (truth, decision) of the last test pass
+
+
+class StreamPlayer:
+    """Plays clips into a learner and answers its questions with a cooperator."""
+
+    def __init__(self, learner, cooperator, params, trace=None):
+        self.learner = learner
+        self.cooperator = cooperator
+        self.params = params
+        self.t = 1000.0
+        self.pending = []      # (due time, question, truth)
+        self.trace = trace
+
+    def play(self, clip, learning=True):
+        """Plays one clip; returns (decision, asked questions, per-frame novelty after skip)."""
+        dt = 1.0 / self.params.rate_hz
+        start = self.t
+        scenes_rows, novelty, asked = [], [], []
+        for i in range(clip["frames"]):
+            self.t = start + i * dt
+            self._deliver(learning)
+            for belief in self.learner.frame(self.t, clip["nouns"][i], clip["verbs"][i]):
+                q = belief["question"]
+                if q is not None:
+                    asked.append(q)
+                    if learning:
+                        self.pending.append((self.t + self.params.answer_delay_s, q, clip["scene"]))
+                    else:
+                        self.learner.abandon(q, self.t)
+                if self.trace is not None:
+                    self.trace.append((self.t, clip["scene"], dict(zip(belief["scenes"], belief["confidences"])),
+                                       belief["novelty"], q is not None))
+                if self.t - start >= self.params.skip_s:
+                    scenes_rows.append(dict(zip(belief["scenes"], belief["confidences"])))
+                    novelty.append(belief["novelty"])
+        self.t = start + clip["frames"] * dt + self.params.gap_s
+        self._deliver(learning, flush=True)
+        names = sorted({s for row in scenes_rows for s in row})
+        matrix = np.array([[row.get(s, np.nan) for s in names] for row in scenes_rows], float) \
+            if names else np.zeros((0, 0))
+        return clip_decision(names, matrix) if names else None, asked, novelty
+
+    def _deliver(self, learning, flush=False):
+        keep = []
+        for due, q, truth in self.pending:
+            if flush or due <= self.t:
+                question = Question(q["id"], q["stamp"], q["text"], q["proposed_scene"], tuple(q["candidates"]))
+                reply = self.cooperator.answer(question, (truth, "", "act"))
+                if learning:
+                    self.learner.answer(q, reply, max(self.t, due))
+            else:
+                keep.append((due, q, truth))
+        self.pending = keep
+
+
+def run_order(make_learner, order, interactive, test, params):
+    """One cross-validation run of the protocol.
+
+    make_learner(): a fresh learner; order: scene names in order of introduction;
+    interactive / test: {scene: [clip features]}. Returns a RunResult."""
+    rng = random.Random(params.seed)
+    learner = make_learner()
+    cooperator = SimulatedCooperator(error_rate=params.error_rate, seed=params.seed)
+    trace = []
+    player = StreamPlayer(learner, cooperator, params, trace)
+    steps, rows, positives, negatives = [], [], [], []
+    cursor = {s: 0 for s in order}
+    final = []
+
+    def next_clip(scene):
+        clips = interactive[scene]
+        clip = clips[cursor[scene] % len(clips)]
+        cursor[scene] += 1
+        return clip
+
+    try:
+        for k, scene in enumerate(order):
+            known = order[:k]
+            questions, recent, shown = [], [], 0
+            stable = False
+            while shown < params.max_step_clips:
+                decision, asked, _ = player.play(next_clip(scene))
+                shown += 1
+                questions += asked
+                recent.append(decision == scene and not asked)
+                if len(recent) >= params.stable_clips and all(recent[-params.stable_clips:]):
+                    stable = True
+                    break
+                if known:
+                    _, asked_old, _ = player.play(next_clip(rng.choice(known)))
+                    questions += asked_old
+                    if asked_old:
+                        recent.append(False)
+            steps.append(StepResult(scene, len(questions), stable, shown,
+                                    [q["proposed_scene"] or "?" for q in questions]))
+            row = {}
+            final = []
+            for learned in order[:k + 1]:
+                correct = 0
+                for clip in test[learned]:
+                    decision, _, novelty = player.play(clip, learning=False)
+                    correct += decision == learned
+                    negatives.extend(novelty)
+                    final.append((learned, decision))
+                row[learned] = correct / float(len(test[learned]))
+            rows.append(row)
+            if k + 1 < len(order):
+                for clip in test[order[k + 1]]:
+                    _, _, novelty = player.play(clip, learning=False)
+                    positives.extend(novelty)
+    finally:
+        close = getattr(learner, "close", None)
+        if close:
+            close()
+    return RunResult(list(order), steps, rows, positives, negatives, trace, final)
