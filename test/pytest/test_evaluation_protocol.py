@@ -52,11 +52,6 @@ def test_every_scene_is_learned_stably_with_few_interactions(run):
         assert 1 <= step.interactions <= 10, step
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "known defect: the knowledge graph's two-hop associations pass through learned scene nodes, so a "
-    "window of take_phone activates wipe_table's words (ASSOCIATED) and YES/NO updates move them to "
-    "take_phone; wipe_table clips are then decided as take_phone. With associated_factor 0 all four "
-    "scenes are kept. Fix: spread window associations over word-word relations only."))
 def test_final_accuracy_and_no_forgetting(run):
     final = run.accuracy_rows[-1]
     assert set(final) == set(run.order)
@@ -69,12 +64,3 @@ def test_unlearned_scenes_look_novel(run):
     assert run.novelty_positive and run.novelty_negative
     assert auroc(run.novelty_positive, run.novelty_negative) > 0.8
 
-
-def test_without_associated_states_nothing_is_forgotten(tmp_path):
-    order = ["do_nothing", "wipe_table", "open_door", "take_phone"]
-    interactive = {s: [synthetic_clip(s, 200000 + i) for i in range(6)] for s in order}
-    test = {s: [synthetic_clip(s, 300000 + i) for i in range(3)] for s in order}
-    result = run_order(lambda: BalaLearner(None, str(tmp_path), {"cooldown": 1.0, "associated_factor": 0.0}),
-                       order, interactive, test, ProtocolParams(seed=1))
-    assert all(step.stable and step.interactions <= 10 for step in result.steps)
-    assert result.accuracy_rows[-1] == {s: 1.0 for s in order}

@@ -145,9 +145,9 @@ def test_learn_scene_from_the_window_and_its_name(core):
     assert links[table] == pytest.approx(1.0) and links[wipe] == pytest.approx(1.0)  # name words: weight 1
     assert links[cloth] == pytest.approx(0.5)  # window score
     assert not any(g.node(i).kind == SCENE for i in links)
-    # now the scene itself is associated with what was seen, and published as ASSOCIATED
+    # the scene is a Q column, not a state: windows do not publish it (nor reach words through it)
     out = frame(core, 10, {"table": 0.9, "cloth": 0.5}, {"wipe": 0.8})
-    assert ("wipe_table", ASSOCIATED) in [(e.word, e.kind) for e in out[-1].entries]
+    assert "wipe_table" not in [e.word for e in out[-1].entries]
 
 
 def test_transfer_prior_for_a_new_label(core):
@@ -224,3 +224,21 @@ def test_transfer_priors_are_the_name_words_and_their_associations(core):
     assert names["wipe"] == 1.0 and names["table"] == 1.0
     assert len(priors) > 2 and all(0.0 < w <= 1.0 for _, w in priors)
     assert core.transfer_priors("zzqx_qqzz") == []  # words the graph does not know: no priors
+
+
+def test_window_associations_do_not_pass_through_learned_scenes(core):
+    """A take_phone window must not activate wipe_table's words through the shared "table":
+    learning a scene leaves every window's associations as they were."""
+    def associated_after(k0, nouns, verbs):
+        outputs = []
+        for k in range(k0, k0 + 10):
+            outputs += frame(core, k, nouns, verbs)
+        return [(e.id, round(e.weight, 6)) for e in outputs[-1].entries if e.kind == ASSOCIATED]
+
+    before = associated_after(0, {"table": 0.9, "phone": 0.8}, {"take": 0.9})
+    window = [(e.id, e.weight) for e in frame(core, 10, {"table": 0.9, "cloth": 0.8}, {"wipe": 0.9})[-1].entries]
+    core.apply_scene_event(core.LEARNED, "wipe_table", [i for i, _ in window], [w for _, w in window])
+    after = associated_after(100, {"table": 0.9, "phone": 0.8}, {"take": 0.9})
+    assert before and after == before
+    # the label's transfer priors still reach the scene's words through its links
+    assert core.graph.scenes()["wipe_table"] in dict(core.transfer_priors("clean table"))

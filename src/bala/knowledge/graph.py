@@ -37,7 +37,8 @@ Node = collections.namedtuple("Node", "id kind name")
 class AssociationParams:
     """Spreading-activation parameters (see the module docstring)."""
 
-    def __init__(self, hops=2, decay=0.8, fanout=32, hop2_sources=16, min_weight=0.05, max_results=20):
+    def __init__(self, hops=2, decay=0.8, fanout=32, hop2_sources=16, min_weight=0.05, max_results=20,
+                 through_scenes=True):
         if hops not in (0, 1, 2):
             raise ValueError("hops must be 0, 1 or 2")
         if not 0.0 < decay <= 1.0:
@@ -46,6 +47,15 @@ class AssociationParams:
             raise ValueError("fanout must be >= 1")
         self.hops, self.decay, self.fanout, self.hop2_sources = hops, float(decay), int(fanout), int(hop2_sources)
         self.min_weight, self.max_results = float(min_weight), int(max_results)
+        # False: activation neither reaches nor passes through learned-scene nodes (word-word
+        # relations only), as for the words a camera window activates.
+        self.through_scenes = bool(through_scenes)
+
+    def words_only(self):
+        """The same parameters, spreading over word-word relations only."""
+        p = AssociationParams(self.hops, self.decay, self.fanout, self.hop2_sources, self.min_weight,
+                              self.max_results, through_scenes=False)
+        return p
 
 
 def _noisy_or_by_key(keys, values):
@@ -173,9 +183,9 @@ class KnowledgeGraph:
         return {int(self._ids[o]): float(w) for o, w in zip(other, self._ew[mask])}
 
     # ------------------------------------------------------------------ association
-    def _spread(self, sources, activation, decay, fanout):
+    def _spread(self, sources, activation, decay, fanout, through_scenes=True):
         """(neighbour index, contribution, source index) of the `fanout` strongest edges
-        leaving each source."""
+        leaving each source (without scene neighbours unless through_scenes)."""
         starts = self._indptr[sources]
         lengths = np.minimum(self._indptr[sources + 1] - starts, fanout)
         total = int(lengths.sum())
@@ -185,7 +195,11 @@ class KnowledgeGraph:
         first = np.cumsum(lengths) - lengths
         positions = np.repeat(starts - first, lengths) + np.arange(total)
         contribution = self._w[positions] * np.repeat(activation * decay, lengths)
-        return self._nbr[positions], contribution, np.repeat(sources, lengths)
+        neighbours, origins = self._nbr[positions], np.repeat(sources, lengths)
+        if not through_scenes:
+            keep = self._kinds[neighbours] != SCENE
+            return neighbours[keep], contribution[keep], origins[keep]
+        return neighbours, contribution, origins
 
     def associate(self, seeds, params=None, explain=False):
         """Spreading activation from seeds {id: activation in [0, 1]} (module docstring).
@@ -204,7 +218,7 @@ class KnowledgeGraph:
             act = np.fromiter((float(seeds[i]) for i in seeds), np.float64, len(seeds))
             if not np.all((act >= 0.0) & (act <= 1.0)):  # also false for NaN
                 raise ValueError("seed activations must be in [0, 1], got %s" % act.tolist())
-            nbr, contribution, origin = self._spread(src, act, p.decay, p.fanout)
+            nbr, contribution, origin = self._spread(src, act, p.decay, p.fanout, p.through_scenes)
             if p.hops == 2 and len(nbr):
                 unique, _, act1 = _noisy_or_by_key(nbr, contribution)
                 keep = ~np.isin(unique, src) & (act1 >= p.min_weight)
@@ -212,7 +226,7 @@ class KnowledgeGraph:
                 if len(unique) > p.hop2_sources:
                     top = np.argpartition(-act1, p.hop2_sources - 1)[:p.hop2_sources]
                     unique, act1 = unique[top], act1[top]
-                nbr2, contribution2, origin2 = self._spread(unique, act1, p.decay, p.fanout)
+                nbr2, contribution2, origin2 = self._spread(unique, act1, p.decay, p.fanout, p.through_scenes)
                 nbr = np.concatenate([nbr, nbr2])
                 contribution = np.concatenate([contribution, contribution2])
                 origin = np.concatenate([origin, origin2])

@@ -64,6 +64,11 @@ class SceneWordsCore:
         self._published = None  # stamp of the newest published frame
         self.last_output = None
         self._lock = threading.RLock()
+        # A window's associations spread over word-word relations only: through learned scenes,
+        # one scene's window would activate the words of every scene sharing a word with it, and
+        # the learner's rewards would then move those words between scenes (found by the
+        # offline evaluation). Transfer priors for a new scene's name still use scene links.
+        self._window_association = p.association.words_only()
 
     # ------------------------------------------------------------------ candidates
     def _validate(self, kind, stamp, ids, words, confidences):
@@ -132,7 +137,7 @@ class SceneWordsCore:
                 entries.append(Entry(word_id, self.graph.node(word_id).name, kind, score, None))
                 seeds[word_id] = score
         if seeds and self.params.max_associated > 0:
-            for a in self.graph.associate(seeds, self.params.association, explain=True)[:self.params.max_associated]:
+            for a in self.graph.associate(seeds, self._window_association, explain=True)[:self.params.max_associated]:
                 entries.append(Entry(a.id, a.name, ASSOCIATED, a.weight, a.via))
         self._published = end
         self.last_output = Output(end, start, end, entries)
