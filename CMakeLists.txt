@@ -150,6 +150,7 @@ catkin_install_python(PROGRAMS
   scripts/baxter_face
   scripts/console_teacher
   scripts/demo_director
+  scripts/evaluate
   scripts/replay_teacher
   scripts/simulated_cooperator
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

@@ -102,3 +102,34 @@ $(HELDOUT_CORPUS)/index.json:
 pretrain-train: setup
 	@[ -n "$(CORPUS)" ] && [ -n "$(HELDOUT)" ] || { echo "usage: make pretrain-train CORPUS=DIR HELDOUT=DIR" >&2; exit 2; }
 	$(call PRETRAIN_PY,$(CORPUS),$(HELDOUT)) --record-command "make pretrain-train CORPUS=$(CORPUS) HELDOUT=$(HELDOUT)"
+
+# ---------------------------------------------------------------- evaluation (the paper's Table 1)
+# `make eval`: the 4-scene protocol (the paper's four scenes), every method, 5 scene orders.
+# `make eval-full`: all 22 scenes. Both export their interactive and test corpora once
+# (interactive seeds 200,000-, test seeds 300,000-; disjoint from pretraining) and write
+# results/eval.json, results/table.md and the plots. VARIATIONS=FILE renders the corpora
+# under other variation ranges (into their own folders); ORDERS=N, METHODS=bala,cnn,...
+EVAL_INTERACTIVE_SEEDS ?= 200000 200005
+EVAL_TEST_SEEDS ?= 300000 300004
+VARIATIONS ?=
+EVAL_TAG := $(if $(VARIATIONS),-$(notdir $(basename $(VARIATIONS))),)
+EVAL_INTERACTIVE ?= data/corpus/interactive$(EVAL_TAG)
+EVAL_TEST ?= data/corpus/test$(EVAL_TAG)
+ORDERS ?= 5
+METHODS ?= bala,cnn,rnn,cnn_rnn,dqn
+EVAL_OUT ?= results
+EVALUATE = source $(DEVEL_SETUP) && $(PYTHON) scripts/evaluate --models $(MODELS) --interactive $(EVAL_INTERACTIVE) \
+  --test $(EVAL_TEST) --orders $(ORDERS) --methods $(METHODS) --out $(EVAL_OUT) $(if $(VARIATIONS),--variations $(VARIATIONS))
+
+.PHONY: eval eval-full
+eval: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
+	$(EVALUATE) --scenes paper4
+
+eval-full: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
+	$(EVALUATE) --scenes all
+
+$(EVAL_INTERACTIVE)/index.json:
+	$(call EXPORT_CMD,$(word 1,$(EVAL_INTERACTIVE_SEEDS)),$(word 2,$(EVAL_INTERACTIVE_SEEDS)),$(EVAL_INTERACTIVE))
+
+$(EVAL_TEST)/index.json:
+	$(call EXPORT_CMD,$(word 1,$(EVAL_TEST_SEEDS)),$(word 2,$(EVAL_TEST_SEEDS)),$(EVAL_TEST))

@@ -1,0 +1,110 @@
+"""scripts/evaluate: the paper's Table 1 on the stand-in's clips (README, "Evaluation").
+
+    evaluate --models models --graph models/knowledge.db --interactive data/corpus/interactive \\
+             --test data/corpus/test --scenes paper4 --orders 5 --out results
+"""
+import argparse
+import os
+import sys
+import time
+
+from bala.evaluation.runner import METHODS, evaluate, write_outputs
+from bala.evaluation.protocol import ProtocolParams
+
+PAPER_SCENES = ["do_nothing", "wipe_table", "open_door", "take_phone"]
+SEED_RANGES = {"pretraining": (0, 99999), "heldout": (100000, 199999), "interactive": (200000, 299999),
+               "test": (300000, 399999)}
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--models", default="models", help="model set (manifest.json, cnn.pt, ...)")
+    p.add_argument("--graph", default="", help="pretrained knowledge graph (default <models>/knowledge.db)")
+    p.add_argument("--interactive", required=True, help="corpus of interactive-learning clips (seeds 200000-299999)")
+    p.add_argument("--test", required=True, help="corpus of test clips (seeds 300000-399999)")
+    p.add_argument("--scenes", default="paper4", help="paper4 (the paper's four), all, or a comma-separated list")
+    p.add_argument("--orders", type=int, default=5, help="cross-validation scene orders (default 5)")
+    p.add_argument("--methods", default=",".join(METHODS), help="comma-separated subset of %s" % ", ".join(METHODS))
+    p.add_argument("--noise", default="0.05,0.10", help="wrong-answer rates for the robustness runs")
+    p.add_argument("--interactive-clips", type=int, default=0, help="clips per scene to use (0 = all)")
+    p.add_argument("--test-clips", type=int, default=0, help="test clips per scene (0 = all)")
+    p.add_argument("--variations", default="", help="variations file of the corpora (recorded in eval.json)")
+    p.add_argument("--cache", default="build/eval_cache", help="cache of per-clip perception outputs")
+    p.add_argument("--out", default="results", help="folder for eval.json, table.md and the plots")
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--seed", type=int, default=0)
+    return p.parse_args(argv)
+
+
+def check_seeds(name, corpus):
+    lo, hi = SEED_RANGES[name]
+    seeds = [c.seed for c in corpus.clips if c.seed is not None]
+    bad = [s for s in seeds if not lo <= s <= hi]
+    if bad:
+        raise SystemExit("evaluate: the %s corpus %s has seeds outside %d-%d (e.g. %d): seed ranges must be "
+                         "disjoint from pretraining and from each other" % (name, corpus.root, lo, hi, bad[0]))
+    return [min(seeds), max(seeds)] if seeds else None
+
+
+def main(argv=None):
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    from tqdm import tqdm
+
+    from bala.evaluation.features import FeatureExtractor
+    from bala.evaluation.learner import BalaLearner
+    from bala.perception.corpus import Corpus
+    from bala.perception.model_files import ModelSet
+    from bala.perception.runtime import set_threads
+
+    set_threads(args.threads)
+    models = ModelSet(args.models)
+    graph = args.graph or os.path.join(args.models, "knowledge.db")
+    if not os.path.exists(graph):
+        raise SystemExit("evaluate: no knowledge graph %s (make pretrain builds models/knowledge.db)" % graph)
+    corpora = {"interactive": Corpus(args.interactive), "test": Corpus(args.test)}
+    seed_ranges = {name: check_seeds(name, corpus) for name, corpus in corpora.items()}
+    seed_ranges["pretraining"] = models.manifest.get("data", {}).get("seed_ranges", {}).get("pretraining")
+    available = sorted(set(c.scene for c in corpora["test"].clips) & set(c.scene for c in corpora["interactive"].clips))
+    if args.scenes == "paper4":
+        scenes = PAPER_SCENES
+    elif args.scenes == "all":
+        scenes = available
+    else:
+        scenes = [s.strip() for s in args.scenes.split(",") if s.strip()]
+    missing = [s for s in scenes if s not in available]
+    if missing:
+        raise SystemExit("evaluate: scenes %s have no clips in both corpora" % ", ".join(missing))
+
+    extractor = FeatureExtractor(models, cache_dir=args.cache)
+    clips = {}
+    for name, corpus in corpora.items():
+        limit = args.interactive_clips if name == "interactive" else args.test_clips
+        chosen = []
+        for scene in scenes:
+            of_scene = sorted((c for c in corpus.clips if c.scene == scene), key=lambda c: c.seed)
+            chosen += of_scene[:limit] if limit else of_scene
+        features = [extractor.clip(corpus, c) for c in tqdm(chosen, desc="perception (%s clips)" % name)]
+        clips[name] = {s: [f for f in features if f["scene"] == s] for s in scenes}
+
+    workdir = os.path.join(args.cache, "learner")
+    params = ProtocolParams(rate_hz=corpora["test"].rate_hz, seed=args.seed)
+    noise = tuple(float(v) for v in args.noise.split(",") if v.strip())
+    bar = tqdm(desc="evaluation", bar_format="{desc}: {elapsed}")
+    started = time.time()
+    results = evaluate(clips["interactive"], clips["test"], lambda: BalaLearner(graph, workdir), scenes,
+                       orders=args.orders, methods=[m for m in args.methods.split(",") if m], noise=noise,
+                       params=params, seed=args.seed, progress=lambda m: bar.set_description_str(m))
+    bar.close()
+    extra = {"seed_ranges": seed_ranges, "variations": args.variations or corpora["test"].index.get("variations"),
+             "models": {part: models.id(part) for part in ("cnn", "lstm", "nouns", "verbs")},
+             "corpora": {name: c.root for name, c in corpora.items()},
+             "command": "evaluate " + " ".join(sys.argv[1:] if argv is None else argv),
+             "wall_seconds_total": time.time() - started}
+    write_outputs(results, args.out, extra)
+    with open(os.path.join(args.out, "table.md")) as f:
+        print(f.read())
+    print("evaluate: wrote %s/eval.json, table.md and plots" % args.out)
+
+
+if __name__ == "__main__":
+    main()
