@@ -88,10 +88,16 @@ PRETRAIN_PY = PYTHONPATH=$(CURDIR)/src $(PYTHON) scripts/pretrain --corpus $(1) 
   --work $(PRETRAIN_WORK) --seed $(PRETRAIN_SEED) --threads $(PRETRAIN_THREADS) $(PRETRAIN_ARGS)
 
 .PHONY: pretrain pretrain-train
-pretrain: setup $(PRETRAIN_CORPUS)/index.json $(HELDOUT_CORPUS)/index.json
+pretrain: build $(PRETRAIN_CORPUS)/index.json $(HELDOUT_CORPUS)/index.json $(MODELS)/knowledge.db
 	$(call PRETRAIN_PY,$(PRETRAIN_CORPUS),$(HELDOUT_CORPUS)) --record-command "make pretrain" \
 	  --record-command '$(call EXPORT_CMD,$(word 1,$(PRETRAIN_SEEDS)),$(word 2,$(PRETRAIN_SEEDS)),$(PRETRAIN_CORPUS))' \
 	  --record-command '$(call EXPORT_CMD,$(word 1,$(HELDOUT_SEEDS)),$(word 2,$(HELDOUT_SEEDS)),$(HELDOUT_CORPUS))'
+
+# The knowledge graph shipped with the models: co-occurrence of the pretraining captions'
+# words plus WordNet relations (knowledge_node copies it into a new memory).
+$(MODELS)/knowledge.db: $(PRETRAIN_CORPUS)/index.json
+	rm -f $@ $@-wal $@-shm
+	source $(DEVEL_SETUP) && rosrun bala build_knowledge_graph $(PRETRAIN_CORPUS) --database $@
 
 $(PRETRAIN_CORPUS)/index.json:
 	$(call EXPORT_CMD,$(word 1,$(PRETRAIN_SEEDS)),$(word 2,$(PRETRAIN_SEEDS)),$(PRETRAIN_CORPUS))
