@@ -90,3 +90,12 @@ words_queue_size: 10
 tick_period: 0.5
 # Minimum seconds between two warnings about refused input. Default: 5.0.
 warn_throttle: 5.0
+
+# --- Q matrix view (bala/QMatrixView on q_matrix_view, for the viz node's heat map)
+# Views per second, each published only while someone subscribes; 0 = q_matrix_view is not advertised, Hz. Default: 1.0.
+q_matrix_rate: 1.0
+# Rows a view shows at most, rows. Default: 24.
+q_matrix_rows: 24
+# Which rows: "active" = the latest window's states (largest activation first), topped up with
+# the strongest rows; "strongest" = the rows with the largest Q value in any column. Default: active.
+q_matrix_order: active

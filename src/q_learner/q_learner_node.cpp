@@ -7,6 +7,7 @@
 
 #include "bala/AskHuman.h"
 #include "bala/Associate.h"
+#include "bala/QMatrixView.h"
 #include "bala/SceneBelief.h"
 #include "bala/SceneEvent.h"
 #include "bala/q_learner/settings_table.h"
@@ -72,6 +73,19 @@ bool QLearnerNode::start(std::string* error) {
   pnh_.param("words_queue_size", words_queue, 10);
   double tick_period = 0.5;
   pnh_.param("tick_period", tick_period, 0.5);
+  double q_matrix_rate = 1.0;
+  pnh_.param("q_matrix_rate", q_matrix_rate, 1.0);
+  pnh_.param("q_matrix_rows", q_matrix_rows_, 24);
+  std::string q_matrix_order;
+  pnh_.param<std::string>("q_matrix_order", q_matrix_order, "active");
+  if (!parseRowOrder(q_matrix_order, &q_matrix_order_)) {
+    *error = "~q_matrix_order must be 'active' or 'strongest', not '" + q_matrix_order + "' (see config/q_learner.yaml)";
+    return false;
+  }
+  if (!std::isfinite(q_matrix_rate) || q_matrix_rate < 0.0 || q_matrix_rows_ < 1) {
+    *error = "~q_matrix_rate must be >= 0 and ~q_matrix_rows >= 1 (see config/q_learner.yaml)";
+    return false;
+  }
   std::string path;
   pnh_.param<std::string>("database_path", path, defaultQDatabasePath());
   path = expandHome(path);
@@ -98,7 +112,32 @@ bool QLearnerNode::start(std::string* error) {
   reset_srv_ = nh_.advertiseService("reset", &QLearnerNode::resetService, this);
   words_sub_ = nh_.subscribe("words", static_cast<std::uint32_t>(std::max(1, words_queue)), &QLearnerNode::wordsCallback, this);
   tick_timer_ = nh_.createTimer(ros::Duration(std::max(0.05, tick_period)), &QLearnerNode::tickCallback, this);
+  if (q_matrix_rate > 0.0) {
+    q_matrix_pub_ = nh_.advertise<QMatrixView>("q_matrix_view", 1);
+    q_matrix_timer_ = nh_.createTimer(ros::Duration(1.0 / q_matrix_rate), &QLearnerNode::qMatrixCallback, this);
+  }
   return true;
+}
+
+void QLearnerNode::qMatrixCallback(const ros::TimerEvent&) {
+  if (q_matrix_pub_.getNumSubscribers() == 0) return;  // the view costs a pass over the matrix
+  QMatrixView view;
+  view.header.stamp = ros::Time::now();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const QMatrixRows rows = selectRows(core_.matrix(), core_.lastWindow(), static_cast<std::size_t>(q_matrix_rows_),
+                                        q_matrix_order_);
+    for (const SceneSummary& scene : core_.scenes()) view.scenes.push_back(scene.name);
+    view.ids = rows.ids;
+    view.activations = rows.activations;
+    view.values = rows.values;
+    for (std::uint32_t id : rows.ids) {
+      const auto it = word_of_id_.find(id);
+      view.words.push_back(it == word_of_id_.end() ? std::string() : it->second);
+    }
+    view.total_states = static_cast<std::uint32_t>(core_.matrix().rows());
+  }
+  q_matrix_pub_.publish(view);
 }
 
 void QLearnerNode::rememberWords(const SceneWords& msg) {

@@ -8,7 +8,7 @@ from bala import _q_core
 
 CONFIG = os.path.join(os.path.dirname(__file__), "..", "..", "config", "q_learner.yaml")
 NODE_ONLY = {"database_path", "associate_service", "associate_wait", "ask_enabled", "max_pending_calls",
-             "warn_throttle", "words_queue_size", "tick_period"}
+             "warn_throttle", "words_queue_size", "tick_period", "q_matrix_rate", "q_matrix_rows", "q_matrix_order"}
 
 
 def config_settings():

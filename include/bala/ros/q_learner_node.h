@@ -18,6 +18,7 @@
 #include "bala/Reset.h"
 #include "bala/SceneWords.h"
 #include "bala/q_learner/q_learner_core.h"
+#include "bala/q_learner/q_matrix_view.h"
 
 namespace bala {
 
@@ -31,6 +32,7 @@ class QLearnerNode {
  private:
   void wordsCallback(const SceneWords::ConstPtr& msg);
   void tickCallback(const ros::TimerEvent&);
+  void qMatrixCallback(const ros::TimerEvent&);  // QMatrixView on q_matrix_view, only while subscribed
   bool labelService(Label::Request& req, Label::Response& res);
   bool forgetService(Forget::Request& req, Forget::Response& res);
   bool listScenesService(ListScenes::Request& req, ListScenes::Response& res);
@@ -54,6 +56,10 @@ class QLearnerNode {
   ros::Publisher belief_pub_, events_pub_;
   ros::ServiceServer label_srv_, forget_srv_, list_srv_, save_srv_, reset_srv_;
   ros::Timer tick_timer_;
+  ros::Publisher q_matrix_pub_;
+  ros::Timer q_matrix_timer_;
+  int q_matrix_rows_ = 24;
+  RowOrder q_matrix_order_ = RowOrder::kActiveFirst;
 
   std::mutex mutex_;  // guards core_, the word map and rejected_
   QLearnerCore core_;
