@@ -49,6 +49,7 @@ add_message_files(FILES
   FeatureVector.msg
   FrameCaptureStats.msg
   Interaction.msg
+  QMatrixView.msg
   SceneBelief.msg
   SceneEvent.msg
   SceneWords.msg
@@ -116,6 +117,10 @@ catkin_install_python(PROGRAMS
 
 # ---------------------------------------------------------------- teachers and demo (rospy)
 
+# ---------------------------------------------------------------- viz (rospy)
+# bala.viz (ROS-free renderers) + bala.viz_node (rospy): overlay, confidence plot, Q heat map.
+catkin_install_python(PROGRAMS scripts/viz_node DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 # ---------------------------------------------------------------- person
 # ROS-free core of the stand-in's person: body, IK, gait, scene scripts, captions,
 # variations, stream scheduler, and the kinematic reference world.
@@ -162,6 +167,7 @@ add_library(${PROJECT_NAME}_q_core
   src/q_learner/novelty.cpp
   src/q_learner/q_learner_core.cpp
   src/q_learner/q_matrix.cpp
+  src/q_learner/q_matrix_view.cpp
   src/q_learner/q_store.cpp
   src/q_learner/settings_table.cpp
   src/q_learner/validation.cpp
@@ -277,6 +283,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_q_learner_core ${PROJECT_NAME}_q_core ${SQLite3_LIBRARIES})
 
   add_rostest(test/rostest/q_learner.test DEPENDENCIES q_learner ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/rostest/q_matrix_view.test DEPENDENCIES q_learner ${PROJECT_NAME}_generate_messages_py)
+  catkin_add_gtest(test_q_matrix_view test/gtest/test_q_matrix_view.cpp)
+  target_compile_options(test_q_matrix_view PRIVATE ${BALA_WARNINGS})
+  target_link_libraries(test_q_matrix_view ${PROJECT_NAME}_q_core)
 
   # standin: core gtests (they read the URDF and world file from the source tree) and rostests.
   foreach(standin_test controller renderer robot_model world)
@@ -287,6 +297,9 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_rostest(test/rostest/standin.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/rostest/standin_camera_rate.test DEPENDENCIES baxter_standin)
+
+  # viz: synthetic inputs -> the three images; rviz loads config/bala.rviz under Xvfb.
+  add_rostest(test/rostest/viz.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
 
   # pytest under Debian's /usr/bin/python3, with results in catkin's test_results folder.
   function(add_pytest_suite name path)

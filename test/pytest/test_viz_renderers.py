@@ -203,3 +203,12 @@ def test_heatmap_without_data_says_so_at_the_requested_size():
     assert render_heatmap(SCENES, [], [], width=320, height=200).shape == (200, 320, 3)
     with pytest.raises(ValueError):
         render_heatmap(SCENES, ["wipe"], [0.1, 0.2], width=320, height=200)
+
+
+def test_heatmap_draws_each_rows_activation_under_its_label():
+    from bala.viz.q_heatmap import ACTIVE_BAR
+    image = render_heatmap(SCENES, ["wipe", "table"], [0.1] * 6, activations=[1.0, 0.0])
+    geo = heat_geometry(2, 3, 640, 480)
+    grey = (image[:, :geo.x0] == np.array(ACTIVE_BAR, dtype=np.uint8)).all(axis=2)
+    assert grey[geo.cell(0, 0)[1]:geo.cell(0, 0)[3]].sum() > 100   # active row: a bar
+    assert grey[geo.cell(1, 0)[1]:geo.cell(1, 0)[3]].sum() == 0    # inactive row: none

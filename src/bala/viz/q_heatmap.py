@@ -9,6 +9,7 @@ import numpy as np
 from bala.viz.drawing import fit, text
 
 BACKGROUND = (255, 255, 255)
+ACTIVE_BAR = (150, 150, 150)  # a row's activation in the latest window
 
 
 @dataclass
@@ -43,8 +44,9 @@ def heat_geometry(rows, columns, width, height):
 
 
 def render_heatmap(scenes, row_labels, values, width=640, height=480, vmin=0.0, vmax=1.0, palette=None,
-                   title="Q matrix"):
-    """A new HxWx3 BGR image. values: len(row_labels) x len(scenes), row-major (any array-like)."""
+                   title="Q matrix", activations=None):
+    """A new HxWx3 BGR image. values: len(row_labels) x len(scenes), row-major (any array-like).
+    activations (optional, per row, in [0, 1]): drawn as a grey bar under each row's label."""
     values = np.asarray(values, dtype=np.float64).reshape(len(row_labels), len(scenes)) if len(scenes) else \
         np.zeros((len(row_labels), 0))
     image = np.full((height, width, 3), BACKGROUND, dtype=np.uint8)
@@ -65,6 +67,10 @@ def render_heatmap(scenes, row_labels, values, width=640, height=480, vmin=0.0, 
     for row, label in enumerate(row_labels):
         _, y_a, _, y_b = geo.cell(row, 0)
         text(image, fit(label, small, geo.x0 - 8 * s), (4 * s, (y_a + y_b) / 2 + 4 * s), small, (30, 30, 30))
+        if activations is not None and row < len(activations) and np.isfinite(activations[row]):
+            length = int(round((geo.x0 - 8 * s) * min(1.0, max(0.0, float(activations[row])))))
+            if length > 0:
+                cv2.rectangle(image, (int(4 * s), y_b - 4), (int(4 * s) + length, y_b - 2), ACTIVE_BAR, -1)
         for column in range(len(scenes)):
             value = values[row, column]
             x_a, y_a, x_b, y_b = geo.cell(row, column)
