@@ -300,6 +300,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # viz: synthetic inputs -> the three images; rviz loads config/bala.rviz under Xvfb.
   add_rostest(test/rostest/viz.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/rostest/rviz_config.test)
 
   # pytest under Debian's /usr/bin/python3, with results in catkin's test_results folder.
   function(add_pytest_suite name path)

@@ -212,3 +212,34 @@ def test_heatmap_draws_each_rows_activation_under_its_label():
     grey = (image[:, :geo.x0] == np.array(ACTIVE_BAR, dtype=np.uint8)).all(axis=2)
     assert grey[geo.cell(0, 0)[1]:geo.cell(0, 0)[3]].sum() > 100   # active row: a bar
     assert grey[geo.cell(1, 0)[1]:geo.cell(1, 0)[3]].sum() == 0    # inactive row: none
+
+
+# ---------------------------------------------------------------- XWD (Xvfb's screen file)
+
+def xwd_bytes(pixels, byte_order=0, version=7, bpp=32, name=b"screen\0"):
+    import struct
+    height, width = pixels.shape[:2]
+    header_size = 100 + len(name)
+    values = [header_size, version, 2, 24, width, height, 0, byte_order, 32, byte_order, 32, bpp, width * 4, 4,
+              0xFF0000, 0x00FF00, 0x0000FF, 8, 256, 1, width, height, 0, 0, 0]
+    words = (pixels[..., 2].astype(np.uint32) << 16) | (pixels[..., 1].astype(np.uint32) << 8) | pixels[..., 0]
+    data = words.astype(">u4" if byte_order else "<u4").tobytes()
+    return struct.pack(">25I", *values) + name + bytes(12) + data
+
+
+@pytest.mark.parametrize("byte_order", [0, 1])
+def test_xwd_screen_reads_as_bgr(byte_order):
+    from bala.viz.xwd import read_xwd
+    pixels = np.random.default_rng(2).integers(0, 255, (4, 5, 3), dtype=np.uint8)
+    assert (read_xwd(xwd_bytes(pixels, byte_order)) == pixels).all()
+
+
+def test_xwd_refuses_what_it_cannot_read():
+    from bala.viz.xwd import read_xwd
+    pixels = np.zeros((2, 2, 3), dtype=np.uint8)
+    with pytest.raises(ValueError, match="version"):
+        read_xwd(xwd_bytes(pixels, version=6))
+    with pytest.raises(ValueError, match="bpp"):
+        read_xwd(xwd_bytes(pixels, bpp=16))
+    with pytest.raises(ValueError, match="cut short"):
+        read_xwd(xwd_bytes(pixels)[:-4])
