@@ -10,6 +10,9 @@ from bala.viz.drawing import fit, text
 
 BACKGROUND = (255, 255, 255)
 ACTIVE_BAR = (150, 150, 150)  # a row's activation in the latest window
+# OpenCV's viridis colour map as 256 BGR tuples (looked up once, not per cell).
+_VIRIDIS = [tuple(int(c) for c in bgr) for bgr in
+            cv2.applyColorMap(np.arange(256, dtype=np.uint8).reshape(-1, 1), cv2.COLORMAP_VIRIDIS)[:, 0]]
 
 
 @dataclass
@@ -30,8 +33,7 @@ class HeatGeometry:
 def colour_of(value, vmin=0.0, vmax=1.0):
     """The BGR colour of a Q value on the scale."""
     level = 0.0 if vmax <= vmin else (min(vmax, max(vmin, float(value))) - vmin) / (vmax - vmin)
-    pixel = np.array([[int(round(level * 255))]], dtype=np.uint8)
-    return tuple(int(c) for c in cv2.applyColorMap(pixel, cv2.COLORMAP_VIRIDIS)[0, 0])
+    return _VIRIDIS[int(round(level * 255))]
 
 
 def heat_geometry(rows, columns, width, height):
