@@ -274,6 +274,10 @@ install(DIRECTORY config launch_xml urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DEST
 # ---------------------------------------------------------------- tests
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+
+  # roslaunch-check on every launch file: referenced packages, nodes, files and args exist.
+  roslaunch_add_file_check(launch_xml)
 
   catkin_add_gtest(test_frame_capture_core test/gtest/test_frame_capture_core.cpp)
   target_compile_options(test_frame_capture_core PRIVATE ${BALA_WARNINGS})
