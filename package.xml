@@ -43,6 +43,7 @@
   <exec_depend>rviz</exec_depend>
 
   <exec_depend>rospy</exec_depend>
+  <exec_depend>rosbag</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-nltk</exec_depend>
