@@ -139,3 +139,17 @@ $(EVAL_INTERACTIVE)/index.json:
 
 $(EVAL_TEST)/index.json:
 	$(call EXPORT_CMD,$(word 1,$(EVAL_TEST_SEEDS)),$(word 2,$(EVAL_TEST_SEEDS)),$(EVAL_TEST))
+
+# ---------------------------------------------------------------- demo
+# `make demo`: the paper's story live on the stand-in (launch_xml/demo.launch), headless;
+# GUI=1 also opens rviz, TEACHER=console lets you answer. The demo's memory goes to a fresh
+# folder under build/demo/, never over a user's memory.
+DEMO_DIR := $(CURDIR)/build/demo/$(shell date +%Y%m%d-%H%M%S)
+GUI ?=
+TEACHER ?= simulated
+.PHONY: demo
+demo: build
+	@[ -f $(MODELS)/manifest.json ] || { echo "make demo: no trained models in $(MODELS)/ (make pretrain trains them)" >&2; exit 2; }
+	@mkdir -p $(DEMO_DIR)
+	source $(DEVEL_SETUP) && roslaunch bala demo.launch gui:=$(if $(GUI),true,false) teacher:=$(TEACHER) \
+	  memory_dir:=$(DEMO_DIR)/memory summary_file:=$(DEMO_DIR)/summary.json

@@ -1,0 +1,46 @@
+<!-- demo.launch: the paper's story live on the stand-in (make demo).
+     The stand-in plays the robot, the room and a person; the full pipeline learns with a
+     teacher; demo_director switches the person's scenes (config/demo.yaml), narrates each
+     question, answer and learned scene, and ends the launch with a summary.
+     Args:
+       gui          also open rviz with config/bala.rviz                           (default false)
+       teacher      simulated (the stand-in's simulated cooperator) or console (you) (default simulated)
+       memory_dir   fresh folder for the demo's learned memory                      (required by make demo;
+                                                              default $(optenv ROS_HOME /tmp)/bala_demo)
+       model_dir    model set; empty = the package's models/                        (default "")
+       story        the story file                                 (default $(find bala)/config/demo.yaml)
+       summary_file where the director writes its JSON summary; "" = none          (default "")
+       seed         stand-in world seed                                            (default 0)
+-->
+<launch>
+  <arg name="gui" default="false"/>
+  <arg name="teacher" default="simulated"/>
+  <arg name="memory_dir" default="$(optenv ROS_HOME /tmp)/bala_demo"/>
+  <arg name="model_dir" default=""/>
+  <arg name="story" default="$(find bala)/config/demo.yaml"/>
+  <arg name="summary_file" default=""/>
+  <arg name="seed" default="0"/>
+
+  <include file="$(find bala)/launch_xml/standin.launch">
+    <arg name="rviz" value="false"/>
+    <arg name="seed" value="$(arg seed)"/>
+  </include>
+
+  <include file="$(find bala)/launch_xml/bala.launch">
+    <arg name="teacher" value="$(arg teacher)"/>
+    <arg name="memory_dir" value="$(arg memory_dir)"/>
+    <arg name="model_dir" value="$(arg model_dir)"/>
+  </include>
+
+  <include file="$(find bala)/launch_xml/viz.launch">
+    <arg name="rviz" value="$(arg gui)"/>
+  </include>
+
+  <group ns="bala">
+    <node pkg="bala" type="demo_director" name="demo_director" output="screen" required="true">
+      <param name="story" value="$(arg story)"/>
+      <param name="summary_file" value="$(arg summary_file)"/>
+      <param name="memory_dir" value="$(arg memory_dir)"/>
+    </node>
+  </group>
+</launch>
