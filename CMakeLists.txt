@@ -73,6 +73,7 @@ generate_dynamic_reconfigure_options(cfg/FrameCapture.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_person_core ${PROJECT_NAME}_q_core ${PROJECT_NAME}_standin_core
+    ${PROJECT_NAME}_standin_person
   CATKIN_DEPENDS baxter_core_msgs dynamic_reconfigure geometry_msgs image_transport message_runtime nodelet pluginlib roscpp roslib sensor_msgs std_msgs std_srvs tf2_ros
   DEPENDS EIGEN3 OpenCV SQLite3
 )
@@ -232,10 +233,34 @@ target_compile_definitions(bench_standin PRIVATE BALA_SOURCE_DIR="${PROJECT_SOUR
 target_compile_definitions(standin_snapshot PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_standin ${PROJECT_NAME}_standin_core)
 
+# ---------------------------------------------------------------- standin person (scenes)
+# The person in the Bullet world: the person library's AnchorProvider / InteractionSink on
+# the stand-in World (ROS-free), used by the node and the offline exporter.
+add_library(${PROJECT_NAME}_standin_person
+  src/standin/clip_renderer.cpp
+  src/standin/person_world.cpp
+)
+target_compile_options(${PROJECT_NAME}_standin_person PRIVATE ${BALA_WARNINGS})
+target_link_libraries(${PROJECT_NAME}_standin_person ${PROJECT_NAME}_standin_core ${PROJECT_NAME}_person_core)
+
+# Python binding (bala._standin): the offline exporter renders clips in-process.
+add_library(${PROJECT_NAME}_standin_py MODULE src/standin/python_bindings.cpp)
+target_compile_options(${PROJECT_NAME}_standin_py PRIVATE ${BALA_WARNINGS})
+target_link_libraries(${PROJECT_NAME}_standin_py PRIVATE pybind11::module ${PROJECT_NAME}_standin_person)
+pybind11_extension(${PROJECT_NAME}_standin_py)
+set_target_properties(${PROJECT_NAME}_standin_py PROPERTIES OUTPUT_NAME _standin
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+catkin_install_python(PROGRAMS
+  scripts/check_separability
+  scripts/export_corpus
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+
 # ---------------------------------------------------------------- install
-install(TARGETS ${PROJECT_NAME}_q_core_py LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_q_core_py ${PROJECT_NAME}_standin_py LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(PROGRAMS tools/env_loader.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture_nodelet ${PROJECT_NAME}_person_core ${PROJECT_NAME}_q_core ${PROJECT_NAME}_standin_core
+  ${PROJECT_NAME}_standin_person
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -287,6 +312,12 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_rostest(test/rostest/standin.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/rostest/standin_camera_rate.test DEPENDENCIES baxter_standin)
+
+  # standin person: the person's scenes in the Bullet world.
+  catkin_add_gtest(test_standin_person test/gtest/test_standin_person.cpp)
+  target_compile_options(test_standin_person PRIVATE ${BALA_WARNINGS})
+  target_compile_definitions(test_standin_person PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_standin_person ${PROJECT_NAME}_standin_person)
 
   # pytest under Debian's /usr/bin/python3, with results in catkin's test_results folder.
   function(add_pytest_suite name path)

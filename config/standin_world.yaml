@@ -28,7 +28,7 @@ room:
   ceiling: {pattern: plaster, colour: [0.93, 0.93, 0.91], repeat: 2.0}
   hallway: {pattern: plaster, colour: [0.6, 0.62, 0.66], repeat: 2.0}  # seen through the open door
   skirting_colour: [0.93, 0.92, 0.9]  # skirting boards and door frame
-  door:                       # in the far wall (x = x_max), hinged at its y-max edge
+  door:                       # in the far wall (x = x_max), hinged at its y-min edge
     center_y: 1.0             # centre of the opening along the wall
     width: 0.9
     height: 2.05
@@ -68,15 +68,15 @@ table:                        # static; objects placed "on: table" stand on its 
   legs: {pattern: wood_grain, colour: [0.72, 0.52, 0.32], repeat: 1.2}
 
 chair:                        # dynamic: it can be pushed and tipped over
-  position: [1.45, -1.0]      # x, y
-  yaw: 1.5708                 # the seat faces +x of the chair's frame; 1.5708 faces the table
+  position: [2.2, -1.25]      # x, y
+  yaw: 3.14159265             # the seat faces +x of the chair's frame; pi faces the robot
   mass: 5.0                   # kg
   frame:   {pattern: wood_grain, colour: [0.45, 0.3, 0.18], repeat: 1.2}
   cushion: {pattern: fabric, colour: [0.3, 0.45, 0.35], repeat: 0.3}
 
 cabinet:                      # static, with a drawer on a slider at the top
-  position: [3.52, -1.4]      # x, y of the footprint centre
-  yaw: 3.14159265             # the front faces +x of the cabinet's frame; pi faces the robot
+  position: [3.3, -2.35]      # x, y of the footprint centre (against the right wall)
+  yaw: 1.5708                 # the front faces +x of the cabinet's frame; pi/2 faces +y (into the room)
   size: [0.45, 0.8, 0.8]      # depth, width, height
   drawer_travel: 0.35         # how far the drawer slides out
   drawer_friction: 3.0        # N, slide friction
@@ -99,24 +99,23 @@ lighting:
 #   given), rpy [roll, pitch, yaw], colour (overrides its main colour), mass (kg, 0 = the
 #   kind's), lit (lamps: switched on).
 objects:
-  - {name: phone,    kind: phone,    position: [1.25, 0.38, 0.0], on: table, rpy: [0, 0, 0.3]}
-  - {name: cup,      kind: cup,      position: [1.35, -0.22, 0.0], on: table, rpy: [0, 0, 2.6]}
-  - {name: bottle,   kind: bottle,   position: [1.6, -0.42, 0.0], on: table}
-  - {name: apple,    kind: apple,    position: [1.58, 0.12, 0.0], on: table}
-  - {name: knife,    kind: knife,    position: [1.45, 0.0, 0.0], on: table, rpy: [0, 0, 0.15]}
-  - {name: bread,    kind: bread,    position: [1.68, -0.12, 0.0], on: table, rpy: [0, 0, 0.4]}
-  - {name: book,     kind: book,     position: [1.7, 0.42, 0.0], on: table, rpy: [0, 0, -0.2]}
-  - {name: keyboard, kind: keyboard, position: [1.16, 0.0, 0.0], on: table, rpy: [0, 0, 1.5708]}
-  - {name: cloth,    kind: cloth,    position: [1.5, 0.25, 0.0], on: table, rpy: [0, 0, 0.5]}
-  - {name: lamp,     kind: lamp,     position: [3.5, -1.2, 0.0], on: cabinet}
-  - {name: plant,    kind: plant,    position: [3.45, 2.25, 0.0], on: floor}
-  - {name: watering_can, kind: watering_can, position: [3.1, 2.3, 0.0], on: floor, rpy: [0, 0, 2.4]}
-  - {name: ball,     kind: ball,     position: [2.5, 1.0, 0.0], on: floor}
+  # Small objects on the table's far (+x) edge, where the person works facing the robot; the
+  # layout matches the person's reference room (README "Anchors": within reach of a person
+  # standing 0.36 m behind the edge).
+  - {name: phone,    kind: phone,    position: [1.69, -0.26, 0.0], on: table, rpy: [0, 0, 3.14159]}
+  - {name: cup,      kind: cup,      position: [1.65, -0.06, 0.0], on: table, rpy: [0, 0, 3.14159]}
+  - {name: bottle,   kind: bottle,   position: [1.53, -0.2, 0.0], on: table}
+  - {name: apple,    kind: apple,    position: [1.49, -0.36, 0.0], on: table}
+  - {name: knife,    kind: knife,    position: [1.71, 0.18, 0.0], on: table, rpy: [0, 0, 1.5708]}
+  - {name: bread,    kind: bread,    position: [1.52, 0.1, 0.0], on: table, rpy: [0, 0, 1.5708]}
+  - {name: book,     kind: book,     position: [1.65, -0.48, 0.0], on: table, rpy: [0, 0, 3.14159]}
+  - {name: keyboard, kind: keyboard, position: [1.33, 0.02, 0.0], on: table, rpy: [0, 0, 1.5708]}
+  - {name: cloth,    kind: cloth,    position: [1.67, 0.34, 0.0], on: table, rpy: [0, 0, 3.14159]}
+  - {name: ball,     kind: ball,     position: [1.55, 0.55, 0.0], on: table}
+  - {name: lamp,     kind: lamp,     position: [3.5, -2.4, 0.0], on: cabinet}
+  - {name: plant,    kind: plant,    position: [2.7, 2.15, 0.0], on: floor}
+  - {name: watering_can, kind: watering_can, position: [3.2, 2.15, 0.0], on: floor, rpy: [0, 0, 3.14159]}
   - {name: broom,    kind: broom,    position: [3.5, -0.55, 0.01], on: floor, rpy: [0, 0.22, 0]}
-
-# Cameras the world can render, by name: frame (the URDF optical frame, REP 103), hfov
-# (horizontal field of view at the native width x height), native width, height, fps.
-# Other resolutions keep the field of view (focal lengths scale with the width).
 cameras:
   head_camera:       {frame: head_camera, hfov: 1.3372, width: 640, height: 400, fps: 30}
   left_hand_camera:  {frame: left_hand_camera, hfov: 1.3372, width: 640, height: 400, fps: 30}

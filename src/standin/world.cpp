@@ -680,7 +680,9 @@ void World::buildRoom() {
     addBody("rug", "rug", BodyKind::kVisual, {rug}, origin);
   }
 
-  // The door: a dynamic panel on a hinge at its y-max edge, opening into the room.
+  // The door: a dynamic panel on a hinge at its y-min edge, opening into the room (so that
+  // the person's scripts see a hinge frame with x along the leaf and y into the room, the
+  // door opening by positive rotation about z, README "Anchors").
   {
     const float w = static_cast<float>(d.width) - 0.01f, th = static_cast<float>(d.thickness);
     const float panel_h = door_h - 0.01f;
@@ -692,12 +694,12 @@ void World::buildRoom() {
     panel.main_colour = true;
     parts.push_back(panel);
     const SurfaceSettings brass = plain(V3(0.78f, 0.66f, 0.35f));
-    const float handle_y = -w / 2 + 0.07f, handle_z = 1.0f - panel_h / 2;
+    const float handle_y = w / 2 - 0.07f, handle_z = 1.0f - panel_h / 2;
     for (int side = -1; side <= 1; side += 2) {
       parts.push_back(cylinder(0.025f, 0.012f, at(side * (th / 2 + 0.006f), handle_y, handle_z,
                                                   Eigen::AngleAxisf(static_cast<float>(kPi / 2), V3::UnitY()).toRotationMatrix()),
                                brass, false));
-      PartSpec lever = box(V3(0.02f, 0.12f, 0.02f), at(side * (th / 2 + 0.045f), handle_y + 0.05f, handle_z), brass, true);
+      PartSpec lever = box(V3(0.02f, 0.12f, 0.02f), at(side * (th / 2 + 0.045f), handle_y - 0.05f, handle_z), brass, true);
       parts.push_back(lever);
       parts.push_back(cylinder(0.008f, 0.04f, at(side * (th / 2 + 0.025f), handle_y, handle_z,
                                                  Eigen::AngleAxisf(static_cast<float>(kPi / 2), V3::UnitY()).toRotationMatrix()),
@@ -713,10 +715,11 @@ void World::buildRoom() {
     btRigidBody* door = bodies_[door_id_ - 1].rigid;
     btRigidBody* wall = bodies_[hinge_wall - 1].rigid;
     // Hinge axis: vertical, at the room-side face of the hinge edge. Bullet measures the
-    // angle of the wall's frame relative to the door's, so with the axis up a positive
+    // angle of the wall's frame relative to the door's, so with the axis down a positive
     // angle opens the door into the room (its free edge towards -x).
     Eigen::Isometry3d hinge = Eigen::Isometry3d::Identity();
-    hinge.translation() = Eigen::Vector3d(x1 + t / 2 - th / 2, d.center_y + w / 2, door_pose.translation().z());
+    hinge.linear() = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    hinge.translation() = Eigen::Vector3d(x1 + t / 2 - th / 2, d.center_y - w / 2, door_pose.translation().z());
     const btTransform in_wall = wall->getWorldTransform().inverse() * toBullet(hinge);
     const btTransform in_door = door->getWorldTransform().inverse() * toBullet(hinge);
     auto constraint = std::make_unique<btHingeConstraint>(*wall, *door, in_wall, in_door);
@@ -991,6 +994,40 @@ bool World::release(int handle) {
 }
 
 bool World::isHeld(std::uint16_t object) const { return held_.count(object) > 0; }
+
+int World::graspPoint(std::uint16_t holder, std::uint16_t object, const Eigen::Vector3d& world_point) {
+  const Body& h = body(holder);
+  const Body& o = body(object);
+  if (!h.rigid || !o.rigid || o.kind != BodyKind::kDynamic || holder == object || isHeld(object)) return 0;
+  const btTransform holder_t = h.kind == BodyKind::kKinematic ? toBullet(h.pose * h.com_offset) : h.rigid->getWorldTransform();
+  const btVector3 p(static_cast<btScalar>(world_point.x()), static_cast<btScalar>(world_point.y()),
+                    static_cast<btScalar>(world_point.z()));
+  auto* constraint = new btPoint2PointConstraint(*h.rigid, *o.rigid, holder_t.inverse() * p,
+                                                 o.rigid->getWorldTransform().inverse() * p);
+  physics_->world.addConstraint(constraint, true);
+  o.rigid->setActivationState(DISABLE_DEACTIVATION);
+  const int handle = next_grasp_++;
+  grasps_[handle] = constraint;
+  held_[object] = handle;
+  return handle;
+}
+
+void World::setCollisionEnabled(std::uint16_t id, bool enabled) {
+  const Body& b = body(id);
+  if (!b.rigid || !b.rigid->getBroadphaseHandle()) return;
+  btBroadphaseProxy* proxy = b.rigid->getBroadphaseHandle();
+  proxy->m_collisionFilterMask = enabled ? btBroadphaseProxy::AllFilter : 0;
+  if (!enabled)
+    physics_->world.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(proxy, physics_->world.getDispatcher());
+}
+
+void World::setCollisionIgnored(std::uint16_t a, std::uint16_t b, bool ignored) {
+  const Body& ba = body(a);
+  const Body& bb = body(b);
+  if (!ba.rigid || !bb.rigid) return;
+  ba.rigid->setIgnoreCollisionCheck(bb.rigid, ignored);
+  bb.rigid->setIgnoreCollisionCheck(ba.rigid, ignored);
+}
 
 // ------------------------------------------------------------------ face, cameras, rendering
 

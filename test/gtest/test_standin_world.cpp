@@ -28,12 +28,12 @@ TEST(World, TheDoorsHingeTurnsWhenPushed) {
   const DoorSettings& d = settings().room.door;
   EXPECT_NEAR(w.doorAngle(), 0.0, 0.01);
   const Eigen::Vector3d hinge(settings().room.x_max + settings().room.wall_thickness / 2 - d.thickness / 2,
-                              d.center_y + (d.width - 0.01) / 2, 0.0);
+                              d.center_y - (d.width - 0.01) / 2, 0.0);
   const Eigen::Vector3d centre0 = w.bodyPose(door).translation();
   const double radius = (centre0 - hinge).head<2>().norm();
   // Push the free edge into the room, at handle height.
-  const Eigen::Vector3d edge(centre0.x(), d.center_y - d.width / 2 + 0.1, 1.0);
-  w.applyImpulse(door, Eigen::Vector3d(-8.0, 0.0, 0.0), edge);
+  const Eigen::Vector3d edge(centre0.x(), d.center_y + d.width / 2 - 0.1, 1.0);
+  w.applyImpulse(door, Eigen::Vector3d(-4.0, 0.0, 0.0), edge);  // not so hard that it slams into its stop
   w.advance(1.0);
   const double angle = w.doorAngle();
   EXPECT_GT(angle, 0.15);
@@ -46,8 +46,10 @@ TEST(World, TheDoorsHingeTurnsWhenPushed) {
   w.advance(8.0);
   EXPECT_LE(w.doorAngle(), d.max_angle + 0.05);
   EXPECT_NEAR(w.body(door).rigid != nullptr ? w.bodyLinearVelocity(door).norm() : 0.0, 0.0, 0.01);
-  // Pushing it from the room side closes it again, but not through the frame.
-  w.applyImpulse(door, Eigen::Vector3d(12.0, 0.0, 0.0), w.bodyPose(door) * Eigen::Vector3d(0, -(d.width / 2 - 0.1), 0));
+  // Pushing it from the room side (along the leaf's outward normal) closes it again, but
+  // not through the frame.
+  w.applyImpulse(door, w.bodyPose(door).linear() * Eigen::Vector3d(12.0, 0.0, 0.0),
+                 w.bodyPose(door) * Eigen::Vector3d(0, d.width / 2 - 0.1, 0));
   w.advance(3.0);
   EXPECT_LT(w.doorAngle(), angle);
   EXPECT_GT(w.doorAngle(), -0.05);
@@ -98,12 +100,13 @@ TEST(World, ObjectsFallAndGraspsCarryThem) {
   World w(settings(), robot());
   const std::uint16_t ball = w.findBody("ball");
   Eigen::Isometry3d up = w.bodyPose(ball);
+  const double rest_z = up.translation().z();  // on the table or the floor
   up.translation().z() = 1.2;
   w.setBodyPose(ball, up);
   w.advance(0.3);
   EXPECT_LT(w.bodyPose(ball).translation().z(), 1.2 - 0.3);
   w.advance(3.0);
-  EXPECT_NEAR(w.bodyPose(ball).translation().z(), 0.0, 0.01);
+  EXPECT_NEAR(w.bodyPose(ball).translation().z(), rest_z, 0.01);
 
   // Grasp the phone with the left gripper link (kinematic) and swing the arm: it follows.
   const std::uint16_t phone = w.findBody("phone");

@@ -157,8 +157,15 @@ class World {
   // ---- grasping: a fixed constraint between holder and object at their current
   // relative pose. Returns a handle (> 0), or 0 if the object is not dynamic or is held.
   int grasp(std::uint16_t holder, std::uint16_t object);
+  // A ball joint instead: the object may turn about world_point (a hand on a door handle,
+  // a drawer's or a chair's), which then stays at the same place relative to the holder.
+  int graspPoint(std::uint16_t holder, std::uint16_t object, const Eigen::Vector3d& world_point);
   bool release(int handle);
   bool isHeld(std::uint16_t object) const;
+  // Collision control for bodies that must not push everything (a person's hands, an
+  // object held in a hand against the arm holding it).
+  void setCollisionEnabled(std::uint16_t id, bool enabled);
+  void setCollisionIgnored(std::uint16_t a, std::uint16_t b, bool ignored);
 
   // ---- lamps
   void setLampLit(std::uint16_t id, bool lit);

@@ -1,0 +1,75 @@
+// One clip of a scene, performed by the person in its own Bullet world and filmed by the
+// robot's head camera: the offline exporter's unit of work (and the tests'). ROS-free.
+// Everything is deterministic in (world settings, scene, seed, variation): two renderers
+// built alike give the same frames, bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bala/person/scene_spec.h"
+#include "bala/person/stream_scheduler.h"
+#include "bala/person/variations.h"
+#include "bala/standin/person_world.h"
+#include "bala/standin/world.h"
+
+namespace bala {
+namespace standin {
+
+struct ClipFrame {
+  double t = 0.0;                    // s since the clip's start
+  std::string phase;                 // the script's phase
+  std::map<std::string, double> visible;  // fraction of the image per body label in view
+};
+
+struct ClipRenderOptions {
+  std::string camera = "head_camera";
+  int width = 227, height = 227;  // pixels (the camera's field of view, scaled like frame_capture)
+  double rate_hz = 10.0;          // frames per second of clip time
+  double max_duration = 30.0;     // s: a clip longer than this is cut (a script that never ends)
+};
+
+// Applies the world part of a clip's variation (config/variations.yaml) to a freshly built
+// world, before a PersonWorld reads the homes: lighting intensity, ambient, direction and
+// tint; colours of the small objects and of the furniture; placement (x, y, yaw) of the
+// small objects, the chair and the plant. (The table and the cabinet are static and keep
+// their place; walls and floor keep their colours.)
+void applyWorldVariation(World& world, const person::ClipVariation& variation);
+// The camera and image part: the optical frame's pose and intrinsics perturbed, and the
+// render options (noise, blur) for frame `frame` of the clip.
+Eigen::Isometry3d perturbedCameraPose(const Eigen::Isometry3d& pose, const person::CameraPerturbation& camera);
+RenderOptions imageOptions(const RenderOptions& base, const person::ImageSample& image, std::uint64_t frame);
+// Multiplies 8-bit pixel values by the exposure scale (rounded, saturated).
+void applyExposure(double scale, std::vector<std::uint8_t>* rgb);
+
+class ClipRenderer {
+ public:
+  // Builds the clip's world (settings as given) and places the person at the scene's start.
+  ClipRenderer(const WorldSettings& settings, std::shared_ptr<const RobotModel> robot,
+               const person::SceneLibrary& library, const std::string& scene, std::uint32_t seed,
+               const person::ClipVariation& variation, const ClipRenderOptions& options = ClipRenderOptions());
+  // Renders the next frame (the first at t = 0) into rgb (width * height * 3, RGB) and
+  // returns its ground truth; false once the performance has finished.
+  bool next(std::vector<std::uint8_t>* rgb, ClipFrame* frame);
+  double duration() const { return player_->duration(); }  // planned, s
+  const person::ClipPlayer& player() const { return *player_; }
+  World& world() { return *world_; }
+  PersonWorld& personWorld() { return *person_world_; }
+  const std::vector<person::ScriptError>& errors() const { return player_->actor().errors(); }
+
+ private:
+  ClipRenderOptions options_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<PersonWorld> person_world_;
+  std::unique_ptr<person::ClipPlayer> player_;
+  person::ClipVariation variation_;
+  RenderTarget target_;
+  std::uint64_t frames_ = 0;
+  bool done_ = false;
+};
+
+}  // namespace standin
+}  // namespace bala

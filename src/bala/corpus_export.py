@@ -1,0 +1,128 @@
+"""Offline exporter of the stand-in's clip corpus (format ``bala-corpus/1``, doc/corpus_format.md).
+
+Each clip is rendered in-process by the C++ clip renderer (module ``bala._standin``: the
+person performing the scene in its own Bullet world, filmed by the robot's head camera), in
+``jobs`` worker processes (one world per process and clip), and written as
+``clips/<id>/frames.npz`` (np.savez_compressed, key "frames", uint8 [T, H, W, 3] RGB) and
+``clips/<id>/meta.json``; ``index.json`` lists every clip with the seed range and the
+variations file. No ROS master is needed.
+"""
+import json
+import multiprocessing
+import os
+import time
+
+import numpy as np
+
+from bala.scenes import PACKAGE_ROOT, SCENES_FILE, VARIATIONS_FILE
+
+WORLD_FILE = os.path.join(PACKAGE_ROOT, "config", "standin_world.yaml")
+URDF_FILE = os.path.join(PACKAGE_ROOT, "urdf", "baxter_standin.urdf")
+FORMAT = "bala-corpus/1"
+
+
+class ExportError(RuntimeError):
+    """Bad arguments or an output folder that must not be overwritten."""
+
+
+def plan_clips(scenes, clips_per_scene, first_seed):
+    """[(scene, seed)]: clip k of scene i gets seed first_seed + i * clips_per_scene + k, so
+    that every clip of the corpus has its own seed in [first_seed, first_seed + N - 1]."""
+    plan = []
+    for i, scene in enumerate(scenes):
+        for k in range(clips_per_scene):
+            plan.append((scene, first_seed + i * clips_per_scene + k))
+    return plan
+
+
+_source = None
+_settings = None
+
+
+def _init_worker(settings):
+    global _source, _settings
+    from bala import _standin  # built C++ module (make build)
+    _settings = settings
+    _source = _standin.ClipSource(settings["world"], settings["urdf"], settings["scenes_file"],
+                                  settings["variations"])
+
+
+def _render_one(job):
+    scene, seed = job
+    s = _settings
+    result = _source.render(scene, seed, s["rate_hz"], s["width"], s["height"])
+    meta = result["meta"]
+    clip_dir = os.path.join(s["out"], "clips", meta["id"])
+    os.makedirs(clip_dir, exist_ok=True)
+    frames = result["frames"]
+    np.savez_compressed(os.path.join(clip_dir, "frames.npz"), frames=frames)
+    meta["script_errors"] = list(result["errors"])
+    with open(os.path.join(clip_dir, "meta.json"), "w") as f:
+        json.dump(meta, f)
+    return {"id": meta["id"], "scene": scene, "seed": seed, "path": "clips/" + meta["id"],
+            "frames": int(frames.shape[0]), "captions": meta["captions"],
+            "errors": len(result["errors"])}
+
+
+def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.0, size=227,
+                  variations=VARIATIONS_FILE, jobs=2, overwrite=False, progress=True,
+                  world=WORLD_FILE, urdf=URDF_FILE, scenes_file=SCENES_FILE):
+    """Renders the corpus into `out`; returns the index (also written to out/index.json)."""
+    if clips_per_scene < 1 or size < 16 or not rate_hz > 0 or jobs < 1:
+        raise ExportError("clips-per-scene >= 1, size >= 16, rate > 0 and jobs >= 1 are required")
+    if os.path.isdir(out) and os.listdir(out) and not overwrite:
+        raise ExportError("%s is not empty; choose an empty folder or pass --overwrite" % out)
+    for path in (world, urdf, scenes_file, variations):
+        if not os.path.isfile(path):
+            raise ExportError("no such file: %s" % path)
+    from bala import _standin
+    known = _standin.ClipSource(world, urdf, scenes_file, variations).scenes()
+    scenes = list(known) if not scenes else list(scenes)
+    unknown = [s for s in scenes if s not in known]
+    if unknown:
+        raise ExportError("unknown scene(s) %s; known: %s" % (", ".join(unknown), ", ".join(known)))
+    os.makedirs(out, exist_ok=True)
+    settings = {"world": os.path.abspath(world), "urdf": os.path.abspath(urdf),
+                "scenes_file": os.path.abspath(scenes_file), "variations": os.path.abspath(variations),
+                "rate_hz": float(rate_hz), "width": int(size), "height": int(size), "out": os.path.abspath(out)}
+    plan = plan_clips(scenes, clips_per_scene, first_seed)
+    start = time.time()
+    clips = []
+    bar = None
+    if progress:
+        from tqdm import tqdm
+        bar = tqdm(total=len(plan), unit="clip", desc="export")
+    if jobs == 1:
+        _init_worker(settings)
+        results = map(_render_one, plan)
+        pool = None
+    else:
+        # One World per process; "spawn" keeps the workers free of the parent's state.
+        pool = multiprocessing.get_context("spawn").Pool(jobs, _init_worker, (settings,))
+        results = pool.imap(_render_one, plan)
+    try:
+        for entry in results:
+            clips.append(entry)
+            if bar:
+                bar.update(1)
+    finally:
+        if pool:
+            pool.close()
+            pool.join()
+        if bar:
+            bar.close()
+    elapsed = time.time() - start
+    frames = sum(c["frames"] for c in clips)
+    index = {
+        "format": FORMAT, "source": "standin", "rate_hz": float(rate_hz), "width": int(size),
+        "height": int(size), "variations": os.path.relpath(variations, PACKAGE_ROOT)
+        if os.path.abspath(variations).startswith(PACKAGE_ROOT + os.sep) else os.path.abspath(variations),
+        "seed_range": [first_seed, first_seed + len(plan) - 1], "scenes": scenes,
+        "clips": [{k: c[k] for k in ("id", "scene", "seed", "path", "frames", "captions")} for c in clips],
+        "export": {"seconds": round(elapsed, 2), "frames": frames, "jobs": jobs,
+                   "frames_per_second": round(frames / elapsed, 1) if elapsed > 0 else None,
+                   "clips_with_script_errors": sum(1 for c in clips if c["errors"])},
+    }
+    with open(os.path.join(out, "index.json"), "w") as f:
+        json.dump(index, f, indent=1)
+    return index

@@ -1,0 +1,54 @@
+"""The offline exporter (bala.corpus_export, bala._standin): the corpus format of
+doc/corpus_format.md, same seed -> same frames, and a non-empty folder is not overwritten."""
+import json
+import os
+
+import numpy as np
+import pytest
+
+from bala import _standin, corpus_export
+
+
+def test_exports_the_documented_corpus_format(tmp_path):
+    out = str(tmp_path / "corpus")
+    index = corpus_export.export_corpus(out, ["take_phone", "open_door"], clips_per_scene=1, first_seed=300500,
+                                        rate_hz=4.0, size=48, jobs=1, progress=False)
+    with open(os.path.join(out, "index.json")) as f:
+        on_disk = json.load(f)
+    assert on_disk["format"] == "bala-corpus/1" and on_disk["source"] == "standin"
+    assert on_disk["width"] == on_disk["height"] == 48 and on_disk["rate_hz"] == 4.0
+    assert on_disk["seed_range"] == [300500, 300501]
+    assert on_disk["scenes"] == ["take_phone", "open_door"]
+    assert on_disk["variations"] == "config/variations.yaml"
+    assert [c["seed"] for c in on_disk["clips"]] == [300500, 300501]
+    assert index["export"]["clips_with_script_errors"] == 0
+    for clip in on_disk["clips"]:
+        frames = np.load(os.path.join(out, clip["path"], "frames.npz"))["frames"]
+        assert frames.dtype == np.uint8 and frames.shape[1:] == (48, 48, 3)
+        assert frames.shape[0] == clip["frames"] > 20  # about 10 s at 4 Hz
+        assert frames.std() > 5  # an image, not a blank
+        with open(os.path.join(out, clip["path"], "meta.json")) as f:
+            meta = json.load(f)
+        assert meta["id"] == clip["id"] == "%s-%06d" % (clip["scene"], clip["seed"])
+        assert len(meta["captions"]) >= 3 and meta["captions"] == clip["captions"]
+        assert meta["verbs"] and meta["nouns"]
+        assert len(meta["frames"]) == frames.shape[0]
+        assert meta["frames"][1]["t"] == pytest.approx(0.25)
+        assert any(f["visible"].get("person", 0) > 0.005 for f in meta["frames"])
+        assert all(0 < sum(f["visible"].values()) <= 1.0 + 1e-6 for f in meta["frames"])
+
+
+def test_same_seed_same_frames_and_refuses_a_non_empty_folder(tmp_path):
+    source = _standin.ClipSource(corpus_export.WORLD_FILE, corpus_export.URDF_FILE, corpus_export.SCENES_FILE,
+                                 corpus_export.VARIATIONS_FILE)
+    a = source.render("wipe_table", 300777, 2.0, 40, 40)
+    b = source.render("wipe_table", 300777, 2.0, 40, 40)
+    c = source.render("wipe_table", 300778, 2.0, 40, 40)
+    assert np.array_equal(a["frames"], b["frames"])
+    assert not np.array_equal(a["frames"][:5], c["frames"][:5])
+    with pytest.raises(ValueError, match="unknown scene"):
+        source.render("juggle", 1, 2.0, 40, 40)
+    (tmp_path / "keep.txt").write_text("x")
+    with pytest.raises(corpus_export.ExportError, match="not empty"):
+        corpus_export.export_corpus(str(tmp_path), ["wipe_table"], progress=False, jobs=1)
+    assert os.listdir(str(tmp_path)) == ["keep.txt"]
