@@ -253,6 +253,7 @@ set_target_properties(${PROJECT_NAME}_standin_py PROPERTIES OUTPUT_NAME _standin
 catkin_install_python(PROGRAMS
   scripts/check_separability
   scripts/export_corpus
+  test/bench/bench_export.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

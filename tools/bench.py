@@ -22,6 +22,7 @@ ROOT = os.path.dirname(HERE)
 # name -> command (run in the repository root, in the sourced workspace environment).
 # Keep each benchmark short (under a minute or two) on the 2-core reference machine.
 BENCHMARKS = {
+    "export_fps": "/usr/bin/python3 test/bench/bench_export.py 2",
     "frame_capture": "rosrun bala bench_frame_capture 500",
     "knowledge_graph": "/usr/bin/python3 test/bench/bench_knowledge_graph.py",
     "q_learner": "rosrun bala bench_q_learner 200 build/ros_home",

@@ -97,8 +97,9 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
         results = map(_render_one, plan)
         pool = None
     else:
-        # One World per process; "spawn" keeps the workers free of the parent's state.
-        pool = multiprocessing.get_context("spawn").Pool(jobs, _init_worker, (settings,))
+        # One World per process and clip. "fork": the workers see the very `bala` package
+        # (and its compiled modules) the parent imported from the devel space.
+        pool = multiprocessing.get_context("fork").Pool(jobs, _init_worker, (settings,))
         results = pool.imap(_render_one, plan)
     try:
         for entry in results:
