@@ -72,7 +72,8 @@ clean:
 #
 # EXPORT_CMD: the stand-in's offline exporter, called as $(call EXPORT_CMD,FIRST_SEED,LAST_SEED,OUT_DIR):
 # it renders every scene's clips for seeds FIRST_SEED..LAST_SEED into OUT_DIR (doc/corpus_format.md).
-EXPORT_CMD ?= $(error EXPORT_CMD is not wired to the stand-in exporter yet; train on existing corpora with `make pretrain-train CORPUS=DIR HELDOUT=DIR`)
+EXPORT_CMD ?= source $(DEVEL_SETUP) && rosrun bala export_corpus --first-seed $(1) --clips-per-scene $$(( $(2) - $(1) + 1 )) \
+  --out $(3) --jobs 2 $(if $(VARIATIONS),--variations $(VARIATIONS))
 # Seed ranges (doc/corpus_format.md): pretraining within 0-99,999, held-out within 100,000-199,999.
 # 20 pretraining + 3 held-out clips per scene fit the 45-minute budget on the 2-core machine.
 PRETRAIN_SEEDS ?= 0 19
@@ -99,10 +100,10 @@ $(MODELS)/knowledge.db: $(PRETRAIN_CORPUS)/index.json
 	rm -f $@ $@-wal $@-shm
 	source $(DEVEL_SETUP) && rosrun bala build_knowledge_graph $(PRETRAIN_CORPUS) --database $@
 
-$(PRETRAIN_CORPUS)/index.json:
+$(PRETRAIN_CORPUS)/index.json: | build
 	$(call EXPORT_CMD,$(word 1,$(PRETRAIN_SEEDS)),$(word 2,$(PRETRAIN_SEEDS)),$(PRETRAIN_CORPUS))
 
-$(HELDOUT_CORPUS)/index.json:
+$(HELDOUT_CORPUS)/index.json: | build
 	$(call EXPORT_CMD,$(word 1,$(HELDOUT_SEEDS)),$(word 2,$(HELDOUT_SEEDS)),$(HELDOUT_CORPUS))
 
 pretrain-train: setup
@@ -134,10 +135,10 @@ eval: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
 eval-full: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
 	$(EVALUATE) --scenes all
 
-$(EVAL_INTERACTIVE)/index.json:
+$(EVAL_INTERACTIVE)/index.json: | build
 	$(call EXPORT_CMD,$(word 1,$(EVAL_INTERACTIVE_SEEDS)),$(word 2,$(EVAL_INTERACTIVE_SEEDS)),$(EVAL_INTERACTIVE))
 
-$(EVAL_TEST)/index.json:
+$(EVAL_TEST)/index.json: | build
 	$(call EXPORT_CMD,$(word 1,$(EVAL_TEST_SEEDS)),$(word 2,$(EVAL_TEST_SEEDS)),$(EVAL_TEST))
 
 # ---------------------------------------------------------------- demo
