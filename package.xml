@@ -59,6 +59,7 @@
   <exec_depend>visualization_msgs</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
