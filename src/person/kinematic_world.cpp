@@ -4,23 +4,14 @@
 #include <cmath>
 #include <limits>
 
+#include "bala/person/frames.h"
+
 namespace bala {
 namespace person {
 
 namespace {
 
-Eigen::Isometry3d frame(double x, double y, double z, double yaw) {
-  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
-  f.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  f.translation() = Eigen::Vector3d(x, y, z);
-  return f;
-}
-
-double headingOf(const Eigen::Isometry3d& f) { return std::atan2(f.linear()(1, 0), f.linear()(0, 0)); }
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
+Eigen::Isometry3d frame(double x, double y, double z, double yaw) { return yawFrame(x, y, z, yaw); }
 
 }  // namespace
 

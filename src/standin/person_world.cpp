@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bala/person/frames.h"
+
 namespace bala {
 namespace standin {
 
@@ -14,18 +16,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Eigen::Isometry3d frame(double x, double y, double z, double yaw) {
-  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
-  f.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  f.translation() = Eigen::Vector3d(x, y, z);
-  return f;
-}
+using person::endsWith;
+using person::headingOf;
 
-double headingOf(const Eigen::Isometry3d& f) { return std::atan2(f.linear()(1, 0), f.linear()(0, 0)); }
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
+Eigen::Isometry3d frame(double x, double y, double z, double yaw) { return person::yawFrame(x, y, z, yaw); }
 
 // Where the palm centre goes to hold each catalog object (object frame: base centre, z up),
 // as in the person's reference room (README "Anchors").
