@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """rostest for knowledge_node: SceneWords per frame with exact window stamps and graph
 associations, markers, bad input ignored, learn / associate / forget services."""
+import functools
 import threading
 import time
 import unittest
@@ -10,7 +11,10 @@ import rostest
 from visualization_msgs.msg import Marker, MarkerArray
 
 from bala.msg import SceneWords, WordCandidates
+from bala.rostest_support import wait_for as _wait_for
 from bala.srv import Associate, Forget, LearnScene
+
+wait_for = functools.partial(_wait_for, timeout=10.0, poll=0.02)  # this test's own pace
 
 FRAME = rospy.Duration(0.1)
 WINDOW = rospy.Duration(1.0)
@@ -30,14 +34,6 @@ class Collector:
             taken, self.messages = self.messages, []
         return taken
 
-
-def wait_for(predicate, timeout=10.0):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end and not rospy.is_shutdown():
-        if predicate():
-            return True
-        time.sleep(0.02)
-    return predicate()
 
 
 class KnowledgeNodeTest(unittest.TestCase):

@@ -10,20 +10,14 @@ import unittest
 import rospy
 import rostest
 
+from bala.rostest_support import wait_for
+
 from bala.msg import QMatrixView, SceneWords
 from bala.srv import Label
 
 WORDS = [(1, "person", SceneWords.NOUN, 0.5), (2, "table", SceneWords.NOUN, 0.9), (10, "wipe", SceneWords.VERB, 1.0),
          (11, "clean", SceneWords.VERB, 0.7), (20, "sponge", SceneWords.ASSOCIATED, 0.6)]
 
-
-def wait_for(predicate, timeout=15.0):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end and not rospy.is_shutdown():
-        if predicate():
-            return True
-        time.sleep(0.05)
-    return predicate()
 
 
 class QMatrixViewTest(unittest.TestCase):

@@ -12,6 +12,8 @@ import rospy
 import rostest
 from sensor_msgs.msg import Image
 
+from bala.rostest_support import wait_for
+
 from bala.msg import Interaction, QMatrixView, SceneBelief
 from bala.viz.images import to_bgr
 from bala.viz.overlay import OverlayState, bar_geometry
@@ -34,14 +36,6 @@ class Latest:
         with self.lock:
             return [m for m in self.messages if predicate(m)]
 
-
-def wait_for(predicate, timeout=15.0):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end and not rospy.is_shutdown():
-        if predicate():
-            return True
-        time.sleep(0.05)
-    return predicate()
 
 
 def image(width, height, stamp, encoding="rgb8", value=100):
