@@ -157,6 +157,7 @@ catkin_install_python(PROGRAMS
   scripts/console_teacher
   scripts/demo_director
   scripts/evaluate
+  scripts/evaluate_online
   scripts/replay_teacher
   scripts/simulated_cooperator
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -361,4 +362,6 @@ if(CATKIN_ENABLE_TESTING)
       DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
   endfunction()
   add_pytest_suite(python test/pytest)
+  # End to end with the shipped models: a shortened demo on the stand-in, then its bag replayed.
+  add_pytest_suite(integration test/integration)
 endif()

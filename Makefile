@@ -135,6 +135,17 @@ eval: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
 eval-full: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
 	$(EVALUATE) --scenes all
 
+# `make eval-online`: the 4-scene protocol live through ROS (stand-in + nodes + simulated
+# cooperator) on the same clips, one order (ONLINE_ORDER, default 0, of the offline orders),
+# compared with the offline run of that order in $(EVAL_OUT)/eval.json (run `make eval` first).
+ONLINE_ORDER ?= 0
+.PHONY: eval-online
+eval-online: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
+	@mkdir -p $(DEMO_DIR)
+	source $(DEVEL_SETUP) && roslaunch bala evaluate_online.launch interactive:=$(CURDIR)/$(EVAL_INTERACTIVE) \
+	  test:=$(CURDIR)/$(EVAL_TEST) offline:=$(CURDIR)/$(EVAL_OUT)/eval.json out:=$(CURDIR)/$(EVAL_OUT)/eval_online.json \
+	  memory_dir:=$(DEMO_DIR)/online_memory order_index:=$(ONLINE_ORDER) orders:=$(ORDERS)
+
 $(EVAL_INTERACTIVE)/index.json: | build
 	$(call EXPORT_CMD,$(word 1,$(EVAL_INTERACTIVE_SEEDS)),$(word 2,$(EVAL_INTERACTIVE_SEEDS)),$(EVAL_INTERACTIVE))
 

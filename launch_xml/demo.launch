@@ -11,6 +11,9 @@
        story        the story file                                 (default $(find bala)/config/demo.yaml)
        summary_file where the director writes its JSON summary; "" = none          (default "")
        seed         stand-in world seed                                            (default 0)
+       viz          run the viz node (overlay, confidence plot, Q heat map)        (default true)
+       record       bag file prefix: record the run with record.launch; "" = none  (default "")
+       required     the launch ends when the director ends (false in rostests)     (default true)
 -->
 <launch>
   <arg name="gui" default="false"/>
@@ -20,6 +23,9 @@
   <arg name="story" default="$(find bala)/config/demo.yaml"/>
   <arg name="summary_file" default=""/>
   <arg name="seed" default="0"/>
+  <arg name="viz" default="true"/>
+  <arg name="record" default=""/>
+  <arg name="required" default="true"/>
 
   <include file="$(find bala)/launch_xml/standin.launch">
     <arg name="rviz" value="false"/>
@@ -32,12 +38,15 @@
     <arg name="model_dir" value="$(arg model_dir)"/>
   </include>
 
-  <include file="$(find bala)/launch_xml/viz.launch">
+  <include if="$(arg viz)" file="$(find bala)/launch_xml/viz.launch">
     <arg name="rviz" value="$(arg gui)"/>
   </include>
 
+  <include unless="$(eval record == '')" file="$(find bala)/launch_xml/record.launch">
+    <arg name="bag" value="$(arg record)"/>
+  </include>
   <group ns="bala">
-    <node pkg="bala" type="demo_director" name="demo_director" output="screen" required="true">
+    <node pkg="bala" type="demo_director" name="demo_director" output="screen" required="$(arg required)">
       <param name="story" value="$(arg story)"/>
       <param name="summary_file" value="$(arg summary_file)"/>
       <param name="memory_dir" value="$(arg memory_dir)"/>

@@ -57,3 +57,31 @@ def test_outputs_are_written(results, tmp_path):
     for name in ("table.md", "fig8_learning.png", "fig9_unlearned.png", "accuracy_matrix.png",
                  "cost_accuracy_vs_scenes.png"):
         assert os.path.getsize(os.path.join(str(tmp_path), name)) > 100, name
+
+
+def _fake_run(n, bala_acc, bala_cost, cnn_acc):
+    return {"scenes": ["s%d" % i for i in range(n)], "orders": 5,
+            "methods": {"bala": {"acc%d" % n: [bala_acc, 0.0], "cost%d" % n: [bala_cost, 0.0],
+                                 "forgetting": [0.01 * n, 0.0], "novelty_auroc": [0.96, 0.0]},
+                        "cnn": {"acc%d" % n: [cnn_acc, 0.0], "cost%d" % n: [100.0, 0.0]}}}
+
+
+def test_runs_of_4_and_22_scenes_merge_into_one_eval_json(tmp_path):
+    write_outputs(_fake_run(4, 0.98, 6.0, 0.8), str(tmp_path))
+    merged = write_outputs(_fake_run(22, 0.90, 8.0, 0.95), str(tmp_path))
+    bala = merged["methods"]["bala"]
+    assert bala["acc4"] == [0.98, 0.0] and bala["acc22"] == [0.90, 0.0]
+    assert bala["forgetting"] == [0.22, 0.0]  # scene-count-free keys: the largest run's
+    assert sorted(merged["runs"]) == ["22", "4"]
+    table = open(os.path.join(str(tmp_path), "table.md")).read()
+    assert "| Acc4 |" in table and "| Acc22 |" in table
+
+
+def test_missed_targets_are_marked_in_the_table():
+    from bala.evaluation.runner import target_checks
+    checks = {what: met for what, _, _, met in target_checks(22, _fake_run(22, 0.90, 8.0, 0.95)["methods"])}
+    assert checks["acc22 >= 0.92"] is False and checks["cost22 <= 10"] is True
+    assert checks["forgetting <= 0.02"] is False and checks["novelty_auroc >= 0.95"] is True
+    assert [met for what, met in checks.items() if "every baseline" in what] == [False]
+    assert "**NO (missed)**" in markdown_table(_fake_run(22, 0.90, 8.0, 0.95))
+    assert "**NO" not in markdown_table(_fake_run(4, 0.98, 6.0, 0.8))

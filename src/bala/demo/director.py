@@ -5,15 +5,12 @@ answers) and switches the stand-in's scenes; it never talks to the learner itsel
 import json
 import os
 import sys
-import threading
 import time
 
 import rospy
 import yaml
 
-from bala.msg import Interaction, SceneBelief, StandinScene
-from bala.srv import ListScenes, SetScene
-from bala.demo.tracking import RunTracker
+from bala.demo.stage import LiveStage
 
 ANSWER = {0: "no answer", 1: "YES", 2: "NO"}
 
@@ -30,48 +27,27 @@ class DemoDirector:
             self.story = yaml.safe_load(f)
         self.summary_file = rospy.get_param("~summary_file", "")
         self.memory_dir = rospy.get_param("~memory_dir", "")
-        self.tracker = RunTracker(self.story.get("skip_seconds", 3.0))
         self.novelty_threshold = self.story.get("novelty_threshold", 0.5)
-        self.lock = threading.RLock()
-        self.clip_closed = threading.Condition(self.lock)
-        self.last_truth = None
         self.flagged_new = {}
         self.start_wall = time.monotonic()
-        self.set_scene = rospy.ServiceProxy(rospy.get_param("~set_scene_service", "/standin/set_scene"), SetScene)
-        self.list_scenes = rospy.ServiceProxy(rospy.get_param("~list_scenes_service", "/bala/list_scenes"),
-                                              ListScenes)
-        rospy.Subscriber(rospy.get_param("~ground_truth_topic", "/standin/scene"), StandinScene, self.on_truth,
-                         queue_size=50)
-        rospy.Subscriber("belief", SceneBelief, self.on_belief, queue_size=50)
-        rospy.Subscriber("interactions", Interaction, self.on_interaction, queue_size=50)
+        self.stage = LiveStage(self.story.get("skip_seconds", 3.0), on_clip=self.report_clip,
+                               on_belief=self.on_belief, on_interaction=self.on_interaction)
+        self.tracker = self.stage.tracker
+        self.lock = self.stage.lock
 
-    # ------------------------------------------------------------------ callbacks
-    def on_truth(self, msg):
-        with self.lock:
-            self.last_truth = msg
-            closed = self.tracker.on_truth(msg.header.stamp.to_sec(), msg.scene, msg.clip_id, msg.phase)
-            if closed is not None:
-                self.report_clip(closed)
-                self.clip_closed.notify_all()
-
-    def on_belief(self, msg):
-        with self.lock:
-            known_before = list(self.tracker.learned)
-            self.tracker.on_belief(msg.header.stamp.to_sec(), list(msg.scenes), list(msg.confidences),
-                                   msg.novelty, msg.decision)
-            for scene in self.tracker.learned[len(known_before):]:
-                say("  >> learned a new scene: %s (%d scenes known, %d interactions so far)"
-                    % (scene, len(self.tracker.learned), msg.interactions))
-            truth = self.last_truth
-            if truth is not None and truth.scene not in known_before and msg.novelty >= self.novelty_threshold:
-                self.flagged_new.setdefault(truth.scene, "novelty %.2f" % msg.novelty)
+    # ------------------------------------------------------------------ narration (stage hooks)
+    def on_belief(self, msg, known_before):
+        for scene in self.tracker.learned[len(known_before):]:
+            say("  >> learned a new scene: %s (%d scenes known, %d interactions so far)"
+                % (scene, len(self.tracker.learned), msg.interactions))
+        truth = self.stage.last_truth
+        if truth is not None and truth.scene not in known_before and msg.novelty >= self.novelty_threshold:
+            self.flagged_new.setdefault(truth.scene, "novelty %.2f" % msg.novelty)
 
     def on_interaction(self, msg):
-        with self.lock:
-            self.tracker.on_interaction(msg.question_stamp.to_sec(), msg)
-            truth = self.tracker.truth_at(msg.question_stamp.to_sec())
-            if truth is not None and not msg.proposed_scene and truth[1] not in self.tracker.learned:
-                self.flagged_new.setdefault(truth[1], "asked 'what is it?'")
+        truth = self.tracker.truth_at(msg.question_stamp.to_sec())
+        if truth is not None and not msg.proposed_scene and truth[1] not in self.tracker.learned:
+            self.flagged_new.setdefault(truth[1], "asked 'what is it?'")
         answer = ANSWER.get(msg.answer, "?")
         if msg.scene_name:
             answer += ", it is %s" % msg.scene_name
@@ -88,33 +64,6 @@ class DemoDirector:
     def elapsed(self):
         return time.monotonic() - self.start_wall
 
-    def show(self, scene):
-        """Starts a performance of scene now and waits until it is over."""
-        try:
-            result = self.set_scene(scene=scene, seed=0)
-        except rospy.ServiceException as error:
-            raise RuntimeError("stand-in refused scene %s: %s" % (scene, error))
-        if not result.success:
-            raise RuntimeError("stand-in refused scene %s: %s" % (scene, result.message))
-        with self.lock:
-            closed_before = len(self.tracker.clips)
-            # wait for the clip to start, then for the stand-in's planned end
-            deadline = time.monotonic() + 60.0
-            while not rospy.is_shutdown() and time.monotonic() < deadline:
-                truth = self.last_truth
-                if truth is not None and truth.scene == scene and truth.phase != "transition" and \
-                        self.tracker.current is not None and self.tracker.current.scene == scene:
-                    break
-                self.clip_closed.wait(0.1)
-            end = self.last_truth.end.to_sec() if self.last_truth is not None else 0.0
-        while not rospy.is_shutdown() and rospy.get_time() < end and time.monotonic() < deadline:
-            rospy.sleep(0.1)
-        with self.lock:
-            closed = self.tracker.finish(rospy.get_time())
-            if closed is not None:
-                self.report_clip(closed)
-            return len(self.tracker.clips) > closed_before
-
     def phase_done(self, phase):
         learned = set(self.tracker.learned)
         if not set(phase.get("learn", [])) <= learned:
@@ -127,22 +76,26 @@ class DemoDirector:
         return True
 
     def run(self):
-        rospy.wait_for_service(self.set_scene.resolved_name, timeout=60)
+        self.stage.wait_ready()
         say("bala demo: the robot watches the stand-in's person and learns scenes by asking a human.")
         final_clips = []
         outcome = {"phases": []}
         for phase in self.story["phases"]:
             say("\n== %s" % phase["title"])
             phase_start = self.elapsed()
+            with self.lock:
+                first_interaction = len(self.tracker.interactions)
             if phase.get("sequence"):
                 for scene in phase["sequence"]:
-                    self.show(scene)
-                    final_clips.append(self.tracker.clips[-1])
-                outcome["phases"].append({"title": phase["title"], "seconds": self.elapsed() - phase_start})
+                    clip = self.stage.show(scene)
+                    if clip is not None:
+                        final_clips.append(clip)
+                outcome["phases"].append({"title": phase["title"], "seconds": self.elapsed() - phase_start,
+                                          "interactions": self.interactions_since(first_interaction)})
                 continue
             i = 0
             while not rospy.is_shutdown() and self.elapsed() - phase_start < phase["max_seconds"]:
-                self.show(phase["rotate"][i % len(phase["rotate"])])
+                self.stage.show(phase["rotate"][i % len(phase["rotate"])])
                 i += 1
                 with self.lock:
                     if self.phase_done(phase):
@@ -152,8 +105,19 @@ class DemoDirector:
             say("   phase %s after %.0f s" % ("complete" if done else "INCOMPLETE (time budget spent)",
                                               self.elapsed() - phase_start))
             outcome["phases"].append({"title": phase["title"], "complete": done,
-                                      "seconds": self.elapsed() - phase_start})
+                                      "seconds": self.elapsed() - phase_start,
+                                      "interactions": self.interactions_since(first_interaction)})
         return self.summarize(final_clips, outcome)
+
+    def interactions_since(self, first):
+        """Questions asked since the first-th, counted by the scene being performed when asked
+        ("(between scenes)" when none was)."""
+        with self.lock:
+            counts = {}
+            for _, scene, _ in self.tracker.interactions[first:]:
+                key = scene if scene is not None else "(between scenes)"
+                counts[key] = counts.get(key, 0) + 1
+            return counts
 
     def summarize(self, final_clips, outcome):
         with self.lock:
@@ -178,6 +142,8 @@ class DemoDirector:
         outcome.update({"learned": learned, "interactions": {str(k): v for k, v in per_scene.items()},
                         "flagged_new": flagged, "final_accuracy": accuracy,
                         "final_clips": [{"scene": c.scene, "decision": c.decision} for c in final_clips],
+                        "clips": [{"scene": c.scene, "decision": c.decision, "known": c.scene in c.learned_at_start,
+                                   "max_novelty": c.max_novelty()} for c in self.tracker.clips],
                         "wall_seconds": self.elapsed(), "memory_dir": self.memory_dir})
         if self.summary_file:
             os.makedirs(os.path.dirname(os.path.abspath(self.summary_file)), exist_ok=True)

@@ -34,11 +34,11 @@ def confidence_figure(trace, path, title, t_from=None, t_to=None):
     return path
 
 
-def write_all(run, results, out_dir):
+def write_all(run, results, out_dir, suffix=""):
     trace = run.confidence_trace
     if trace:
         # Fig. 8: the first learning steps (the learned scenes' confidences as they are learned)
-        confidence_figure(trace, os.path.join(out_dir, "fig8_learning.png"),
+        confidence_figure(trace, os.path.join(out_dir, "fig8_learning%s.png" % suffix),
                           "Learning %s, then %s (BALA, first order)" % (run.order[0], ", ".join(run.order[1:3])),
                           t_to=trace[0][0] + 200.0)
         # Fig. 9: an unlearned scene among learned ones (the novelty test pass after step 3)
@@ -47,7 +47,7 @@ def write_all(run, results, out_dir):
             rows = [i for i, r in enumerate(trace) if r[1] == unlearned]
             if rows:
                 t_mid = trace[rows[0]][0]
-                confidence_figure(trace, os.path.join(out_dir, "fig9_unlearned.png"),
+                confidence_figure(trace, os.path.join(out_dir, "fig9_unlearned%s.png" % suffix),
                                   "%s before it is learned, among learned scenes" % unlearned,
                                   t_from=t_mid - 60.0, t_to=t_mid + 40.0)
     bala = results["methods"].get("bala", {})
@@ -62,7 +62,7 @@ def write_all(run, results, out_dir):
         ax.set_title("accuracy matrix (BALA)", fontsize=10)
         fig.colorbar(im)
         fig.tight_layout()
-        fig.savefig(os.path.join(out_dir, "accuracy_matrix.png"), dpi=110)
+        fig.savefig(os.path.join(out_dir, "accuracy_matrix%s.png" % suffix), dpi=110)
         plt.close(fig)
     curve = bala.get("curve")
     if curve:
@@ -75,5 +75,5 @@ def write_all(run, results, out_dir):
         ax2.set_ylabel("accuracy")
         ax2.set_ylim(0, 1.05)
         fig.tight_layout()
-        fig.savefig(os.path.join(out_dir, "cost_accuracy_vs_scenes.png"), dpi=110)
+        fig.savefig(os.path.join(out_dir, "cost_accuracy_vs_scenes%s.png" % suffix), dpi=110)
         plt.close(fig)

@@ -113,15 +113,28 @@ class StreamPlayer:
 
 
 def run_order(make_learner, order, interactive, test, params):
-    """One cross-validation run of the protocol.
+    """One cross-validation run of the protocol, offline.
 
     make_learner(): a fresh learner; order: scene names in order of introduction;
     interactive / test: {scene: [clip features]}. Returns a RunResult."""
-    rng = random.Random(params.seed)
     learner = make_learner()
     cooperator = SimulatedCooperator(error_rate=params.error_rate, seed=params.seed)
     trace = []
-    player = StreamPlayer(learner, cooperator, params, trace)
+    try:
+        return run_protocol(StreamPlayer(learner, cooperator, params, trace), order, interactive, test, params, trace)
+    finally:
+        close = getattr(learner, "close", None)
+        if close:
+            close()
+
+
+def run_protocol(player, order, interactive, test, params, trace=None, test_every_step=True):
+    """The protocol's steps over any player: player.play(clip, learning) -> (decision, questions
+    asked, per-frame novelty after skip_s). The offline StreamPlayer plays clip features into
+    an in-process learner; bala.evaluation.online plays the same clips (scene, seed) through
+    the stand-in and the ROS nodes. test_every_step=False tests only after the last step
+    (the accuracy matrix then has that row only; novelty positives are not measured)."""
+    rng = random.Random(params.seed)
     steps, rows, positives, negatives = [], [], [], []
     cursor = {s: 0 for s in order}
     final = []
@@ -132,43 +145,40 @@ def run_order(make_learner, order, interactive, test, params):
         cursor[scene] += 1
         return clip
 
-    try:
-        for k, scene in enumerate(order):
-            known = order[:k]
-            questions, recent, shown = [], [], 0
-            stable = False
-            while shown < params.max_step_clips:
-                decision, asked, _ = player.play(next_clip(scene))
-                shown += 1
-                questions += asked
-                recent.append(decision == scene and not asked)
-                if len(recent) >= params.stable_clips and all(recent[-params.stable_clips:]):
-                    stable = True
-                    break
-                if known:
-                    _, asked_old, _ = player.play(next_clip(rng.choice(known)))
-                    questions += asked_old
-                    if asked_old:
-                        recent.append(False)
-            steps.append(StepResult(scene, len(questions), stable, shown,
-                                    [q["proposed_scene"] or "?" for q in questions]))
-            row = {}
-            final = []
-            for learned in order[:k + 1]:
-                correct = 0
-                for clip in test[learned]:
-                    decision, _, novelty = player.play(clip, learning=False)
-                    correct += decision == learned
-                    negatives.extend(novelty)
-                    final.append((learned, decision))
-                row[learned] = correct / float(len(test[learned]))
-            rows.append(row)
-            if k + 1 < len(order):
-                for clip in test[order[k + 1]]:
-                    _, _, novelty = player.play(clip, learning=False)
-                    positives.extend(novelty)
-    finally:
-        close = getattr(learner, "close", None)
-        if close:
-            close()
-    return RunResult(list(order), steps, rows, positives, negatives, trace, final)
+    for k, scene in enumerate(order):
+        known = order[:k]
+        questions, recent, shown = [], [], 0
+        stable = False
+        while shown < params.max_step_clips:
+            decision, asked, _ = player.play(next_clip(scene))
+            shown += 1
+            questions += asked
+            recent.append(decision == scene and not asked)
+            if len(recent) >= params.stable_clips and all(recent[-params.stable_clips:]):
+                stable = True
+                break
+            if known:
+                _, asked_old, _ = player.play(next_clip(rng.choice(known)))
+                questions += asked_old
+                if asked_old:
+                    recent.append(False)
+        steps.append(StepResult(scene, len(questions), stable, shown,
+                                [q["proposed_scene"] or "?" for q in questions]))
+        if not test_every_step and k + 1 < len(order):
+            continue
+        row = {}
+        final = []
+        for learned in order[:k + 1]:
+            correct = 0
+            for clip in test[learned]:
+                decision, _, novelty = player.play(clip, learning=False)
+                correct += decision == learned
+                negatives.extend(novelty)
+                final.append((learned, decision))
+            row[learned] = correct / float(len(test[learned]))
+        rows.append(row)
+        if test_every_step and k + 1 < len(order):
+            for clip in test[order[k + 1]]:
+                _, _, novelty = player.play(clip, learning=False)
+                positives.extend(novelty)
+    return RunResult(list(order), steps, rows, positives, negatives, trace if trace is not None else [], final)

@@ -123,6 +123,17 @@ def run_dqn(order, interactive, test, params, seed, decide_every=10):
     return {"costs": costs, "rows": rows}
 
 
+def scene_orders(scenes, orders, seed):
+    """The cross-validation orders of introduction (the online evaluation replays these)."""
+    order_rng = random.Random(seed)
+    orders_list = []
+    for _ in range(orders):
+        order = list(scenes)
+        order_rng.shuffle(order)
+        orders_list.append(order)
+    return orders_list
+
+
 def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS, noise=(0.05, 0.10),
              params=None, seed=0, progress=print):
     """interactive / test: {scene: [clip features]}. Returns the results dict (eval.json)."""
@@ -130,12 +141,7 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
     started = time.time()
     n = len(scenes)
     results = {"scenes": list(scenes), "orders": orders, "methods": {}, "protocol": vars(params).copy()}
-    order_rng = random.Random(seed)
-    orders_list = []
-    for _ in range(orders):
-        order = list(scenes)
-        order_rng.shuffle(order)
-        orders_list.append(order)
+    orders_list = scene_orders(scenes, orders, seed)
     results["scene_orders"] = orders_list
     bala_runs = []
     if "bala" in methods:
@@ -152,6 +158,7 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
             aurocs.append(m.auroc(run.novelty_positive, run.novelty_negative))
             fprs.append(m.fpr_at_tpr(run.novelty_positive, run.novelty_negative))
         entry = {"acc%d" % n: m.mean_std(acc), "cost%d" % n: m.mean_std(cost), "forgetting": m.mean_std(forget),
+                 "acc_per_order": [float(a) for a in acc], "cost_per_order": [float(c) for c in cost],
                  "novelty_auroc": m.mean_std(aurocs), "novelty_fpr95": m.mean_std(fprs),
                  "stable_fraction": m.mean_std(stable)}
         for rate in noise:
@@ -191,9 +198,41 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
     return results
 
 
+# The issue's targets for BALA: (key, comparison, value).
+TARGETS = {4: [("acc4", ">=", 0.97), ("cost4", "<=", 10)],
+           22: [("acc22", ">=", 0.92), ("cost22", "<=", 10), ("forgetting", "<=", 0.02),
+                ("novelty_auroc", ">=", 0.95)]}
+
+
+def _met(value, comparison, target):
+    return value >= target if comparison == ">=" else value <= target
+
+
+def target_checks(n, methods):
+    """[(what, measured, target, met)] for BALA on an n-scene run (n = 4 or 22), plus
+    'ahead of every baseline in accuracy at lower cost'."""
+    bala = methods.get("bala")
+    if not bala:
+        return []
+    checks = []
+    for key, comparison, target in TARGETS.get(n, []):
+        if key in bala:
+            checks.append(("%s %s %g" % (key, comparison, target), bala[key][0], target,
+                           _met(bala[key][0], comparison, target)))
+    acc, cost = "acc%d" % n, "cost%d" % n
+    others = [m for m in METHODS if m != "bala" and m in methods]
+    if others and acc in bala:
+        ahead = all(bala[acc][0] > methods[m][acc][0] and bala[cost][0] < methods[m][cost][0] for m in others)
+        checks.append(("%s above and %s below every baseline (%s)" % (acc, cost, ", ".join(others)),
+                       bala[acc][0], None, ahead))
+    return checks
+
+
 def markdown_table(results):
     n = len(results["scenes"])
-    lines = ["| method | Acc%d | Cost%d | paper Acc%d | paper Cost%d |" % (n, n, n, n), "|---|---|---|---|---|"]
+    lines = ["Scenes: %d (%s); %d scene orders; mean ± std over the orders." % (
+        n, ", ".join(results["scenes"]) if n <= 6 else "all", results["orders"]), "",
+        "| method | Acc%d | Cost%d | paper Acc%d | paper Cost%d |" % (n, n, n, n), "|---|---|---|---|---|"]
     for method in METHODS:
         entry = results["methods"].get(method)
         if not entry:
@@ -203,19 +242,58 @@ def markdown_table(results):
         paper_acc, paper_cost = (paper[0], paper[1]) if n == 4 else (paper[2], paper[3]) if n == 22 else ("-", "-")
         lines.append("| %s | %.4f ± %.4f | %.1f ± %.1f | %s | %s |" % (method.upper().replace("_", "+"), acc[0], acc[1],
                                                                        cost[0], cost[1], paper_acc, paper_cost))
+    bala = results["methods"].get("bala")
+    if bala:
+        lines += ["", "| BALA, more than the paper measured | value |", "|---|---|"]
+        for key in ("forgetting", "novelty_auroc", "novelty_fpr95", "stable_fraction") + tuple(
+                k for k in sorted(bala) if "_noise" in k):
+            if key in bala:
+                lines.append("| %s | %.4f ± %.4f |" % (key, bala[key][0], bala[key][1]))
+    checks = target_checks(n, results["methods"])
+    if checks:
+        lines += ["", "| target (BALA) | measured | met |", "|---|---|---|"]
+        for what, value, _, met in checks:
+            lines.append("| %s | %.4f | %s |" % (what, value, "yes" if met else "**NO (missed)**"))
     return "\n".join(lines) + "\n"
 
 
+def merge_runs(previous, data):
+    """eval.json keeps one run per scene count (runs["4"], runs["22"]) and, per method, the
+    union of their keys (acc4, cost4, acc22, cost22, ...); the scene-count-free keys
+    (forgetting, novelty, ...) come from the run with the most scenes."""
+    runs = dict(previous.get("runs", {})) if isinstance(previous, dict) else {}
+    runs[str(len(data["scenes"]))] = data
+    methods = {}
+    for n in sorted(runs, key=int):
+        for method, entry in runs[n]["methods"].items():
+            methods.setdefault(method, {}).update(entry)  # the largest run, visited last, wins
+    summary = {k: v for k, v in data.items() if k not in ("methods",)}
+    return dict(summary, methods=methods, runs=runs)
+
+
 def write_outputs(results, out_dir, extra=None):
+    """Writes eval.json (merged with an existing one's runs of other scene counts), table.md
+    (a table per scene count) and, for this run, the plots."""
     os.makedirs(out_dir, exist_ok=True)
     runs = results.pop("_bala_runs", [])
     data = dict(results, **(extra or {}))
-    with open(os.path.join(out_dir, "eval.json"), "w") as f:
-        json.dump(data, f, indent=2, default=float)
+    path = os.path.join(out_dir, "eval.json")
+    previous = {}
+    if os.path.exists(path):
+        try:
+            with open(path) as f:
+                previous = json.load(f)
+        except (OSError, ValueError) as error:
+            print("evaluate: ignoring the unreadable previous %s (%s)" % (path, error))
+    merged = merge_runs(previous, json.loads(json.dumps(data, default=float)))
+    with open(path + ".tmp", "w") as f:
+        json.dump(merged, f, indent=2, default=float)
         f.write("\n")
+    os.replace(path + ".tmp", path)
     with open(os.path.join(out_dir, "table.md"), "w") as f:
-        f.write(markdown_table(results))
+        f.write("\n".join(markdown_table(merged["runs"][n]) for n in sorted(merged["runs"], key=int)))
     if runs:
         from bala.evaluation import plots
-        plots.write_all(runs[0], results, out_dir)
-    return data
+        plots.write_all(runs[0], results, out_dir, suffix="" if len(results["scenes"]) == 4 else
+                        "_%d" % len(results["scenes"]))
+    return merged

@@ -8,6 +8,7 @@ from bala.srv import AskHumanResponse, Demonstrate
 from bala.teachers.answers import Question
 from bala.teachers.ros_common import TeacherService
 from bala.teachers.simulated import GroundTruthHistory, SimulatedCooperator
+from std_srvs.srv import SetBool, SetBoolResponse
 
 
 class SimulatedCooperatorNode:
@@ -23,6 +24,10 @@ class SimulatedCooperatorNode:
         self.history = GroundTruthHistory(rospy.get_param("~history", 300.0))
         self.lock = threading.Lock()
         self.answered = 0
+        # The evaluation freezes learning during its test passes: while not answering, every
+        # question gets UNKNOWN (which changes nothing in the learner), as offline.
+        self.answering = True
+        rospy.Service("~set_answering", SetBool, self.on_set_answering)
         rospy.Subscriber(ground_truth_topic, StandinScene, self.on_truth, queue_size=100)
         self.service = TeacherService("simulated_cooperator", self.on_question)
         rospy.loginfo("simulated_cooperator: answering %s from %s (error rate %.2f, refusal rate %.2f, delay %.1f s)",
@@ -36,6 +41,10 @@ class SimulatedCooperatorNode:
         question = Question(request.question_id, request.stamp.to_sec(), request.text, request.proposed_scene,
                             tuple(request.candidates), request.timeout)
         with self.lock:
+            if not self.answering:
+                rospy.loginfo("simulated_cooperator: Q%d '%s' -> UNKNOWN (not answering: learning is frozen)",
+                              question.question_id, question.text)
+                return AskHumanResponse(question_id=question.question_id, answer=AskHumanResponse.UNKNOWN)
             truth = self.history.at(question.stamp if question.stamp > 0 else rospy.get_time())
             reply = self.cooperator.answer(question, truth)
         # A human needs a moment; never longer than the learner waits.
@@ -49,6 +58,11 @@ class SimulatedCooperatorNode:
                       reply.describe(), truth[0] if truth else "unknown")
         return AskHumanResponse(question_id=reply.question_id, answer=reply.answer, scene_name=reply.scene_name,
                                 will_demonstrate=reply.will_demonstrate)
+
+    def on_set_answering(self, request):
+        with self.lock:
+            self.answering = bool(request.data)
+        return SetBoolResponse(success=True, message="answering" if request.data else "not answering (UNKNOWN)")
 
     def start_demonstration(self, scene):
         try:

@@ -1,0 +1,120 @@
+"""End to end on the stand-in with the shipped models (issues 6 and 8).
+
+A shortened demo (demo.launch with test/integration/demo_short.yaml: the stand-in's person,
+the whole pipeline from an empty memory, the simulated cooperator answering) is run once and
+recorded with record.launch; the tests judge its summary against the paper's Fig. 8 and
+Fig. 9, then replay the bag through replay.launch into a fresh memory, answered by the
+recorded answers only. Each roslaunch gets its own master on a free port.
+
+Skipped, with the reason, while no model set has been shipped (make pretrain)."""
+import glob
+import json
+import os
+import signal
+import socket
+import sqlite3
+import subprocess
+import tempfile
+import time
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+MODELS = os.environ.get("BALA_MODEL_DIR", os.path.join(ROOT, "models"))
+STORY = os.path.join(ROOT, "test", "integration", "demo_short.yaml")
+FIRST_TWO = ("do_nothing", "wipe_table")
+ALL_FOUR = ("do_nothing", "wipe_table", "open_door", "take_phone")
+
+pytestmark = pytest.mark.skipif(not os.path.exists(os.path.join(MODELS, "manifest.json")),
+                                reason="no shipped model set in models/ yet (make pretrain)")
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        return s.getsockname()[1]
+
+
+def roslaunch(workdir, name, args, timeout_s):
+    """Runs `roslaunch bala ARGS` on a master of its own until it ends by itself (its required
+    node finished); returns its exit code. Stops it and fails after timeout_s."""
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, ROS_HOME=os.path.join(workdir, "ros_home"),
+               ROS_LOG_DIR=os.path.join(workdir, "log"), PYTHONUNBUFFERED="1")
+    with open(os.path.join(workdir, name + ".log"), "w") as log:
+        proc = subprocess.Popen(["roslaunch", "-p", str(port), "bala"] + args, env=env, stdout=log,
+                                stderr=subprocess.STDOUT, cwd=workdir, start_new_session=True)
+        try:
+            return proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGINT)
+            try:
+                proc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+            pytest.fail("%s did not finish within %d s (log: %s)" % (name, timeout_s, log.name))
+
+
+def log_tail(workdir, name, lines=60):
+    with open(os.path.join(workdir, name + ".log"), errors="replace") as f:
+        return "".join(f.readlines()[-lines:])
+
+
+def learned_scenes(memory_dir):
+    with sqlite3.connect("file:%s?mode=ro" % os.path.join(memory_dir, "q_matrix.sqlite"), uri=True) as db:
+        return sorted(row[0] for row in db.execute("SELECT name FROM scenes"))
+
+
+@pytest.fixture(scope="module")
+def run():
+    workdir = tempfile.mkdtemp(prefix="bala_e2e_")
+    summary_file = os.path.join(workdir, "summary.json")
+    rc = roslaunch(workdir, "demo", ["demo.launch", "story:=" + STORY, "memory_dir:=" + os.path.join(workdir, "memory"),
+                                     "summary_file:=" + summary_file, "model_dir:=" + MODELS, "viz:=false",
+                                     "record:=" + os.path.join(workdir, "demo")], timeout_s=400)
+    assert os.path.exists(summary_file), "the demo wrote no summary (exit %s):\n%s" % (rc, log_tail(workdir, "demo"))
+    with open(summary_file) as f:
+        summary = json.load(f)
+    summary["workdir"] = workdir
+    return summary
+
+
+def test_learns_wipe_table_against_do_nothing_within_ten_interactions(run):
+    first = run["phases"][0]
+    assert first["complete"], "phase 1 incomplete: %s" % json.dumps(run, indent=1)
+    assert sum(first["interactions"].values()) <= 10, first["interactions"]
+
+
+def test_then_recognises_both_without_asking(run):
+    later = run["phases"][1:]
+    asked = {s: sum(p["interactions"].get(s, 0) for p in later) for s in FIRST_TWO}
+    assert asked == {s: 0 for s in FIRST_TWO}, "asked again about learned scenes: %s" % asked
+    clips = [c for c in run["clips"] if c["scene"] in FIRST_TWO and c["known"]]
+    wrong = [c for c in clips if c["decision"] != c["scene"]]
+    assert len(clips) >= 3 and not wrong, "clips after learning: %s" % clips
+
+
+def test_learns_open_door_without_losing_the_first_two(run):
+    assert run["phases"][1]["complete"], run["phases"][1]
+    after = [c for c in run["clips"][-6:] if c["known"] and c["scene"] in FIRST_TWO + ("open_door",)]
+    assert after and all(c["decision"] == c["scene"] for c in after), after
+
+
+def test_flags_take_phone_as_new_and_asks(run):
+    assert "take_phone" in run["flagged_new"], run["flagged_new"]
+    assert run["phases"][2]["interactions"].get("take_phone", 0) >= 1, run["phases"][2]
+
+
+def test_all_four_scenes_are_learned(run):
+    assert sorted(run["learned"]) == sorted(ALL_FOUR)
+    assert learned_scenes(os.path.join(run["workdir"], "memory")) == sorted(ALL_FOUR)
+
+
+def test_replayed_bag_learns_the_same_scenes_with_the_recorded_answers(run):
+    workdir = run["workdir"]
+    bags = glob.glob(os.path.join(workdir, "demo_*.bag"))
+    assert len(bags) == 1, "expected one recorded bag, found %s" % os.listdir(workdir)
+    replay_memory = os.path.join(workdir, "replay_memory")
+    roslaunch(workdir, "replay", ["replay.launch", "bag:=" + bags[0], "memory_dir:=" + replay_memory,
+                                  "model_dir:=" + MODELS], timeout_s=400)
+    assert learned_scenes(replay_memory) == sorted(run["learned"]), log_tail(workdir, "replay")
