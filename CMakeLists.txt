@@ -259,10 +259,13 @@ install(DIRECTORY models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # the stand-in World (ROS-free), used by the node and the offline exporter.
 add_library(${PROJECT_NAME}_standin_person
   src/standin/clip_renderer.cpp
+  src/standin/person_stream.cpp
   src/standin/person_world.cpp
 )
 target_compile_options(${PROJECT_NAME}_standin_person PRIVATE ${BALA_WARNINGS})
 target_link_libraries(${PROJECT_NAME}_standin_person ${PROJECT_NAME}_standin_core ${PROJECT_NAME}_person_core)
+# The live node's person (standin::PersonStream).
+target_link_libraries(baxter_standin ${PROJECT_NAME}_standin_person)
 
 # Python binding (bala._standin): the offline exporter renders clips in-process.
 add_library(${PROJECT_NAME}_standin_py MODULE src/standin/python_bindings.cpp)
@@ -353,6 +356,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_standin_person PRIVATE ${BALA_WARNINGS})
   target_compile_definitions(test_standin_person PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_standin_person ${PROJECT_NAME}_standin_person)
+  # The person in the live node: set_scene, skeleton tf, demonstrate (the camera rate with the
+  # person is standin_camera_rate.test: the person is on by default).
+  add_rostest(test/rostest/standin_set_scene.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/rostest/standin_skeleton.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/rostest/standin_demonstrate.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)
 
   # pytest under Debian's /usr/bin/python3, with results in catkin's test_results folder.
   function(add_pytest_suite name path)

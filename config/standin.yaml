@@ -82,3 +82,38 @@ observer:
   hfov: 0.9                  # horizontal field of view, rad. Default: 0.9.
   position: [2.2, 0.0, 1.75] # m, in the world frame. Default: in front of the robot.
   look_at: [0.18, 0.0, 1.6]  # m, the point it looks at. Default: the robot's face screen.
+
+# The person performing scenes in the room (README "The person in the live node"). It is
+# stepped with every physics step; /standin/scene (bala/StandinScene, ground truth for the
+# simulated cooperator and the evaluation only) and its skeleton on tf go out with every
+# head-camera frame, with that frame's stamp. /standin/set_scene and /standin/demonstrate
+# switch it.
+person:
+  enabled: true                  # Default: true.
+  # Scene scripts (format bala-scenes/1). Default: $(find bala)/config/scenes.yaml.
+  # scenes_file: /path/to/scenes.yaml
+  # Prefix of the skeleton's tf frames (head, neck, torso, left/right_shoulder, _elbow,
+  # _hand, _hip, _knee, _foot; children of world_frame), so that person/head and
+  # person/torso never clash with the robot's own head and torso links. Default: person/.
+  tf_prefix: person/
+  # true: every performance brings its own seed's person (appearance, build, pace); false:
+  # one person for the whole stream (drawn from schedule/seed). Default: false.
+  appearance_per_clip: false
+  schedule:
+    # Order of the scenes: random (drawn from `scenes`, or from every scene when it is
+    # empty; never the same scene twice in a row), list (`scenes` in order, cycling) or
+    # repeat (the one scene in `scenes`, again and again). Default: random.
+    mode: random
+    # Scene names from the scenes file; see mode. Default: [].
+    scenes: []
+    # Seed of the random order and of the stream's person: the same seed gives the same
+    # sequence of performances. Integer >= 0. Default: 0.
+    seed: 0
+    # Performance seed of the first scheduled performance; the k-th gets first_seed + k
+    # (the interactive seed range of README "Data and seed ranges"). Default: 200000.
+    first_seed: 200000
+
+# Randomisation ranges of the performances: timing, amplitudes, start pose, the person
+# (config/variations.yaml; the offline exporter reads the same file). The live room keeps
+# the world file's lighting, colours and placement. Default: $(find bala)/config/variations.yaml.
+# variations_file: /path/to/variations.yaml

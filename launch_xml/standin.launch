@@ -2,6 +2,9 @@
      services), robot_state_publisher (tf of the robot's links) and optionally rviz.
      It runs in the root namespace, as the Baxter SDK's names (/robot/..., /cameras/...)
      are absolute. Example: roslaunch bala standin.launch rviz:=true
+     The person performs scenes: roslaunch bala standin.launch schedule:=list
+       schedule_scenes:="[wipe_table, open_door]" (or schedule:=repeat schedule_scenes:="[wave_hand]",
+       schedule:=random schedule_seed:=7); /standin/set_scene and /standin/demonstrate switch it.
 -->
 <launch>
   <!-- rviz: also start rviz with config/standin.rviz (robot, tf, head camera, face screen) -->
@@ -22,6 +25,19 @@
   <arg name="observer" default="true"/>
   <!-- config: the node's parameter file -->
   <arg name="config" default="$(find bala)/config/standin.yaml"/>
+  <!-- person: a person performs scenes in the room (ground truth on /standin/scene, skeleton on tf) -->
+  <arg name="person" default="true"/>
+  <!-- schedule: order of the person's scenes: random, list (schedule_scenes in order, cycling) or
+       repeat (the one scene of schedule_scenes) -->
+  <arg name="schedule" default="random"/>
+  <!-- schedule_scenes: YAML list of scene names (config/scenes.yaml); random: the pool, [] = all -->
+  <arg name="schedule_scenes" default="[]"/>
+  <!-- schedule_seed: seed of the random order and of the person's appearance (same seed, same stream) -->
+  <arg name="schedule_seed" default="0"/>
+  <!-- scenes: the scene file -->
+  <arg name="scenes" default="$(find bala)/config/scenes.yaml"/>
+  <!-- variations: randomisation ranges of the performances (the offline exporter's file too) -->
+  <arg name="variations" default="$(find bala)/config/variations.yaml"/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
 
@@ -34,6 +50,12 @@
     <param name="chest_camera/enabled" value="$(arg chest_camera)"/>
     <param name="observer/enabled" value="$(arg observer)"/>
     <rosparam param="cameras" subst_value="true">$(arg cameras)</rosparam>
+    <param name="person/enabled" value="$(arg person)"/>
+    <param name="person/scenes_file" value="$(arg scenes)"/>
+    <param name="variations_file" value="$(arg variations)"/>
+    <param name="person/schedule/mode" value="$(arg schedule)"/>
+    <param name="person/schedule/seed" value="$(arg schedule_seed)"/>
+    <rosparam param="person/schedule/scenes" subst_value="true">$(arg schedule_scenes)</rosparam>
   </node>
 
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

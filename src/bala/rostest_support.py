@@ -1,5 +1,7 @@
 """Helpers shared by bala's rostest nodes (test/rostest/)."""
+import threading
 import time
+import types
 
 import rospy
 
@@ -13,3 +15,50 @@ def wait_for(predicate, timeout=15.0, poll=0.05):
             return True
         time.sleep(poll)
     return predicate()
+
+
+class StampedLog:
+    """Every message of a topic in arrival order (thread-safe), for tests that match messages
+    of several topics by their header stamps (camera frames and the stand-in's ground truth)."""
+
+    def __init__(self, topic, kind, headers_only=False, **subscriber_args):
+        """headers_only: keep only each message's header (for images)."""
+        self._lock = threading.Lock()
+        self._messages = []
+        self._headers_only = headers_only
+        self.subscriber = rospy.Subscriber(topic, kind, self._add, **subscriber_args)
+
+    def _add(self, msg):
+        if self._headers_only:
+            msg = types.SimpleNamespace(header=msg.header)
+        with self._lock:
+            self._messages.append(msg)
+
+    def messages(self):
+        with self._lock:
+            return list(self._messages)
+
+    def latest(self):
+        with self._lock:
+            return self._messages[-1] if self._messages else None
+
+    def stamped_after(self, stamp):
+        """Messages stamped later than stamp (a rospy.Time), in arrival order."""
+        return [m for m in self.messages() if m.header.stamp > stamp]
+
+    def by_stamp(self):
+        """{stamp in nanoseconds: message}."""
+        return {m.header.stamp.to_nsec(): m for m in self.messages()}
+
+    def wait(self, predicate, timeout=15.0):
+        """The first message (in arrival order, from now on or already here) for which
+        predicate(msg) holds, or None after timeout seconds."""
+        found = []
+
+        def check():
+            for m in self.messages():
+                if predicate(m):
+                    found.append(m)
+                    return True
+            return False
+        return found[0] if wait_for(check, timeout) else None

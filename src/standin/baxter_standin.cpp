@@ -11,6 +11,8 @@
 #include <ros/package.h>
 #include <sensor_msgs/JointState.h>
 
+#include "bala/StandinScene.h"
+
 namespace bala {
 
 namespace {
@@ -147,6 +149,7 @@ bool BaxterStandin::initialise() {
       return false;
     }
   }
+  if (!initialisePerson(package)) return false;
   for (const auto& name : robot_->variableNames()) {
     const int v = robot_->variableIndex(name);
     const auto& driven = controller_->jointVariables();
@@ -183,6 +186,8 @@ bool BaxterStandin::initialise() {
     chest_.depth_info = nh_.advertise<sensor_msgs::CameraInfo>("camera/depth/camera_info", 1);
     chest_.next_due = now;
   }
+  if (person_) scene_pub_ = nh_.advertise<bala::StandinScene>("standin/scene", 100);
+  next_truth_due_ = now;
   if (observer_enabled_) {
     observer_.name = "observer";
     observer_.frame_id = "standin_observer_optical";
@@ -232,6 +237,8 @@ bool BaxterStandin::initialise() {
   services_.push_back(nh_.advertiseService("cameras/open", &BaxterStandin::openCamera, this));
   services_.push_back(nh_.advertiseService("cameras/close", &BaxterStandin::closeCamera, this));
   services_.push_back(nh_.advertiseService("standin/press_navigator_button", &BaxterStandin::pressNavigator, this));
+  services_.push_back(nh_.advertiseService("standin/set_scene", &BaxterStandin::setScene, this));
+  services_.push_back(nh_.advertiseService("standin/demonstrate", &BaxterStandin::demonstrate, this));
 
   sendStaticTransforms();
   std::string open_list;
@@ -240,6 +247,58 @@ bool BaxterStandin::initialise() {
            static_cast<unsigned long long>(settings.seed), world_->bodyCount(), robot_->name().c_str(),
            controller_->enabled() ? "enabled" : "disabled", open_list.c_str(),
            chest_enabled_ ? "; chest RGB-D on /camera" : "", observer_enabled_ ? "; observer view on /standin/observer" : "");
+  return true;
+}
+
+bool BaxterStandin::initialisePerson(const std::string& package) {
+  // ---- parameters under ~person (documented in config/standin.yaml)
+  bool enabled = true;
+  pnh_.param("person/enabled", enabled, true);
+  if (!enabled) {
+    ROS_INFO("baxter_standin: no person (~person/enabled is false)");
+    return true;
+  }
+  std::string scenes_file, variations_file, mode_name;
+  pnh_.param<std::string>("person/scenes_file", scenes_file, package + "/config/scenes.yaml");
+  pnh_.param<std::string>("variations_file", variations_file, package + "/config/variations.yaml");
+  pnh_.param<std::string>("person/tf_prefix", person_tf_prefix_, "person/");
+  pnh_.param<std::string>("person/schedule/mode", mode_name, "random");
+  person::ScheduleSpec schedule;
+  if (!person::parseScheduleMode(mode_name, &schedule.mode)) {
+    ROS_FATAL("baxter_standin: ~person/schedule/mode '%s' is not one of list, random, repeat", mode_name.c_str());
+    return false;
+  }
+  if (pnh_.hasParam("person/schedule/scenes") && !pnh_.getParam("person/schedule/scenes", schedule.scenes)) {
+    ROS_FATAL("baxter_standin: ~person/schedule/scenes must be a list of scene names, for example [wipe_table]");
+    return false;
+  }
+  int order_seed = 0, first_seed = 200000;
+  pnh_.param("person/schedule/seed", order_seed, 0);
+  pnh_.param("person/schedule/first_seed", first_seed, 200000);
+  pnh_.param("person/appearance_per_clip", schedule.appearance_per_clip, false);
+  if (order_seed < 0 || first_seed < 1) {
+    ROS_FATAL("baxter_standin: ~person/schedule/seed (%d) must be >= 0 and ~person/schedule/first_seed (%d) >= 1",
+              order_seed, first_seed);
+    return false;
+  }
+  schedule.order_seed = static_cast<std::uint64_t>(order_seed);
+  schedule.person_seed = static_cast<std::uint64_t>(order_seed);  // same seed, same person
+  schedule.first_seed = static_cast<std::uint32_t>(first_seed);
+
+  // ---- the person: its library, the variation ranges and the schedule; any error names its file or scene
+  try {
+    person_ = std::make_unique<standin::PersonStream>(*world_, person::SceneLibrary::load(scenes_file),
+                                                      person::loadVariationRanges(variations_file), schedule);
+  } catch (const std::invalid_argument& e) {
+    ROS_FATAL("baxter_standin: ~person/schedule: %s", e.what());
+    return false;
+  }
+  stream_epoch_ = ros::Time::now();
+  const person::GroundTruth& g = person_->groundTruth();
+  ROS_INFO("baxter_standin: person from %s, variations %s, schedule %s (seed %d), first %s; ground truth on "
+           "/standin/scene, skeleton on tf as %s*",
+           scenes_file.c_str(), variations_file.c_str(), mode_name.c_str(), order_seed, g.clip_id.c_str(),
+           person_tf_prefix_.c_str());
   return true;
 }
 
@@ -402,6 +461,45 @@ bool BaxterStandin::pressNavigator(bala::PressNavigatorButton::Request& req, bal
   return true;
 }
 
+bool BaxterStandin::setScene(bala::SetScene::Request& req, bala::SetScene::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!person_) {
+    res.success = false;
+    res.message = "the stand-in has no person (~person/enabled is false)";
+  } else {
+    std::string error;
+    res.success = person_->setScene(req.scene, req.seed, &error);
+    res.message = res.success ? "now " + person_->groundTruth().clip_id : error;
+  }
+  if (res.success)
+    ROS_INFO("baxter_standin: /standin/set_scene: %s", res.message.c_str());
+  else
+    warnThrottled("/standin/set_scene refused: " + res.message);
+  return true;
+}
+
+bool BaxterStandin::demonstrate(bala::Demonstrate::Request& req, bala::Demonstrate::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  double start = 0.0, end = 0.0;
+  if (!person_) {
+    res.success = false;
+    res.message = "the stand-in has no person (~person/enabled is false)";
+  } else {
+    std::string error;
+    res.success = person_->demonstrate(req.scene, req.seed, &start, &end, &error);
+    res.message = res.success ? "demonstrating " + person_->groundTruth().clip_id + ", then the schedule resumes" : error;
+  }
+  if (res.success) {
+    res.start = streamStamp(start);
+    res.end = streamStamp(end);
+    ROS_INFO("baxter_standin: /standin/demonstrate: %s (%.1f s from now, %.1f s long)", res.message.c_str(),
+             (res.start - ros::Time::now()).toSec(), end - start);
+  } else {
+    warnThrottled("/standin/demonstrate refused: " + res.message);
+  }
+  return true;
+}
+
 // ------------------------------------------------------------------ the loop
 
 void BaxterStandin::run() {
@@ -428,7 +526,9 @@ void BaxterStandin::tick(const ros::Time& now, double dt) {
   controller_->update(dt, t);
   navigators_.update(t);
   world_->setJointPositions(controller_->positions());
-  world_->advance(dt);
+  world_->advance(dt);  // each physics step steps the person first (PersonEngineAttachment)
+  // The stream clock follows the physics, which lags ROS time after a skip (max_lag).
+  if (person_) stream_epoch_ = now - ros::Duration(person_->time());
   publishJointStates(now);
   if (t >= next_state_time_) {
     publishStates(now);
@@ -440,10 +540,44 @@ void BaxterStandin::tick(const ros::Time& now, double dt) {
     stream.width = mode.width;
     stream.height = mode.height;
     stream.period = 1.0 / mode.fps;
+    if (!frameDue(stream, now)) continue;
+    const bool head = name == "head_camera";
+    // Ground truth for every head-camera frame (rendered or not: a subscriber to the truth
+    // alone still gets the frames' stamps), with the frame's stamp.
+    if (head && person_) publishPerson(now);
     renderStream(stream, now);
   }
-  if (chest_enabled_) renderStream(chest_, now);
-  if (observer_enabled_) renderStream(observer_, now);
+  if (cameras_->isOpen("head_camera")) {
+    next_truth_due_ = now;
+  } else if (person_ && now >= next_truth_due_) {  // no head frames: the truth keeps Baxter's 30 Hz
+    publishPerson(now);
+    next_truth_due_ = std::max(next_truth_due_ + ros::Duration(1.0 / 30.0), now);
+  }
+  if (chest_enabled_ && frameDue(chest_, now)) renderStream(chest_, now);
+  if (observer_enabled_ && frameDue(observer_, now)) renderStream(observer_, now);
+}
+
+ros::Time BaxterStandin::streamStamp(double stream_time) const {
+  return stream_epoch_ + ros::Duration(std::max(0.0, stream_time));
+}
+
+void BaxterStandin::publishPerson(const ros::Time& stamp) {
+  const person::GroundTruth& g = person_->groundTruth();
+  bala::StandinScenePtr msg(new bala::StandinScene);
+  msg->header.stamp = stamp;
+  msg->header.frame_id = baxter_streams_["head_camera"].frame_id;
+  msg->scene = g.scene;
+  msg->clip_id = g.clip_id;
+  msg->seed = g.seed;
+  msg->phase = g.phase;
+  msg->start = streamStamp(g.start);
+  msg->end = streamStamp(g.end);
+  scene_pub_.publish(msg);
+  // The skeleton, while the person is in the room (like a skeleton tracker's user).
+  std::vector<geometry_msgs::TransformStamped> transforms;
+  for (const standin::SkeletonFrame& joint : person_->skeleton())
+    transforms.push_back(toTransform(joint.second, world_frame_, person_tf_prefix_ + joint.first, stamp));
+  if (!transforms.empty()) person_tf_.sendTransform(transforms);
 }
 
 void BaxterStandin::publishJointStates(const ros::Time& now) {
@@ -487,10 +621,14 @@ void BaxterStandin::publishStates(const ros::Time& now) {
   }
 }
 
-void BaxterStandin::renderStream(CameraStream& stream, const ros::Time& now) {
-  if (now < stream.next_due) return;
+bool BaxterStandin::frameDue(CameraStream& stream, const ros::Time& now) {
+  if (now < stream.next_due) return false;
   stream.next_due += ros::Duration(stream.period);
   if (stream.next_due < now) stream.next_due = now + ros::Duration(stream.period);
+  return true;
+}
+
+void BaxterStandin::renderStream(CameraStream& stream, const ros::Time& now) {
   const bool want_image = !lazy_cameras_ || stream.image.getNumSubscribers() > 0 || stream.info.getNumSubscribers() > 0;
   const bool want_depth = stream.is_chest && (!lazy_cameras_ || stream.depth.getNumSubscribers() > 0 ||
                                               stream.depth_info.getNumSubscribers() > 0);

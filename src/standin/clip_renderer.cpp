@@ -104,11 +104,12 @@ ClipRenderer::ClipRenderer(const WorldSettings& settings, std::shared_ptr<const 
   applyWorldVariation(*world_, variation_);
   person_world_ = std::make_unique<PersonWorld>(*world_);
   player_ = std::make_unique<person::ClipPlayer>(library, scene, seed, variation, *person_world_, *person_world_);
+  stepping_ = std::make_unique<PersonEngineAttachment>(*world_, *player_);
 }
 
 bool ClipRenderer::next(std::vector<std::uint8_t>* rgb, ClipFrame* frame) {
   if (done_) return false;
-  // Step the person with every physics step, up to this frame's time.
+  // Physics steps (each steps the person first) up to this frame's time.
   const double t = static_cast<double>(frames_) / options_.rate_hz;
   const double dt = world_->stepSize();
   while (player_->time() + 0.5 * dt < t) {
@@ -116,7 +117,6 @@ bool ClipRenderer::next(std::vector<std::uint8_t>* rgb, ClipFrame* frame) {
       done_ = true;
       return false;
     }
-    player_->step(dt);
     world_->step();
   }
   RenderOptions render = imageOptions(world_->renderOptions(options_.camera), variation_.image, frames_);

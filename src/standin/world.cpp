@@ -955,6 +955,12 @@ void World::step() {
   time_ = steps_ * dt;
 }
 
+void World::removeActor(const WorldActor* actor) {
+  actors_.erase(std::remove_if(actors_.begin(), actors_.end(),
+                               [actor](const std::shared_ptr<WorldActor>& a) { return a.get() == actor; }),
+                actors_.end());
+}
+
 void World::advance(double seconds) {
   if (!(seconds > 0.0)) return;
   const std::uint64_t target = static_cast<std::uint64_t>(std::llround((time_ + seconds) / settings_.physics.step));

@@ -2,6 +2,8 @@
 // completion without script errors, the door swings and the phone rises because the hand's
 // constraint pulls them (bounded change per physics step, only while held), the chair is
 // pushed, the lamp lights, and a clip is deterministic under its seed (bit-identical frames).
+// The live person (PersonStream): stepped with the physics, seen by the head camera, the
+// same seed gives the same stream, set_scene / demonstrate switch at once, bad schedules fail.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +11,7 @@
 #include "bala/person/scene_spec.h"
 #include "bala/person/variations.h"
 #include "bala/standin/clip_renderer.h"
+#include "bala/standin/person_stream.h"
 #include "bala/standin/person_world.h"
 
 using namespace bala::standin;
@@ -51,9 +54,8 @@ void runClip(const std::string& scene, std::uint32_t seed,
   applyWorldVariation(world, v);  // placement and colours of this seed, as the exporter does
   PersonWorld pw(world);
   ClipPlayer player(library(), scene, seed, v, pw, pw);
-  const double dt = world.stepSize();
+  const PersonEngineAttachment stepping(world, player);  // each world.step() steps the person first
   while (!player.finished() && player.time() < 30.0) {
-    player.step(dt);
     world.step();
     if (each) each(player, world, pw);
   }
@@ -209,6 +211,109 @@ TEST(ClipRenderer, SameSeedSameFramesBitForBit) {
   EXPECT_EQ(frames, 40);
   EXPECT_TRUE(person_seen);
   EXPECT_TRUE(differs);  // the person moves
+}
+
+// ---------------------------------------------------------------- the live person (PersonStream)
+
+bala::person::ScheduleSpec liveSchedule(bala::person::ScheduleSpec::Mode mode, std::vector<std::string> scenes,
+                                        std::uint64_t seed) {
+  bala::person::ScheduleSpec spec;
+  spec.mode = mode;
+  spec.scenes = std::move(scenes);
+  spec.order_seed = spec.person_seed = seed;
+  return spec;
+}
+
+struct Change {  // one ground-truth state of a stream, from when it began
+  std::string clip_id, phase;
+  std::uint64_t step;
+  bool operator==(const Change& o) const { return clip_id == o.clip_id && phase == o.phase && step == o.step; }
+};
+
+// Steps the world (and with it the person) for `seconds`; the ground truth's changes.
+std::vector<Change> runStream(World& world, const PersonStream& stream, double seconds) {
+  std::vector<Change> changes;
+  const std::uint64_t steps = static_cast<std::uint64_t>(seconds / world.stepSize());
+  for (std::uint64_t i = 0; i < steps; ++i) {
+    world.step();
+    const bala::person::GroundTruth& g = stream.groundTruth();
+    if (changes.empty() || changes.back().clip_id != g.clip_id || changes.back().phase != g.phase)
+      changes.push_back({g.clip_id, g.phase, world.stepCount()});
+  }
+  return changes;
+}
+
+TEST(PersonStream, ThePersonStepsWithThePhysicsInViewOfTheHeadCamera) {
+  World world(settings(), robot());
+  PersonStream stream(world, library(), ranges(), liveSchedule(bala::person::ScheduleSpec::Mode::List, {"wave_hand"}, 3));
+  EXPECT_EQ(stream.groundTruth().clip_id, "wave_hand-200000");
+  ASSERT_EQ(stream.skeleton().size(), 15u);
+  EXPECT_EQ(stream.skeleton()[0].first, "head");
+  EXPECT_EQ(stream.skeleton()[5].first, "left_hand");
+  // Walks up, raises the hand, then waves: from there the hand moves, the head stays.
+  while (stream.groundTruth().phase != "wave" && stream.time() < 6.0) world.step();
+  ASSERT_EQ(stream.groundTruth().phase, "wave");
+  const Eigen::Vector3d head0 = stream.skeleton()[0].second.translation();
+  double hand_travel = 0.0, person_in_view = 0.0;
+  Eigen::Vector3d previous_hand[2] = {stream.skeleton()[5].second.translation(), stream.skeleton()[8].second.translation()};
+  RenderTarget target;
+  for (int frame = 0; frame < 45; ++frame) {  // 1.5 s at the head camera's 30 Hz
+    world.advance(1.0 / 30.0);
+    EXPECT_NEAR(stream.time(), world.time(), 1e-9);  // one person step per physics step
+    const std::vector<SkeletonFrame> joints = stream.skeleton();
+    for (int h = 0; h < 2; ++h) {
+      const Eigen::Vector3d hand = joints[h == 0 ? 5 : 8].second.translation();
+      hand_travel += (hand - previous_hand[h]).norm();
+      previous_hand[h] = hand;
+    }
+    if (frame % 15 == 0) {
+      RenderOptions options = world.renderOptions("head_camera");
+      options.object_ids = true;
+      world.render("head_camera", 160, 100, options, &target);
+      const auto labels = stream.personWorld().visibleLabels(target);
+      if (labels.count("person")) person_in_view = std::max(person_in_view, labels.at("person"));
+    }
+  }
+  EXPECT_GT(hand_travel, 0.1) << "a waving hand moves";
+  EXPECT_LT((stream.skeleton()[0].second.translation() - head0).norm(), 0.1) << "while the person stays in place";
+  EXPECT_EQ(stream.groundTruth().phase, "wave");
+  EXPECT_GT(person_in_view, 0.02) << "the head camera sees the person";
+  EXPECT_TRUE(stream.errors().empty());
+}
+
+TEST(PersonStream, SameSeedSameSequenceAndTheSwitchesOfTheServices) {
+  using Mode = bala::person::ScheduleSpec::Mode;
+  World world_a(settings(), robot()), world_b(settings(), robot()), world_c(settings(), robot());
+  PersonStream a(world_a, library(), ranges(), liveSchedule(Mode::Random, {}, 11));
+  PersonStream b(world_b, library(), ranges(), liveSchedule(Mode::Random, {}, 11));
+  PersonStream c(world_c, library(), ranges(), liveSchedule(Mode::Random, {}, 12));
+  const std::vector<Change> seq_a = runStream(world_a, a, 12.0);
+  const std::vector<Change> seq_b = runStream(world_b, b, 12.0);
+  const std::vector<Change> seq_c = runStream(world_c, c, 12.0);
+  ASSERT_GE(seq_a.size(), 3u);
+  EXPECT_TRUE(seq_a == seq_b) << "same seed, same performances, phases and times";
+  EXPECT_FALSE(seq_a == seq_c) << "another seed, another stream";
+
+  // /standin/set_scene: an unknown scene changes nothing; a known one switches at once.
+  const bala::person::GroundTruth before = a.groundTruth();
+  std::string error;
+  EXPECT_FALSE(a.setScene("juggle", 0, &error));
+  EXPECT_NE(error.find("wipe_table"), std::string::npos) << error;
+  EXPECT_EQ(a.groundTruth().clip_id, before.clip_id);
+  EXPECT_EQ(a.groundTruth().phase, before.phase);
+  ASSERT_TRUE(a.setScene("open_door", 250000, &error)) << error;
+  EXPECT_EQ(a.groundTruth().clip_id, "open_door-250000");
+  EXPECT_EQ(a.groundTruth().phase, "transition");
+  double start = 0.0, end = 0.0;
+  ASSERT_TRUE(a.demonstrate("pour_water", 0, &start, &end, &error)) << error;
+  EXPECT_EQ(a.groundTruth().scene, "pour_water");
+  EXPECT_GT(start, a.time());
+  EXPECT_GT(end, start);
+
+  // A schedule with unknown scenes or the wrong number of scenes is refused.
+  EXPECT_THROW(PersonStream(world_c, library(), ranges(), liveSchedule(Mode::List, {"juggle"}, 0)), std::invalid_argument);
+  EXPECT_THROW(PersonStream(world_c, library(), ranges(), liveSchedule(Mode::Repeat, {"wave_hand", "open_door"}, 0)),
+               std::invalid_argument);
 }
 
 int main(int argc, char** argv) {

@@ -1,5 +1,7 @@
 #!/usr/bin/python3
-"""rostest: /cameras/head_camera/image arrives at >= 25 Hz, 640x400 bgra8, with camera_info."""
+"""rostest: /cameras/head_camera/image arrives at >= 25 Hz, 640x400 bgra8, with camera_info, while the
+person performs (it is on by default); every frame has its ground truth on /standin/scene with
+the same stamp."""
 import threading
 import time
 import unittest
@@ -7,6 +9,9 @@ import unittest
 import rospy
 import rostest
 from sensor_msgs.msg import CameraInfo, Image
+
+from bala.msg import StandinScene
+from bala.rostest_support import StampedLog, wait_for
 
 BUFF = 16 * 1024 * 1024
 
@@ -18,13 +23,14 @@ class HeadCameraRate(unittest.TestCase):
 
         def on_image(msg):
             with lock:
-                stamps.append(time.monotonic())
+                stamps.append((time.monotonic(), msg.header.stamp))
                 last["image"] = msg
 
         def on_info(msg):
             with lock:
                 infos.append(msg)
 
+        truth = StampedLog("/standin/scene", StandinScene, queue_size=500)
         rospy.Subscriber("/cameras/head_camera/image", Image, on_image, queue_size=1, buff_size=BUFF, tcp_nodelay=True)
         rospy.Subscriber("/cameras/head_camera/camera_info", CameraInfo, on_info, queue_size=5)
         rospy.wait_for_message("/cameras/head_camera/image", Image, timeout=30)
@@ -34,11 +40,12 @@ class HeadCameraRate(unittest.TestCase):
         time.sleep(4.0)
         with lock:
             n = len(stamps)
-            span = stamps[-1] - stamps[0] if n > 1 else 0.0
+            span = stamps[-1][0] - stamps[0][0] if n > 1 else 0.0
+            frame_stamps = [s for _, s in stamps]
             image = last["image"]
             info = infos[-1]
         rate = (n - 1) / span if span > 0 else 0.0
-        rospy.loginfo("head camera: %d frames in %.2f s = %.1f Hz", n, span, rate)
+        rospy.loginfo("head camera with the person: %d frames in %.2f s = %.1f Hz", n, span, rate)
         self.assertGreaterEqual(rate, 25.0, "head camera at %.1f Hz" % rate)
         self.assertEqual((image.width, image.height, image.encoding), (640, 400, "bgra8"))
         self.assertEqual(image.step, 640 * 4)
@@ -46,6 +53,13 @@ class HeadCameraRate(unittest.TestCase):
         self.assertEqual((info.width, info.height), (640, 400))
         self.assertEqual(info.header.frame_id, "head_camera")
         self.assertAlmostEqual(info.K[2], 319.5, places=3)
+        # The person is there, and each frame's ground truth carries the frame's stamp.
+        self.assertTrue(wait_for(lambda: all(s.to_nsec() in truth.by_stamp() for s in frame_stamps), 2.0),
+                        "%d of %d frames without ground truth of the same stamp"
+                        % (sum(s.to_nsec() not in truth.by_stamp() for s in frame_stamps), n))
+        scenes = {truth.by_stamp()[s.to_nsec()].clip_id for s in frame_stamps}
+        rospy.loginfo("ground truth of the measured frames: %s", sorted(scenes))
+        self.assertTrue(all(scenes))
 
 
 if __name__ == "__main__":

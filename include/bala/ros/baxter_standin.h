@@ -1,6 +1,8 @@
 // The thin roscpp layer of the stand-in: speaks the Baxter SDK interface (topics and
 // services of SDK 1.2.0) on top of the ROS-free World and BaxterController, and runs
-// the simulation loop (physics, joint states, cameras) in real time.
+// the simulation loop (physics, joint states, cameras) in real time. The room has a person
+// performing scenes (standin::PersonStream), stepped with the physics; its ground truth
+// (/standin/scene) and skeleton (tf) go out with every head-camera frame, stamped alike.
 #pragma once
 
 #include <atomic>
@@ -23,11 +25,15 @@
 #include <std_msgs/Empty.h>
 #include <std_msgs/Float64.h>
 #include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
 
+#include "bala/Demonstrate.h"
 #include "bala/PressNavigatorButton.h"
+#include "bala/SetScene.h"
 #include "bala/standin/baxter_controller.h"
 #include "bala/standin/camera_manager.h"
 #include "bala/standin/navigators.h"
+#include "bala/standin/person_stream.h"
 #include "bala/standin/world.h"
 
 namespace bala {
@@ -58,11 +64,16 @@ class BaxterStandin {
   };
 
   bool initialise();
+  bool initialisePerson(const std::string& package);
   void warnThrottled(const std::string& text);
   void tick(const ros::Time& now, double dt);
   void publishJointStates(const ros::Time& now);
   void publishStates(const ros::Time& now);
+  bool frameDue(CameraStream& stream, const ros::Time& now);  // true once per frame period (and advances it)
   void renderStream(CameraStream& stream, const ros::Time& now);
+  // Ground truth and skeleton tf of the person now, stamped `stamp` (a head-camera frame's).
+  void publishPerson(const ros::Time& stamp);
+  ros::Time streamStamp(double stream_time) const;  // the ROS time of a time of the person's stream
   void fillImage(const standin::RenderTarget& target, const std::string& encoding, const std::string& frame_id,
                  const ros::Time& stamp, sensor_msgs::Image* msg) const;
   sensor_msgs::CameraInfo cameraInfo(const standin::CameraIntrinsics& k, const std::string& frame_id,
@@ -83,6 +94,8 @@ class BaxterStandin {
   bool openCamera(baxter_core_msgs::OpenCamera::Request& req, baxter_core_msgs::OpenCamera::Response& res);
   bool closeCamera(baxter_core_msgs::CloseCamera::Request& req, baxter_core_msgs::CloseCamera::Response& res);
   bool pressNavigator(bala::PressNavigatorButton::Request& req, bala::PressNavigatorButton::Response& res);
+  bool setScene(bala::SetScene::Request& req, bala::SetScene::Response& res);
+  bool demonstrate(bala::Demonstrate::Request& req, bala::Demonstrate::Response& res);
 
   ros::NodeHandle nh_, pnh_;
   bool ok_ = false;
@@ -98,6 +111,13 @@ class BaxterStandin {
   Eigen::Isometry3d observer_pose_ = Eigen::Isometry3d::Identity();
   standin::CameraIntrinsics observer_intrinsics_;
   standin::RenderTarget target_;
+  // The person (nullptr when ~person/enabled is false); declared after world_, destroyed first.
+  std::unique_ptr<standin::PersonStream> person_;
+  std::string person_tf_prefix_ = "person/";
+  ros::Time stream_epoch_;          // ROS time at which the person's stream clock read 0
+  ros::Time next_truth_due_;        // ground-truth clock while the head camera is closed
+  ros::Publisher scene_pub_;
+  tf2_ros::TransformBroadcaster person_tf_;
 
   // Parameters
   std::string world_frame_ = "world";

@@ -13,6 +13,7 @@
 #include "bala/person/scene_spec.h"
 #include "bala/person/stream_scheduler.h"
 #include "bala/person/variations.h"
+#include "bala/standin/person_stream.h"
 #include "bala/standin/person_world.h"
 #include "bala/standin/world.h"
 
@@ -65,6 +66,7 @@ class ClipRenderer {
   std::unique_ptr<World> world_;
   std::unique_ptr<PersonWorld> person_world_;
   std::unique_ptr<person::ClipPlayer> player_;
+  std::unique_ptr<PersonEngineAttachment> stepping_;  // the player steps with the physics
   person::ClipVariation variation_;
   RenderTarget target_;
   std::uint64_t frames_ = 0;

@@ -196,6 +196,7 @@ class World {
 
   // ---- extension
   void addActor(std::shared_ptr<WorldActor> actor) { actors_.push_back(std::move(actor)); }
+  void removeActor(const WorldActor* actor);  // it no longer runs before the steps
   std::mt19937_64& random() { return random_; }  // seeded from settings().seed
   btDiscreteDynamicsWorld& dynamics();
 

@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""rostest: /standin/set_scene and the ground truth of the frames after it (standin_set_scene.test)."""
+import unittest
+
+import rospy
+import rostest
+from sensor_msgs.msg import Image
+
+from bala.msg import StandinScene
+from bala.rostest_support import StampedLog, wait_for
+from bala.srv import SetScene
+
+BUFF = 16 * 1024 * 1024
+
+
+class SetSceneTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.truth = StampedLog("/standin/scene", StandinScene, queue_size=500)
+        cls.images = StampedLog("/cameras/head_camera/image", Image, headers_only=True, queue_size=30, buff_size=BUFF)
+        rospy.wait_for_service("/standin/set_scene", timeout=30)
+        cls.set_scene = rospy.ServiceProxy("/standin/set_scene", SetScene)
+        assert wait_for(lambda: cls.truth.latest() is not None and cls.images.latest() is not None, 30)
+
+    def frames_after(self, stamp, count, timeout=5.0):
+        """The first `count` head-camera frames stamped after stamp, and the ground truth of each
+        (the /standin/scene message with exactly the frame's stamp)."""
+        self.assertTrue(wait_for(lambda: len(self.images.stamped_after(stamp)) >= count, timeout),
+                        "fewer than %d head-camera frames after the call" % count)
+        frames = self.images.stamped_after(stamp)[:count]
+        self.assertTrue(wait_for(lambda: all(f.header.stamp.to_nsec() in self.truth.by_stamp() for f in frames), 2.0),
+                        "a head-camera frame without ground truth of the same stamp")
+        truth = self.truth.by_stamp()
+        return [(f, truth[f.header.stamp.to_nsec()]) for f in frames]
+
+    def test_1_unknown_scene_is_refused_and_changes_nothing(self):
+        # Early in a performance, so that the schedule itself does not move on meanwhile.
+        current = self.truth.wait(lambda m: m.phase != "transition" and (m.end - m.header.stamp).to_sec() > 2.0, 20)
+        self.assertIsNotNone(current)
+        result = self.set_scene(scene="juggle", seed=7)
+        answered = rospy.Time.now()
+        self.assertFalse(result.success)
+        self.assertIn("unknown scene 'juggle'", result.message)
+        self.assertIn("wave_hand", result.message)  # names the known scenes
+        before = self.truth.latest()
+        for frame, truth in self.frames_after(answered, 10):
+            self.assertEqual(truth.clip_id, before.clip_id)
+            self.assertEqual((truth.start, truth.end), (before.start, before.end))
+        self.assertNotIn("juggle", {m.scene for m in self.truth.messages()})
+
+    def test_2_set_scene_switches_within_one_frame(self):
+        result = self.set_scene(scene="open_door", seed=250123)
+        answered = rospy.Time.now()
+        self.assertTrue(result.success, result.message)
+        pairs = self.frames_after(answered, 15)
+        frame, truth = pairs[0]
+        rospy.loginfo("set_scene answered at %.3f; first frame %.3f carries %s (%s)", answered.to_sec(),
+                      frame.header.stamp.to_sec(), truth.clip_id, truth.phase)
+        self.assertEqual((truth.scene, truth.clip_id, truth.seed), ("open_door", "open_door-250123", 250123))
+        self.assertEqual(truth.phase, "transition")  # walking over to the door
+        self.assertGreater(truth.start, frame.header.stamp)  # the performance starts after the walk
+        self.assertGreater(truth.end, truth.start)
+        self.assertEqual(truth.header.stamp, frame.header.stamp)
+        for _, t in pairs[1:]:
+            self.assertEqual(t.clip_id, "open_door-250123")
+
+        # Seed 0: the schedule's next seed (the director's and the cooperator's call).
+        result = self.set_scene(scene="wave_hand", seed=0)
+        answered = rospy.Time.now()
+        self.assertTrue(result.success, result.message)
+        _, truth = self.frames_after(answered, 1)[0]
+        self.assertEqual(truth.scene, "wave_hand")
+        self.assertGreaterEqual(truth.seed, 200000)
+        self.assertEqual(truth.clip_id, "wave_hand-%06d" % truth.seed)
+
+
+if __name__ == "__main__":
+    rospy.init_node("test_standin_set_scene")
+    rostest.rosrun("bala", "standin_set_scene", SetSceneTest)
