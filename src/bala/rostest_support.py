@@ -50,6 +50,14 @@ class StampedLog:
         """{stamp in nanoseconds: message}."""
         return {m.header.stamp.to_nsec(): m for m in self.messages()}
 
+    def at(self, stamp, tolerance_s=0.0):
+        """The message whose stamp is nearest to stamp, if within tolerance_s, else None (tf2's
+        Python buffer hands back stamps rounded to about a microsecond)."""
+        best = min(self.messages(), key=lambda m: abs((m.header.stamp - stamp).to_sec()), default=None)
+        if best is None or abs((best.header.stamp - stamp).to_sec()) > tolerance_s:
+            return None
+        return best
+
     def wait(self, predicate, timeout=15.0):
         """The first message (in arrival order, from now on or already here) for which
         predicate(msg) holds, or None after timeout seconds."""

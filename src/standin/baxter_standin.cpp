@@ -33,6 +33,9 @@ geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& pose, const
   return t;
 }
 
+// s: how far ROS time may run ahead of the person's (physics) clock before it is re-anchored.
+constexpr double kStreamClockTolerance = 0.1;
+
 bool readVector3(const ros::NodeHandle& pnh, const std::string& name, Eigen::Vector3d* out) {
   std::vector<double> values;
   if (!pnh.getParam(name, values)) return true;  // keep the default
@@ -527,8 +530,11 @@ void BaxterStandin::tick(const ros::Time& now, double dt) {
   navigators_.update(t);
   world_->setJointPositions(controller_->positions());
   world_->advance(dt);  // each physics step steps the person first (PersonEngineAttachment)
-  // The stream clock follows the physics, which lags ROS time after a skip (max_lag).
-  if (person_) stream_epoch_ = now - ros::Duration(person_->time());
+  // The person's clock is the physics clock; ROS time runs ahead of it after a stall (the
+  // loop skips ahead, max_lag). Re-anchor then, so that stamps of planned starts and ends
+  // stay true; the usual few ms of loop jitter leave them unchanged.
+  if (person_ && std::fabs((now - streamStamp(person_->time())).toSec()) > kStreamClockTolerance)
+    stream_epoch_ = now - ros::Duration(person_->time());
   publishJointStates(now);
   if (t >= next_state_time_) {
     publishStates(now);

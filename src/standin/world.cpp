@@ -963,10 +963,17 @@ void World::removeActor(const WorldActor* actor) {
 
 void World::advance(double seconds) {
   if (!(seconds > 0.0)) return;
-  const std::uint64_t target = static_cast<std::uint64_t>(std::llround((time_ + seconds) / settings_.physics.step));
-  do {
-    step();
-  } while (steps_ < target);
+  // The part of a step that does not fit is owed to the next call (the node's 0.01 s ticks are
+  // 2.4 steps of 1/240 s: 2, 3, 2, 3, 2 steps), so that many short advances keep real time.
+  owed_time_ += seconds;
+  long long steps = std::llround(owed_time_ / settings_.physics.step);
+  if (steps < 1) {
+    steps = 1;  // at least one step; what was owed is then settled
+    owed_time_ = 0.0;
+  } else {
+    owed_time_ -= static_cast<double>(steps) * settings_.physics.step;
+  }
+  for (long long i = 0; i < steps; ++i) step();
 }
 
 int World::grasp(std::uint16_t holder, std::uint16_t object) {

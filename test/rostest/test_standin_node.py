@@ -16,7 +16,7 @@ from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import CameraInfo, Image, JointState
 from std_msgs.msg import Bool, Empty
 
-from bala.srv import PressNavigatorButton
+from bala.srv import Demonstrate, PressNavigatorButton, SetScene
 
 BUFF = 16 * 1024 * 1024
 
@@ -251,6 +251,15 @@ class StandinInterface(unittest.TestCase):
         self.assertAlmostEqual(base.transform.translation.z, 0.93, places=6)
 
     # ---------------------------------------------------------------- face screen
+    def test_without_a_person_the_scene_services_refuse(self):
+        # standin.test runs with person:=false: no ground truth, and a clear refusal.
+        for name, kind in (("/standin/set_scene", SetScene), ("/standin/demonstrate", Demonstrate)):
+            rospy.wait_for_service(name, timeout=10)
+            result = rospy.ServiceProxy(name, kind)(scene="wave_hand", seed=0)
+            self.assertFalse(result.success)
+            self.assertIn("no person", result.message)
+        self.assertNotIn("/standin/scene", [t for t, _ in rospy.get_published_topics()])
+
     def test_xdisplay_appears_on_the_face_screen(self):
         buffer = tf2_ros.Buffer()
         tf2_ros.TransformListener(buffer)

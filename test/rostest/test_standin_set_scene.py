@@ -45,7 +45,7 @@ class SetSceneTest(unittest.TestCase):
         before = self.truth.latest()
         for frame, truth in self.frames_after(answered, 10):
             self.assertEqual(truth.clip_id, before.clip_id)
-            self.assertEqual((truth.start, truth.end), (before.start, before.end))
+            self.assertEqual((truth.start, truth.end), (before.start, before.end))  # the same plan
         self.assertNotIn("juggle", {m.scene for m in self.truth.messages()})
 
     def test_2_set_scene_switches_within_one_frame(self):

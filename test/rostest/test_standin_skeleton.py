@@ -8,6 +8,7 @@ import rospy
 import rostest
 import tf2_ros
 from sensor_msgs.msg import CameraInfo
+from tf2_msgs.msg import TFMessage
 
 from bala.msg import StandinScene
 from bala.rostest_support import StampedLog, wait_for
@@ -15,6 +16,7 @@ from bala.rostest_support import StampedLog, wait_for
 JOINTS = ["head", "neck", "torso", "left_shoulder", "left_elbow", "left_hand", "right_shoulder", "right_elbow",
           "right_hand", "left_hip", "left_knee", "left_foot", "right_hip", "right_knee", "right_foot"]
 WALKING = ("walk", "walk_back")  # walk_across's phases in which the person walks
+ROUNDING = 2e-6  # s: tf2's Python buffer returns stamps rounded to about a microsecond
 
 
 def position(transform):
@@ -26,6 +28,7 @@ class SkeletonTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.truth = StampedLog("/standin/scene", StandinScene, queue_size=500)
+        cls.raw_tf = StampedLog("/tf", TFMessage, queue_size=500)  # messages() only: TFMessage has no header
         cls.tf = tf2_ros.Buffer(cache_time=rospy.Duration(30.0))
         cls.listener = tf2_ros.TransformListener(cls.tf)
         assert wait_for(lambda: cls.truth.latest() is not None, 30)
@@ -40,17 +43,25 @@ class SkeletonTest(unittest.TestCase):
         self.assertTrue(wait_for(lambda: self.tf.can_transform("world", "head", rospy.Time(0)), 10))
         gap = position(self.tf.lookup_transform("head", "person/head", rospy.Time(0)))
         self.assertGreater(np.linalg.norm(gap), 0.5)
-        # Each skeleton stamp is the stamp of a ground-truth message, i.e. of a head-camera frame.
-        stamp = self.tf.lookup_transform("world", "person/torso", rospy.Time(0)).header.stamp
-        self.assertTrue(wait_for(lambda: stamp.to_nsec() in self.truth.by_stamp(), 2.0))
+        # Every skeleton on /tf carries exactly the stamp of a ground-truth message, i.e. of a
+        # head-camera frame, all 15 joints in one message.
+        def skeletons():
+            return [m for m in self.raw_tf.messages() if any(t.child_frame_id == "person/head" for t in m.transforms)]
+        self.assertTrue(wait_for(lambda: len(skeletons()) >= 10, 5.0), "fewer than 10 skeletons on /tf")
+        for m in skeletons()[-10:]:
+            self.assertEqual(sorted(t.child_frame_id for t in m.transforms), sorted("person/" + j for j in JOINTS))
+            stamps = {t.header.stamp.to_nsec() for t in m.transforms}
+            self.assertEqual(len(stamps), 1)
+            self.assertTrue(wait_for(lambda: stamps <= set(self.truth.by_stamp()), 2.0),
+                            "a skeleton stamped unlike every head-camera frame")
 
     def sample(self):
         """(ground truth with the stamp of the latest skeleton, joint positions in the base frame)."""
         stamp = self.tf.lookup_transform("base", "person/head", rospy.Time(0)).header.stamp
         parts = {j: position(self.tf.lookup_transform("base", "person/" + j, stamp)) for j in JOINTS}
-        self.assertTrue(wait_for(lambda: stamp.to_nsec() in self.truth.by_stamp(), 2.0),
+        self.assertTrue(wait_for(lambda: self.truth.at(stamp, ROUNDING) is not None, 2.0),
                         "no ground truth with the skeleton's stamp")
-        return self.truth.by_stamp()[stamp.to_nsec()], parts
+        return self.truth.at(stamp, ROUNDING), parts
 
     def test_skeleton_moves_as_the_ground_truth_says(self):
         # Sample every 0.1 s until 1 s of one walking phase of walk_across has been seen (the

@@ -111,7 +111,8 @@ class World {
 
   // ---- time
   void step();                   // one fixed physics step (settings().physics.step)
-  void advance(double seconds);  // as many steps as fit in seconds (at least one if seconds > 0)
+  void advance(double seconds);  // as many steps as fit in seconds (at least one if seconds > 0); the
+                                 // remainder carries over, so that short advances add up to real time
   double time() const { return time_; }
   std::uint64_t stepCount() const { return steps_; }
   double stepSize() const { return settings_.physics.step; }
@@ -239,6 +240,7 @@ class World {
   std::vector<std::shared_ptr<WorldActor>> actors_;
   std::mt19937_64 random_;
   double time_ = 0.0;
+  double owed_time_ = 0.0;  // s requested by advance() but not yet stepped (less than a step)
   std::uint64_t steps_ = 0;
   Rasterizer rasterizer_;
   std::vector<DrawItem> draw_items_;
