@@ -70,3 +70,22 @@ class StampedLog:
                     return True
             return False
         return found[0] if wait_for(check, timeout) else None
+
+
+def refuse_unknown_scene(test, truth, call):
+    """Checks that a stand-in scene service refuses an unknown scene and changes nothing:
+    early in a performance (so that the schedule does not move on meanwhile), call(scene=...)
+    with 'juggle' must fail with a message naming the known scenes, and the ground truth
+    (truth: a StampedLog of /standin/scene) stamped after the answer keeps the performance and
+    its plan. Returns (the answer's time, the ground truth before the call)."""
+    before = truth.wait(lambda m: m.phase != "transition" and (m.end - m.header.stamp).to_sec() > 2.0, 20)
+    test.assertIsNotNone(before, "no performance with 2 s left")
+    result = call(scene="juggle", seed=7)
+    answered = rospy.Time.now()
+    test.assertFalse(result.success)
+    test.assertIn("unknown scene 'juggle'", result.message)
+    test.assertIn("wave_hand", result.message)  # names the known scenes
+    after = truth.wait(lambda m: m.header.stamp > answered, 2.0)
+    test.assertIsNotNone(after, "no ground truth after the call")
+    test.assertEqual((after.clip_id, after.start, after.end), (before.clip_id, before.start, before.end))
+    return answered, before

@@ -6,7 +6,7 @@ import rospy
 import rostest
 
 from bala.msg import StandinScene
-from bala.rostest_support import StampedLog, wait_for
+from bala.rostest_support import StampedLog, refuse_unknown_scene, wait_for
 from bala.srv import Demonstrate
 
 
@@ -19,16 +19,7 @@ class DemonstrateTest(unittest.TestCase):
         assert wait_for(lambda: cls.truth.latest() is not None, 30)
 
     def test_1_unknown_scene_is_refused(self):
-        # Early in a performance, so that the schedule itself does not move on meanwhile.
-        before = self.truth.wait(lambda m: m.phase != "transition" and (m.end - m.header.stamp).to_sec() > 2.0, 20)
-        self.assertIsNotNone(before)
-        result = self.demonstrate(scene="juggle", seed=0)
-        answered = rospy.Time.now()
-        self.assertFalse(result.success)
-        self.assertIn("unknown scene 'juggle'", result.message)
-        after = self.truth.wait(lambda m: m.header.stamp > answered, 2.0)
-        self.assertIsNotNone(after)
-        self.assertEqual((after.clip_id, after.start, after.end), (before.clip_id, before.start, before.end))
+        refuse_unknown_scene(self, self.truth, self.demonstrate)
 
     def test_2_demonstration_then_the_schedule_resumes(self):
         interrupted = self.truth.wait(lambda m: m.scene == "wave_hand", 20)

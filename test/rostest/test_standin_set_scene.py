@@ -7,7 +7,7 @@ import rostest
 from sensor_msgs.msg import Image
 
 from bala.msg import StandinScene
-from bala.rostest_support import StampedLog, wait_for
+from bala.rostest_support import StampedLog, refuse_unknown_scene, wait_for
 from bala.srv import SetScene
 
 BUFF = 16 * 1024 * 1024
@@ -34,18 +34,9 @@ class SetSceneTest(unittest.TestCase):
         return [(f, truth[f.header.stamp.to_nsec()]) for f in frames]
 
     def test_1_unknown_scene_is_refused_and_changes_nothing(self):
-        # Early in a performance, so that the schedule itself does not move on meanwhile.
-        current = self.truth.wait(lambda m: m.phase != "transition" and (m.end - m.header.stamp).to_sec() > 2.0, 20)
-        self.assertIsNotNone(current)
-        result = self.set_scene(scene="juggle", seed=7)
-        answered = rospy.Time.now()
-        self.assertFalse(result.success)
-        self.assertIn("unknown scene 'juggle'", result.message)
-        self.assertIn("wave_hand", result.message)  # names the known scenes
-        before = self.truth.latest()
-        for frame, truth in self.frames_after(answered, 10):
-            self.assertEqual(truth.clip_id, before.clip_id)
-            self.assertEqual((truth.start, truth.end), (before.start, before.end))  # the same plan
+        answered, before = refuse_unknown_scene(self, self.truth, self.set_scene)
+        for _, truth in self.frames_after(answered, 10):  # every frame after it: the same performance and plan
+            self.assertEqual((truth.clip_id, truth.start, truth.end), (before.clip_id, before.start, before.end))
         self.assertNotIn("juggle", {m.scene for m in self.truth.messages()})
 
     def test_2_set_scene_switches_within_one_frame(self):
