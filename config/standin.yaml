@@ -110,7 +110,8 @@ person:
     # sequence of performances. Integer >= 0. Default: 0.
     seed: 0
     # Performance seed of the first scheduled performance; the k-th gets first_seed + k
-    # (the interactive seed range of README "Data and seed ranges"). Default: 200000.
+    # (the interactive seed range of README "Data and seed ranges"). Integer >= 1 (seed 0
+    # in /standin/set_scene and /standin/demonstrate means "the schedule's next"). Default: 200000.
     first_seed: 200000
 
 # Randomisation ranges of the performances: timing, amplitudes, start pose, the person
