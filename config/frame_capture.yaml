@@ -19,11 +19,17 @@ output_topic: frame
 # Seconds between kept frames, by header stamp (the paper: one frame per 100 ms). Default: 0.1.
 period: 0.1
 
-# Output size in pixels; the camera image is centre-cropped to this aspect, then resized.
+# Output size in pixels; the camera image is framed to this aspect (see framing), then resized.
 # The CNN expects 227x227. Defaults: 227, 227.
 width: 227
 height: 227
 
+# Framing: "stretch" keeps the camera's whole field of view and resizes each axis on its own
+# (the framing of the stand-in exporter's corpora, on which the shipped models were trained:
+# keep it for them); "crop" centre-crops to the output aspect first (square pixels, narrower
+# view; for models trained on cropped frames, e.g. an imported ImageNet AlexNet).
+# Default: stretch.
+framing: stretch
 # Resize filter: "area" (anti-aliased, best when shrinking) or "linear". Default: area.
 interpolation: area
 

@@ -36,6 +36,12 @@ check_feature_model: true
 # Number of verb candidates per frame (best first, confidences in [0, 1]). Default: 5.
 top_k: 5
 
+# How candidates are ranked and what their confidences are: "evidence" (the calibrated
+# confidence without the word's prior: what this frame shows more than the average one;
+# README "Candidates") or "probability" (the calibrated probability, which ranks the words of
+# nearly every frame first). Default: evidence.
+ranking: evidence
+
 # CPU threads for torch and OpenBLAS. Default: 1 (a window costs well under a millisecond).
 threads: 1
 

@@ -29,6 +29,7 @@ void FrameCaptureNodelet::onInit() {
   FrameCaptureSettings core_config;
   int width = 227, height = 227;
   std::string interpolation = "area";
+  std::string framing = "stretch";
   pnh.param<std::string>("image_topic", image_topic_, "/cameras/head_camera/image");
   pnh.param<std::string>("image_transport", transport_, "raw");
   pnh.param("queue_size", queue_size_, 1);
@@ -37,21 +38,23 @@ void FrameCaptureNodelet::onInit() {
   pnh.param("width", width, 227);
   pnh.param("height", height, 227);
   pnh.param<std::string>("interpolation", interpolation, "area");
+  pnh.param<std::string>("framing", framing, "stretch");
   pnh.param("warn_throttle", warn_throttle_s_, 5.0);
   std::string output_topic;
   pnh.param<std::string>("output_topic", output_topic, "frame");
 
   if (!(core_config.period_s > 0.0) || width < 8 || height < 8 || queue_size_ < 1 ||
-      (interpolation != "area" && interpolation != "linear")) {
+      (interpolation != "area" && interpolation != "linear") || (framing != "stretch" && framing != "crop")) {
     NODELET_FATAL("frame_capture: invalid parameters (period %.3f s, width %d, height %d, queue_size %d, "
-                  "interpolation '%s'); see config/frame_capture.yaml",
-                  core_config.period_s, width, height, queue_size_, interpolation.c_str());
+                  "interpolation '%s', framing '%s'); see config/frame_capture.yaml",
+                  core_config.period_s, width, height, queue_size_, interpolation.c_str(), framing.c_str());
     ros::shutdown();
     return;
   }
   core_config.normalizer.target_width = width;
   core_config.normalizer.target_height = height;
   core_config.normalizer.interpolation = interpolation == "area" ? Interpolation::kArea : Interpolation::kLinear;
+  core_config.normalizer.framing = framing == "crop" ? Framing::kCentreCrop : Framing::kStretch;
   core_.configure(core_config);
 
   it_.reset(new image_transport::ImageTransport(nh));

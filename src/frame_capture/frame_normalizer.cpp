@@ -118,8 +118,11 @@ bool FrameNormalizer::normalize(const ImageView& image, cv::Mat* rgb_out, Reject
   const cv::Mat src(static_cast<int>(image.height), static_cast<int>(image.width), type,
                     const_cast<std::uint8_t*>(image.data), image.step);
   const bool chroma_pairs = format == PixelFormat::kYuv422Uyvy || format == PixelFormat::kYuv422Yuy2;
-  const cv::Mat roi =
-      src(centreCropRect(src.cols, src.rows, config_.target_width, config_.target_height, chroma_pairs));
+  // Stretch: the whole image (with even columns for 4:2:2 input), each axis resized on its own.
+  const cv::Mat roi = config_.framing == Framing::kStretch
+                          ? src(centreCropRect(src.cols, src.rows, src.cols, src.rows, chroma_pairs))
+                          : src(centreCropRect(src.cols, src.rows, config_.target_width, config_.target_height,
+                                               chroma_pairs));
   const cv::Size target(config_.target_width, config_.target_height);
   const int interp = config_.interpolation == Interpolation::kArea ? cv::INTER_AREA : cv::INTER_LINEAR;
 

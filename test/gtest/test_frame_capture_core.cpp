@@ -206,6 +206,34 @@ TEST(FrameNormalizer, CropKeepsTheCentreAndDropsTheSides) {
   expectAllPixels(out, 0, 255, 0);
 }
 
+TEST(FrameNormalizer, StretchKeepsTheWholeViewResizingEachAxis) {
+  // The same 640x400 image (left 120 columns red, right 120 blue, centre green), stretched:
+  // the sides stay, scaled by 227/640 horizontally (120 px -> about 42.6 px).
+  OwnedImage img = uniformImage(640, 400, "rgb8", {0, 255, 0});
+  for (int y = 0; y < 400; ++y)
+    for (int x = 0; x < 640; ++x) {
+      std::uint8_t* px = &img.bytes[(y * 640 + x) * 3];
+      if (x < 120) { px[0] = 255; px[1] = 0; px[2] = 0; }
+      if (x >= 520) { px[0] = 0; px[1] = 0; px[2] = 255; }
+    }
+  NormalizerConfig config;
+  config.framing = Framing::kStretch;
+  FrameNormalizer normalizer(config);
+  cv::Mat out;
+  RejectReason reason;
+  std::string detail;
+  ASSERT_TRUE(normalizer.normalize(img.view, &out, &reason, &detail)) << detail;
+  ASSERT_EQ(out.cols, 227);
+  ASSERT_EQ(out.rows, 227);
+  for (int y : {0, 113, 226}) {
+    EXPECT_EQ(out.at<cv::Vec3b>(y, 0), cv::Vec3b(255, 0, 0));
+    EXPECT_EQ(out.at<cv::Vec3b>(y, 41), cv::Vec3b(255, 0, 0));
+    EXPECT_EQ(out.at<cv::Vec3b>(y, 113), cv::Vec3b(0, 255, 0));
+    EXPECT_EQ(out.at<cv::Vec3b>(y, 185), cv::Vec3b(0, 0, 255));
+    EXPECT_EQ(out.at<cv::Vec3b>(y, 226), cv::Vec3b(0, 0, 255));
+  }
+}
+
 TEST(FrameNormalizer, ResizeMapsAQuadrantToAQuadrant) {
   // 400x400: top-left quadrant white, the rest black -> 227x227 with the same split (+-1 px).
   OwnedImage img = uniformImage(400, 400, "mono8", {0});

@@ -75,3 +75,21 @@ def test_calibration_orders_positives_above_negatives():
     assert a > 0
     p = torch.sigmoid(scores * a + b)
     assert p[:50].mean() < 0.3 and p[50:].mean() > 0.7
+
+
+def test_evidence_ranking_does_not_put_the_common_word_first():
+    """A word that applies to nearly every frame (high prior b) wins by probability on a frame
+    that shows another word's direction; by evidence the shown word comes first."""
+    import pytest
+    import torch
+    from bala.perception.vocabulary import Vocabulary
+    center = torch.zeros(3)
+    prototypes = torch.tensor([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    calibration = torch.tensor([[4.0, 4.0], [4.0, -2.0]])  # "door": common (b=+4); "cloth": rare (b=-2)
+    vocabulary = Vocabulary("noun", ["door", "cloth"], prototypes, center, calibration)
+    frame = torch.tensor([0.2, 1.0, 0.0])
+    assert vocabulary.top_k(frame, 1, "probability")[1] == ["door"]
+    ids, words, confidences = vocabulary.top_k(frame, 2)
+    assert words == ["cloth", "door"] and 0.5 < confidences[0] <= 1.0
+    with pytest.raises(ValueError):
+        vocabulary.ranked(frame[None], "loudest")

@@ -1,6 +1,6 @@
 // Image validation and normalisation for frame_capture: any supported camera encoding
-// in, an RGB image of the target size out (centre crop to the target aspect, then
-// resize). ROS-free: it sees a plain view of the image buffer.
+// in, an RGB image of the target size out (centre crop to the target aspect or the whole
+// view stretched, then resize). ROS-free: it sees a plain view of the image buffer.
 #pragma once
 
 #include <array>
@@ -57,10 +57,16 @@ cv::Rect centreCropRect(int width, int height, int target_width, int target_heig
 
 enum class Interpolation { kArea, kLinear };
 
+// How the camera image becomes the target's aspect: kCentreCrop keeps the pixels square and
+// loses the sides; kStretch keeps the whole field of view and resizes each axis on its own
+// (the stand-in exporter's framing, which the shipped models were trained on).
+enum class Framing { kCentreCrop, kStretch };
+
 struct NormalizerConfig {
   int target_width = 227;
   int target_height = 227;
   Interpolation interpolation = Interpolation::kArea;
+  Framing framing = Framing::kCentreCrop;
 };
 
 class FrameNormalizer {
@@ -69,8 +75,8 @@ class FrameNormalizer {
   void setConfig(const NormalizerConfig& config) { config_ = config; }
   const NormalizerConfig& config() const { return config_; }
 
-  // Converts a validated image to RGB (CV_8UC3), centre-cropped and resized to the
-  // target size. Returns false (with detail) if the image does not validate.
+  // Converts a validated image to RGB (CV_8UC3), framed (centre-cropped or stretched, see
+  // Framing) and resized to the target size. Returns false (with detail) if the image does not validate.
   bool normalize(const ImageView& image, cv::Mat* rgb_out, RejectReason* reason,
                  std::string* detail);
 

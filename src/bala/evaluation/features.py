@@ -17,19 +17,21 @@ from bala.perception import lstm as lstm_module
 
 
 class FeatureExtractor:
-    def __init__(self, models, top_k=5, batch=16, cache_dir=""):
+    def __init__(self, models, top_k=5, batch=16, cache_dir="", ranking="evidence"):
         self.models = models
         self.encoder = cnn_module.NounEncoder(models.cnn)
         self.recurrence = lstm_module.VerbRecurrence(models.lstm)
         self.window = models.window
         self.top_k = top_k
+        self.ranking = ranking  # as cnn_node's and lstm_node's ~ranking
         self.batch = batch
         self.cache_dir = cache_dir
-        key = "|".join([models.id("cnn"), models.id("lstm"), models.id("nouns"), models.id("verbs"), str(top_k)])
+        key = "|".join([models.id("cnn"), models.id("lstm"), models.id("nouns"), models.id("verbs"), str(top_k)] +
+                       ([] if ranking == "probability" else [ranking]))
         self.key = hashlib.sha256(key.encode()).hexdigest()[:16]
 
     def _candidates(self, vocabulary, vectors):
-        confidences = vocabulary.confidences(vectors)
+        confidences = vocabulary.ranked(vectors, self.ranking)
         values, ids = torch.topk(confidences, min(self.top_k, len(vocabulary.words)), dim=1)
         return [(i.tolist(), [vocabulary.words[j] for j in i.tolist()], v.tolist()) for i, v in zip(ids, values)]
 

@@ -33,7 +33,7 @@ class CnnNode:
         self.warn_throttle = float(rospy.get_param("~warn_throttle", 5.0))
         rospy.loginfo("cnn_node: %s; device %s", set_threads(threads), device)
         models = ModelSet(model_dir, ("cnn", "nouns"))  # raises ModelFileError naming the file
-        self.stream = NounStream(models, device, backend, top_k)
+        self.stream = NounStream(models, device, backend, top_k, rospy.get_param("~ranking", "evidence"))
         rospy.loginfo("cnn_node: model %s (%s CNN, %s backend), %d nouns, from %s", self.stream.model_id,
                       models.cnn.variant, self.stream.encoder.backend, len(models.nouns), model_dir)
         self.rejected = 0

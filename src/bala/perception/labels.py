@@ -2,7 +2,8 @@
 
 Caption words are lemmas from bala.text.caption_words, united over a clip's captions.
 
-CNN classes (the temporary head): the nouns that the corpus reports per frame in `visible`
+CNN classes (the temporary head): the clip's caption verbs (what the person does, see
+cnn_targets) and the nouns that the corpus reports per frame in `visible`
 (objects and people in view, fraction of the image's pixels). A class is positive in a frame when
 its fraction is >= min_visible; a noun the frame does not report counts as not in view (the
 exporter reports each scene's own nouns; without that assumption no class would ever see a
@@ -54,15 +55,21 @@ def cnn_classes(visibilities, clip_words, min_clips):
     return frequent_words(clip_words, "nouns", min_clips)[0], "captions"
 
 
-def cnn_targets(classes, visibility, words, min_visible):
-    """(targets, mask) lists of 0/1 floats over classes for one frame.
+def cnn_targets(classes, visibility, words, min_visible, action_verbs=()):
+    """(targets, mask) lists of 0/1 floats over classes (then action_verbs) for one frame.
+
+    action_verbs: extra head classes, positive when the clip's captions use the verb. Objects in
+    view alone barely tell scenes apart (the room's objects are in view in nearly every scene),
+    so without them the temporary head teaches the CNN little about what the person does.
 
     The mask is all ones today; it stays in the training loss so that a corpus with explicitly
     unknown labels can be supported by changing only this function."""
+    verbs = [1.0 if v in words.verbs else 0.0 for v in action_verbs]
     if not visibility:
-        return [1.0 if c in words.nouns else 0.0 for c in classes], [1.0] * len(classes)
-    targets = [1.0 if visibility.get(c, 0.0) >= min_visible else 0.0 for c in classes]
-    return targets, [1.0] * len(classes)
+        targets = [1.0 if c in words.nouns else 0.0 for c in classes]
+    else:
+        targets = [1.0 if visibility.get(c, 0.0) >= min_visible else 0.0 for c in classes]
+    return targets + verbs, [1.0] * (len(classes) + len(verbs))
 
 
 def noun_positives(vocabulary_words, visibility, words, min_visible):

@@ -26,7 +26,7 @@ class LstmNode:
         rospy.loginfo("lstm_node: %s; device %s", set_threads(threads), device)
         models = ModelSet(model_dir, ("lstm", "verbs"))  # raises ModelFileError naming the file
         self.stream = VerbStream(models, device, rospy.get_param("~window", 0), rospy.get_param("~max_gap", 1.0),
-                                 rospy.get_param("~top_k", 5))
+                                 rospy.get_param("~top_k", 5), rospy.get_param("~ranking", "evidence"))
         if not self.check_feature_model:
             self.stream.feature_sha = ""
         rospy.loginfo("lstm_node: model %s, window %d frames, %d verbs, from %s", self.stream.model_id,

@@ -71,6 +71,10 @@ class PretrainConfig:
     cnn_batch: int = 32
     cnn_lr: float = 1e-3
     min_visible: float = 0.002  # a noun counts as in view from this fraction of the image's pixels
+    # The CNN's temporary head also predicts the clip's caption verbs per frame (labels.cnn_targets):
+    # with objects in view alone, the head taught the CNN nearly nothing that tells scenes apart
+    # (measured: Acc4 of BALA 0.25, supervised CNN baseline 0.65 on the paper's four scenes).
+    cnn_action_targets: bool = True
     feature_batch: int = 16
     lstm_window: int = 40
     lstm_epochs: int = 24
@@ -87,8 +91,8 @@ class PretrainConfig:
         """The settings a stage's results depend on (a resumed stage must match them)."""
         common = ["seed", "threads", "min_visible", "min_word_clips"]  # float sums depend on the thread count
         fields = {"cnn": common + ["variant", "cnn_weights", "cnn_epochs", "cnn_pool_per_clip",
-                                   "cnn_frames_per_clip", "cnn_batch", "cnn_lr"],
-                  "lstm": common + ["variant", "cnn_weights", "cnn_epochs", "cnn_pool_per_clip",
+                                   "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "cnn_action_targets"],
+                  "lstm": common + ["variant", "cnn_weights", "cnn_epochs", "cnn_pool_per_clip", "cnn_action_targets",
                                     "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "lstm_window", "lstm_epochs",
                                     "lstm_windows_per_clip", "lstm_batch", "lstm_lr", "lstm_input_dropout",
                                     "lstm_threads"]}[stage]
@@ -164,6 +168,7 @@ class Pretrainer:
                                                                          config.min_word_clips)
         self.verb_words, self.verb_counts = labels_module.frequent_words(self.train_labels.words, "verbs",
                                                                          config.min_word_clips)
+        self.cnn_action_verbs = list(self.verb_words) if config.cnn_action_targets else []
         if not self.noun_classes or not self.verb_words:
             raise PretrainError("%s: the captions give %d noun classes and %d verbs (min_word_clips=%d); need both"
                                 % (self.train.index_path, len(self.noun_classes), len(self.verb_words),
@@ -254,7 +259,8 @@ class Pretrainer:
             for frame in by_clip[number]:
                 pool[row] = frames[frame]
                 target, mask = labels_module.cnn_targets(self.noun_classes, self.train_labels.visibility[number][frame],
-                                                         self.train_labels.words[number], cfg.min_visible)
+                                                         self.train_labels.words[number], cfg.min_visible,
+                                                         self.cnn_action_verbs)
                 targets.append(target)
                 masks.append(mask)
                 row += 1
@@ -278,7 +284,8 @@ class Pretrainer:
         started = time.time()
         pool, targets, masks = self._frame_pool(folder)
         _torch_seed(cfg.seed, 10)
-        model = cnn_module.NounCNNTrainer(len(self.noun_classes), cfg.variant)  # seeded initialisation
+        model = cnn_module.NounCNNTrainer(len(self.noun_classes) + len(self.cnn_action_verbs),
+                                          cfg.variant)  # seeded initialisation
         model = model.to(memory_format=torch.channels_last)
         optimizer = torch.optim.AdamW(model.parameters(), lr=cfg.cnn_lr, weight_decay=1e-4)
         rows_of_clip = self._pool_rows()
@@ -637,6 +644,8 @@ def parse_args(argv=None):
     parser.add_argument("--cnn-batch", type=int, default=defaults.cnn_batch)
     parser.add_argument("--cnn-lr", type=float, default=defaults.cnn_lr)
     parser.add_argument("--min-visible", type=float, default=defaults.min_visible)
+    parser.add_argument("--no-cnn-action-targets", action="store_true",
+                        help="train the CNN's temporary head on nouns in view only (no caption verbs)")
     parser.add_argument("--window", type=int, default=defaults.lstm_window, help="LSTM window, frames")
     parser.add_argument("--lstm-epochs", type=int, default=defaults.lstm_epochs)
     parser.add_argument("--lstm-windows-per-clip", type=int, default=defaults.lstm_windows_per_clip)
@@ -653,6 +662,7 @@ def parse_args(argv=None):
                           cnn_weights=args.cnn_weights, cnn_epochs=args.cnn_epochs,
                           cnn_pool_per_clip=args.cnn_pool_per_clip, cnn_frames_per_clip=args.cnn_frames_per_clip,
                           cnn_batch=args.cnn_batch, cnn_lr=args.cnn_lr, min_visible=args.min_visible,
+                          cnn_action_targets=not args.no_cnn_action_targets,
                           lstm_window=args.window, lstm_epochs=args.lstm_epochs,
                           lstm_windows_per_clip=args.lstm_windows_per_clip, lstm_batch=args.lstm_batch,
                           lstm_lr=args.lstm_lr, min_word_clips=args.min_word_clips, store_dtype=args.store_dtype,

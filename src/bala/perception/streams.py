@@ -31,10 +31,12 @@ def frame_problem(width, height, encoding, step, data_length, size=cnn_module.IN
 
 
 class NounStream:
-    def __init__(self, models, device=torch.device("cpu"), backend="mkldnn", top_k=5):
+    def __init__(self, models, device=torch.device("cpu"), backend="mkldnn", top_k=5, ranking="evidence"):
         self.encoder = cnn_module.NounEncoder(models.cnn, device, backend)
         self.nouns = models.nouns
         self.top_k = int(top_k)
+        self.nouns.ranked(torch.zeros(1, self.nouns.dim), ranking)  # refuses an unknown ranking now
+        self.ranking = ranking
         self.model_id = models.id("cnn")
 
     def vector(self, rgb):
@@ -43,7 +45,7 @@ class NounStream:
 
     def candidates(self, vector):
         """noun vector -> (ids, words, confidences) of the top-k nouns."""
-        return self.nouns.top_k(vector, self.top_k)
+        return self.nouns.top_k(vector, self.top_k, self.ranking)
 
     def process(self, rgb):
         """uint8 [227, 227, 3] -> (float32 [4096] vector, ids, words, confidences)."""
@@ -52,11 +54,13 @@ class NounStream:
 
 
 class VerbStream:
-    def __init__(self, models, device=torch.device("cpu"), window=0, max_gap=1.0, top_k=5):
+    def __init__(self, models, device=torch.device("cpu"), window=0, max_gap=1.0, top_k=5, ranking="evidence"):
         self.recurrence = lstm_module.VerbRecurrence(models.lstm, device)
         self.window = lstm_module.VerbWindow(self.recurrence, int(window) or models.window)
         self.verbs = models.verbs
         self.top_k = int(top_k)
+        self.verbs.ranked(torch.zeros(1, self.verbs.dim), ranking)  # refuses an unknown ranking now
+        self.ranking = ranking
         self.max_gap = float(max_gap)
         self.model_id = models.id("lstm")
         self.feature_sha = (models.feature_sha or "")[:12]
@@ -93,5 +97,5 @@ class VerbStream:
         verb = self.window.push(torch.from_numpy(np.array(data, np.float32)))  # a copy: message buffers are read-only
         if verb is None:
             return None
-        ids, words, confidences = self.verbs.top_k(verb, self.top_k)
+        ids, words, confidences = self.verbs.top_k(verb, self.top_k, self.ranking)
         return verb.numpy(), ids, words, confidences

@@ -13,11 +13,22 @@ not win by default. The confidence is a per-word logistic calibration of that sc
     conf_w(v) = sigmoid(a_w * s_w(v) + b_w),
 fitted on the pretraining samples: it estimates the probability that the word applies, so it is
 comparable across words and frames (several nouns can apply to one frame at once).
+
+Candidates (top_k) are ranked, by default, by the word's *evidence* instead:
+    evidence_w(v) = sigmoid(a_w * s_w(v)),
+the calibrated confidence without the word's prior log-odds b_w, i.e. the probability the word
+applies were it as common as not. The probability ranks the words that apply to most frames
+first (the room's door, table and floor are in view in nearly every scene), so every frame got
+the same candidates and the bag of words could not tell scenes apart (measured on the stand-in's
+test clips of the paper's four scenes: top-3 nouns door/table/floor in every clip); the evidence
+ranks first what this frame shows more than the average frame does (paper Eq. 1 keeps the
+candidates of high confidence: here, high evidence).
 """
 import torch
 
 FORMAT = "bala-vocabulary/1"
 KINDS = ("noun", "verb")
+RANKINGS = ("evidence", "probability")
 
 
 def unit(vectors):
@@ -61,9 +72,21 @@ class Vocabulary:
         """[N, D] -> [N, V] calibrated confidences in [0, 1]."""
         return torch.sigmoid(self.scores(vectors) * self.calibration[:, 0] + self.calibration[:, 1])
 
-    def top_k(self, vector, k):
-        """One vector -> (ids, words, confidences) of the k most confident words, best first."""
-        confidences = self.confidences(torch.as_tensor(vector).reshape(1, -1))[0]
+    def evidence(self, vectors):
+        """[N, D] -> [N, V] evidence in [0, 1]: the confidence without the word's prior (module docstring)."""
+        return torch.sigmoid(self.scores(vectors) * self.calibration[:, 0])
+
+    def ranked(self, vectors, ranking="evidence"):
+        """[N, D] -> [N, V] candidate confidences by `ranking` ("evidence" or "probability")."""
+        if ranking == "evidence":
+            return self.evidence(vectors)
+        if ranking == "probability":
+            return self.confidences(vectors)
+        raise ValueError("ranking must be one of %s, got %r" % (", ".join(RANKINGS), ranking))
+
+    def top_k(self, vector, k, ranking="evidence"):
+        """One vector -> (ids, words, confidences) of the k best words by `ranking`, best first."""
+        confidences = self.ranked(torch.as_tensor(vector).reshape(1, -1), ranking)[0]
         values, ids = torch.topk(confidences, min(int(k), len(self.words)))
         ids = ids.tolist()
         return ids, [self.words[i] for i in ids], values.tolist()
