@@ -260,6 +260,7 @@ install(DIRECTORY models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # the stand-in World (ROS-free), used by the node and the offline exporter.
 add_library(${PROJECT_NAME}_standin_person
   src/standin/clip_renderer.cpp
+  src/standin/clip_variation.cpp
   src/standin/person_stream.cpp
   src/standin/person_world.cpp
 )
@@ -357,6 +358,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_standin_person PRIVATE ${BALA_WARNINGS})
   target_compile_definitions(test_standin_person PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_standin_person ${PROJECT_NAME}_standin_person)
+  # The live node's performance of (scene, seed) vs the exporter's clip of that seed.
+  catkin_add_gtest(test_standin_clip_variation test/gtest/test_standin_clip_variation.cpp)
+  target_compile_options(test_standin_clip_variation PRIVATE ${BALA_WARNINGS})
+  target_compile_definitions(test_standin_clip_variation PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_standin_clip_variation ${PROJECT_NAME}_standin_person)
   # The person in the live node: set_scene, skeleton tf, demonstrate (the camera rate with the
   # person is standin_camera_rate.test: the person is on by default).
   add_rostest(test/rostest/standin_set_scene.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)

@@ -99,6 +99,21 @@ person:
   # true: every performance brings its own seed's person (appearance, build, pace); false:
   # one person for the whole stream (drawn from schedule/seed). Default: false.
   appearance_per_clip: false
+  # true: every performance (scheduled, /standin/set_scene, /standin/demonstrate) gives the
+  # room its seed's variation exactly as the offline exporter's clip of that seed has it
+  # (config/variations.yaml: lighting, colours and placement of the objects and furniture,
+  # applied from the world file's nominal room when the performance is chosen, before the
+  # person walks over), and the head camera films it with the clip's camera pose perturbation,
+  # focal scale, image noise, blur and exposure. The robot, the hand, chest and observer
+  # cameras are not perturbed (they see the room's lighting and colours). false: the room keeps
+  # the world file's look and the head camera its nominal view. Default: true.
+  vary_world: true
+  # Side in pixels of the square exported frames in which the variations' image noise and blur
+  # are given (export_corpus --size; frame_capture's output, the CNN's input). frame_capture
+  # centre-crops the camera image to a square of min(width, height) and resizes it to this
+  # size, so the head camera scales noise and blur by min(width, height) / this (640 x 400:
+  # 1.76). Pixels, 16..4096. Default: 227.
+  variation_image_size: 227
   schedule:
     # Order of the scenes: random (drawn from `scenes`, or from every scene when it is
     # empty; never the same scene twice in a row), list (`scenes` in order, cycling) or
@@ -114,7 +129,7 @@ person:
     # in /standin/set_scene and /standin/demonstrate means "the schedule's next"). Default: 200000.
     first_seed: 200000
 
-# Randomisation ranges of the performances: timing, amplitudes, start pose, the person
-# (config/variations.yaml; the offline exporter reads the same file). The live room keeps
-# the world file's lighting, colours and placement. Default: $(find bala)/config/variations.yaml.
+# Randomisation ranges of the performances: timing, amplitudes, start pose, the person, and
+# with person/vary_world the room's look and the head camera's view (config/variations.yaml;
+# the offline exporter reads the same file). Default: $(find bala)/config/variations.yaml.
 # variations_file: /path/to/variations.yaml

@@ -38,6 +38,9 @@
   <arg name="scenes" default="$(find bala)/config/scenes.yaml"/>
   <!-- variations: randomisation ranges of the performances (the offline exporter's file too) -->
   <arg name="variations" default="$(find bala)/config/variations.yaml"/>
+  <!-- vary_world: each performance gives the room and the head camera its seed's variation, as the
+       exported clip of that seed has them (false: the world file's look throughout) -->
+  <arg name="vary_world" default="true"/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
 
@@ -53,6 +56,7 @@
     <param name="person/enabled" value="$(arg person)"/>
     <param name="person/scenes_file" value="$(arg scenes)"/>
     <param name="variations_file" value="$(arg variations)"/>
+    <param name="person/vary_world" value="$(arg vary_world)"/>
     <param name="person/schedule/mode" value="$(arg schedule)"/>
     <param name="person/schedule/seed" value="$(arg schedule_seed)"/>
     <rosparam param="person/schedule/scenes" subst_value="true">$(arg schedule_scenes)</rosparam>

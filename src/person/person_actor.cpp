@@ -344,6 +344,7 @@ void PersonActor::placeAt(const Performance& perf, const AnchorProvider& anchors
 }
 
 void PersonActor::applySetup(const Performance& perf, const AnchorProvider&, InteractionSink& sink) {
+  sink.resetRoom();
   for (const std::string& object : perf.objects)
     if (!isHeld(object)) sink.resetObject(object);
   for (const auto& [name, position] : perf.setup.articulations) sink.setArticulation(name, position);

@@ -74,6 +74,7 @@ ClipPlayer::ClipPlayer(const SceneLibrary& library, const std::string& scene, st
     : performance_(makePerformance(library.get(scene), seed, variation)),
       actor_(variation.person.body, variation.person.speed_scale, variation.person.sway_m, seed),
       anchors_(anchors), sink_(sink) {
+  sink_.beginClip(variation);
   actor_.placeAt(performance_, anchors_, sink_);
   std::vector<PhaseSpec> planned = actor_.planPhases(performance_.phases, actor_.base(), actor_.yaw(), anchors_);
   duration_ = PersonActor::totalDuration(planned);
@@ -155,6 +156,9 @@ void StreamScheduler::prepare(const std::string& scene, std::uint32_t seed) {
   truth_.clip_id = performance_->clip_id;
   truth_.seed = performance_->seed;
   previous_scene_ = scene;
+  // The world takes this performance's look and placement now, before the walk over is planned
+  // (so the person walks to the objects where they now are), as the exporter's clip of the seed.
+  sink_.beginClip(variation_);
 }
 
 std::vector<PhaseSpec> StreamScheduler::transitionPhases() {

@@ -279,9 +279,16 @@ bool BaxterStandin::initialisePerson(const std::string& package) {
   pnh_.param("person/schedule/seed", order_seed, 0);
   pnh_.param("person/schedule/first_seed", first_seed, 200000);
   pnh_.param("person/appearance_per_clip", schedule.appearance_per_clip, false);
+  bool vary_world = true;
+  pnh_.param("person/vary_world", vary_world, true);
+  pnh_.param("person/variation_image_size", variation_image_size_, 227.0);
   if (order_seed < 0 || first_seed < 1) {
     ROS_FATAL("baxter_standin: ~person/schedule/seed (%d) must be >= 0 and ~person/schedule/first_seed (%d) >= 1",
               order_seed, first_seed);
+    return false;
+  }
+  if (!(variation_image_size_ >= 16.0 && variation_image_size_ <= 4096.0)) {
+    ROS_FATAL("baxter_standin: ~person/variation_image_size (%.1f) must be in 16..4096 pixels", variation_image_size_);
     return false;
   }
   schedule.order_seed = static_cast<std::uint64_t>(order_seed);
@@ -291,17 +298,19 @@ bool BaxterStandin::initialisePerson(const std::string& package) {
   // ---- the person: its library, the variation ranges and the schedule; any error names its file or scene
   try {
     person_ = std::make_unique<standin::PersonStream>(*world_, person::SceneLibrary::load(scenes_file),
-                                                      person::loadVariationRanges(variations_file), schedule);
+                                                      person::loadVariationRanges(variations_file), schedule,
+                                                      vary_world);
   } catch (const std::invalid_argument& e) {
     ROS_FATAL("baxter_standin: ~person/schedule: %s", e.what());
     return false;
   }
   stream_epoch_ = ros::Time::now();
   const person::GroundTruth& g = person_->groundTruth();
-  ROS_INFO("baxter_standin: person from %s, variations %s, schedule %s (seed %d), first %s; ground truth on "
+  ROS_INFO("baxter_standin: person from %s, variations %s (%s), schedule %s (seed %d), first %s; ground truth on "
            "/standin/scene, skeleton on tf as %s*",
-           scenes_file.c_str(), variations_file.c_str(), mode_name.c_str(), order_seed, g.clip_id.c_str(),
-           person_tf_prefix_.c_str());
+           scenes_file.c_str(), variations_file.c_str(),
+           vary_world ? "the room and the head camera vary per performance" : "the room keeps the world file's look",
+           mode_name.c_str(), order_seed, g.clip_id.c_str(), person_tf_prefix_.c_str());
   return true;
 }
 
@@ -639,20 +648,33 @@ void BaxterStandin::renderStream(CameraStream& stream, const ros::Time& now) {
   const bool want_depth = stream.is_chest && (!lazy_cameras_ || stream.depth.getNumSubscribers() > 0 ||
                                               stream.depth_info.getNumSubscribers() > 0);
   if (!want_image && !want_depth) return;
-  standin::CameraIntrinsics intrinsics;
-  Eigen::Isometry3d pose;
-  standin::RenderOptions options;
+  standin::VariedCameraView view;
   if (stream.name == "observer") {
-    intrinsics = observer_intrinsics_;
-    pose = observer_pose_;
+    view.intrinsics = observer_intrinsics_;
+    view.pose = observer_pose_;
+  } else if (stream.name == "head_camera" && person_ && person_->variesWorld()) {
+    // Filmed as the exporter films the performance's clip: its camera pose perturbation, focal
+    // scale, noise (seeded per frame of the performance), blur and exposure.
+    const std::uint64_t clip = person_->personWorld().variedClips();
+    if (clip != head_clip_) {
+      head_clip_ = clip;
+      head_clip_frame_ = 0;
+    }
+    view = standin::variedCameraView(*world_, stream.name, stream.width, stream.height, person_->variation(),
+                                     head_clip_frame_++, std::min(stream.width, stream.height) / variation_image_size_);
   } else {
-    intrinsics = world_->cameraIntrinsics(stream.name, stream.width, stream.height);
-    pose = world_->cameraPose(stream.name);
-    options = world_->renderOptions(stream.name);
+    view.intrinsics = world_->cameraIntrinsics(stream.name, stream.width, stream.height);
+    view.pose = world_->cameraPose(stream.name);
+    view.options = world_->renderOptions(stream.name);
   }
-  options.depth = want_depth;
-  world_->renderView(intrinsics, pose, options, &target_);
-  const sensor_msgs::CameraInfo info = cameraInfo(intrinsics, stream.frame_id, now);
+  view.options.depth = want_depth;
+  standin::renderVariedView(*world_, view, &target_);
+  // camera_info keeps the nominal calibration: the perturbation plays an unknown mounting and
+  // zoom error (and per-performance intrinsics would tell a listener which clip is playing).
+  const sensor_msgs::CameraInfo info =
+      cameraInfo(stream.name == "observer" ? observer_intrinsics_
+                                           : world_->cameraIntrinsics(stream.name, stream.width, stream.height),
+                 stream.frame_id, now);
   if (want_image) {
     sensor_msgs::ImagePtr image(new sensor_msgs::Image);
     fillImage(target_, stream.is_chest || stream.name == "observer" ? "rgb8" : camera_encoding_, stream.frame_id, now,

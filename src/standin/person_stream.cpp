@@ -6,8 +6,9 @@ namespace bala {
 namespace standin {
 
 PersonStream::PersonStream(World& world, person::SceneLibrary library, const person::VariationRanges& ranges,
-                           const person::ScheduleSpec& schedule)
+                           const person::ScheduleSpec& schedule, bool vary_world)
     : library_(std::move(library)), person_world_(world) {
+  person_world_.vary_world = vary_world;
   // StreamScheduler reports an unknown scene as std::out_of_range from the library; make
   // every schedule problem one kind of error for the caller.
   try {

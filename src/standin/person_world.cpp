@@ -54,7 +54,7 @@ Eigen::Vector3f toColour(const person::Colour& c) {
 
 }  // namespace
 
-PersonWorld::PersonWorld(World& world) : world_(world) {
+PersonWorld::PersonWorld(World& world) : world_(world), variation_(world) {
   for (const ObjectPlacement& o : world_.settings().objects) {
     const std::uint16_t id = world_.findBody(o.name);
     if (!id) continue;
@@ -81,6 +81,14 @@ PersonWorld::PersonWorld(World& world) : world_(world) {
   drawer_closed_ = world_.bodyPose(world_.drawerId());
   const double th = 0.02, dd = c.size.x() - th - 0.03;
   drawer_handle_local_ = Eigen::Vector3d(dd / 2 + th / 2 + 0.03, 0.0, 0.02);
+}
+
+void PersonWorld::beginClip(const person::ClipVariation& variation) {
+  if (!vary_world) return;
+  variation_.apply(variation);
+  for (const auto& placed : variation_.placements())
+    if (homes_.count(placed.first)) homes_[placed.first] = placed.second;
+  ++varied_clips_;
 }
 
 Eigen::Isometry3d PersonWorld::yawOnly(const Eigen::Isometry3d& pose) const {
@@ -224,6 +232,17 @@ void PersonWorld::resetObject(const std::string& object) {
   if (target->kind == Kind::Drawer) return setArticulation("drawer", 0.0);
   const auto home = homes_.find(target->body);
   if (home != homes_.end()) world_.setBodyPose(target->body, home->second);
+}
+
+void PersonWorld::resetRoom() {
+  // Objects kicked by the walking person, or dropped near their home by the walk over, go
+  // home; a resting one is not touched (not woken). Held ones stay in the hand.
+  for (const auto& object : objects_) {
+    const std::uint16_t id = object.second;
+    const bool in_hand = world_.isHeld(id) || grips_[0].body == id || grips_[1].body == id;
+    const Eigen::Isometry3d& home = homes_.at(id);
+    if (!in_hand && world_.bodyPose(id).matrix() != home.matrix()) world_.setBodyPose(id, home);
+  }
 }
 
 void PersonWorld::setArticulation(const std::string& object, double position) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -516,6 +517,8 @@ void World::setBodyColour(std::uint16_t id, const Eigen::Vector3f& colour) {
     visual.material->double_sided = double_sided;
     if (visual.material->texture) visual.material->texture_repeat_m = repeat;
   }
+  for (auto it = texture_cache_.begin(); it != texture_cache_.end();)
+    it = it->second.use_count() <= 1 ? texture_cache_.erase(it) : std::next(it);
 }
 
 void World::setLampLit(std::uint16_t id, bool lit) {

@@ -14,29 +14,17 @@
 #include "bala/standin/person_stream.h"
 #include "bala/standin/person_world.h"
 
+#include "person_test_data.h"
+#include "standin_test_data.h"
+
 using namespace bala::standin;
 using bala::person::ClipPlayer;
 using bala::person::ClipVariation;
 using bala::person::Hand;
 
 namespace {
-const std::string kSource = BALA_SOURCE_DIR;
-std::shared_ptr<RobotModel> robot() {
-  static auto m = RobotModel::fromUrdfFile(kSource + "/urdf/baxter_standin.urdf");
-  return m;
-}
-const WorldSettings& settings() {
-  static const WorldSettings s = loadWorldSettings(kSource + "/config/standin_world.yaml");
-  return s;
-}
-const bala::person::SceneLibrary& library() {
-  static const auto lib = bala::person::SceneLibrary::load(kSource + "/config/scenes.yaml");
-  return lib;
-}
-const bala::person::VariationRanges& ranges() {
-  static const auto r = bala::person::loadVariationRanges(kSource + "/config/variations.yaml");
-  return r;
-}
+using namespace bala::person::test;   // library(), ranges()
+using namespace bala::standin::test;  // robot(), settings()
 
 std::string errorText(const std::vector<bala::person::ScriptError>& errors) {
   std::string s;
@@ -51,9 +39,8 @@ void runClip(const std::string& scene, std::uint32_t seed,
              std::vector<bala::person::ScriptError>* errors = nullptr) {
   const ClipVariation v = bala::person::sampleClipVariation(ranges(), seed);
   World world(settings(), robot());
-  applyWorldVariation(world, v);  // placement and colours of this seed, as the exporter does
   PersonWorld pw(world);
-  ClipPlayer player(library(), scene, seed, v, pw, pw);
+  ClipPlayer player(library(), scene, seed, v, pw, pw);  // gives the world the seed's placement and colours
   const PersonEngineAttachment stepping(world, player);  // each world.step() steps the person first
   while (!player.finished() && player.time() < 30.0) {
     world.step();

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """rostest: /standin/set_scene and the ground truth of the frames after it (standin_set_scene.test)."""
+import threading
 import unittest
 
+import numpy as np
 import rospy
 import rostest
 from sensor_msgs.msg import Image
@@ -20,7 +22,24 @@ class SetSceneTest(unittest.TestCase):
         cls.images = StampedLog("/cameras/head_camera/image", Image, headers_only=True, queue_size=30, buff_size=BUFF)
         rospy.wait_for_service("/standin/set_scene", timeout=30)
         cls.set_scene = rospy.ServiceProxy("/standin/set_scene", SetScene)
+        cls.brightness = []  # (stamp, mean pixel value) of every head-camera frame
+        cls.brightness_lock = threading.Lock()
+        rospy.Subscriber("/cameras/head_camera/image", Image, cls._on_image, queue_size=5, buff_size=BUFF)
         assert wait_for(lambda: cls.truth.latest() is not None and cls.images.latest() is not None, 30)
+
+    @classmethod
+    def _on_image(cls, msg):
+        pixels = np.frombuffer(msg.data, np.uint8).reshape(msg.height, msg.width, -1)[:, :, :3]
+        with cls.brightness_lock:
+            cls.brightness.append((msg.header.stamp, float(pixels.mean())))
+
+    def brightness_after(self, stamp, count, timeout=5.0):
+        """Mean pixel value of the first `count` head-camera frames stamped after stamp."""
+        def after():
+            with self.brightness_lock:
+                return [m for t, m in self.brightness if t > stamp]
+        self.assertTrue(wait_for(lambda: len(after()) >= count, timeout), "fewer than %d frames" % count)
+        return float(np.mean(after()[:count]))
 
     def frames_after(self, stamp, count, timeout=5.0):
         """The first `count` head-camera frames stamped after stamp, and the ground truth of each
@@ -63,6 +82,24 @@ class SetSceneTest(unittest.TestCase):
         self.assertEqual(truth.scene, "wave_hand")
         self.assertGreaterEqual(truth.seed, 200000)
         self.assertEqual(truth.clip_id, "wave_hand-%06d" % truth.seed)
+
+    def test_3_each_performance_brings_its_seeds_room_and_view(self):
+        # ~person/vary_world (default true): from the first frame after the call the head camera
+        # films the room under the performance's variation, as the exporter's clip of that seed.
+        # Of 300 seeds of config/variations.yaml, 260191 gives the darkest empty-room view (mean
+        # pixel 72 at 160x100) and 260066 the brightest (152); the world file's room alone would
+        # look the same for both.
+        means = {}
+        for seed in (260191, 260066, 260191):
+            result = self.set_scene(scene="do_nothing", seed=seed)
+            answered = rospy.Time.now()
+            self.assertTrue(result.success, result.message)
+            means.setdefault(seed, []).append(self.brightness_after(answered, 10))
+        rospy.loginfo("head camera mean pixel value: seed 260191 %s, seed 260066 %s", means[260191], means[260066])
+        self.assertGreater(means[260066][0] - means[260191][0], 30.0)
+        # The same seed again: the same room (from the nominal world, nothing accumulates); only
+        # the person, walking over from elsewhere, differs.
+        self.assertLess(abs(means[260191][1] - means[260191][0]), 8.0)
 
 
 if __name__ == "__main__":

@@ -18,6 +18,7 @@
 
 #include "bala/person/body_model.h"
 #include "bala/person/floor_map.h"
+#include "bala/person/variations.h"
 
 namespace bala {
 namespace person {
@@ -53,7 +54,17 @@ class InteractionSink {
   // The hand presses a button or switch (lamp_switch toggles the lamp).
   virtual void press(Hand hand, const std::string& object, const Eigen::Isometry3d& grip) = 0;
 
+  // A clip (a performance) of this variation begins: the world takes the variation's look and
+  // placement (lighting, colours, where the objects are) from its nominal state, before the
+  // person is placed or walks over, so that the anchors read from now on are the varied ones.
+  // Called by ClipPlayer and StreamScheduler with the performance's variation, as they draw
+  // it (person::sampleClipVariation of the performance's seed). Default: the world keeps its look.
+  virtual void beginClip(const ClipVariation& /*variation*/) {}
+
   // Scene setup, applied when a performance starts (never in the middle of one):
+  // put every small object that no hand holds back at its home if something moved it (the
+  // performance starts with the room as its clip has it; default: nothing),
+  virtual void resetRoom() {}
   // put an object back at its home pose for this clip (its `<object>_home` anchor),
   virtual void resetObject(const std::string& object) = 0;
   // set a joint's position (door: hinge angle in rad, 0 = closed; drawer: opening in m;

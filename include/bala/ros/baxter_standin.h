@@ -32,6 +32,7 @@
 #include "bala/SetScene.h"
 #include "bala/standin/baxter_controller.h"
 #include "bala/standin/camera_manager.h"
+#include "bala/standin/clip_variation.h"
 #include "bala/standin/navigators.h"
 #include "bala/standin/person_stream.h"
 #include "bala/standin/world.h"
@@ -114,6 +115,11 @@ class BaxterStandin {
   // The person (nullptr when ~person/enabled is false); declared after world_, destroyed first.
   std::unique_ptr<standin::PersonStream> person_;
   std::string person_tf_prefix_ = "person/";
+  // ~person/vary_world: the head camera films each performance under its variation; frames
+  // are counted per performance (the noise seed), the noise and blur scaled from the exported
+  // frames' pixels (~person/variation_image_size) to the camera's.
+  double variation_image_size_ = 227.0;
+  std::uint64_t head_clip_ = ~std::uint64_t{0}, head_clip_frame_ = 0;
   ros::Time stream_epoch_;          // ROS time at which the person's stream clock read 0
   ros::Time next_truth_due_;        // ground-truth clock while the head camera is closed
   ros::Publisher scene_pub_;

@@ -13,6 +13,7 @@
 #include "bala/person/scene_spec.h"
 #include "bala/person/stream_scheduler.h"
 #include "bala/person/variations.h"
+#include "bala/standin/clip_variation.h"
 #include "bala/standin/person_stream.h"
 #include "bala/standin/person_world.h"
 #include "bala/standin/world.h"
@@ -33,22 +34,11 @@ struct ClipRenderOptions {
   double max_duration = 30.0;     // s: a clip longer than this is cut (a script that never ends)
 };
 
-// Applies the world part of a clip's variation (config/variations.yaml) to a freshly built
-// world, before a PersonWorld reads the homes: lighting intensity, ambient, direction and
-// tint; colours of the small objects and of the furniture; placement (x, y, yaw) of the
-// small objects, the chair and the plant. (The table and the cabinet are static and keep
-// their place; walls and floor keep their colours.)
-void applyWorldVariation(World& world, const person::ClipVariation& variation);
-// The camera and image part: the optical frame's pose and intrinsics perturbed, and the
-// render options (noise, blur) for frame `frame` of the clip.
-Eigen::Isometry3d perturbedCameraPose(const Eigen::Isometry3d& pose, const person::CameraPerturbation& camera);
-RenderOptions imageOptions(const RenderOptions& base, const person::ImageSample& image, std::uint64_t frame);
-// Multiplies 8-bit pixel values by the exposure scale (rounded, saturated).
-void applyExposure(double scale, std::vector<std::uint8_t>* rgb);
-
 class ClipRenderer {
  public:
-  // Builds the clip's world (settings as given) and places the person at the scene's start.
+  // Builds the clip's world (settings as given), applies the variation's world part (through
+  // the PersonWorld, as the live node does: clip_variation.h) and places the person at the
+  // scene's start. Frames are filmed as variedCameraView() says.
   ClipRenderer(const WorldSettings& settings, std::shared_ptr<const RobotModel> robot,
                const person::SceneLibrary& library, const std::string& scene, std::uint32_t seed,
                const person::ClipVariation& variation, const ClipRenderOptions& options = ClipRenderOptions());

@@ -57,12 +57,17 @@ using SkeletonFrame = std::pair<std::string, Eigen::Isometry3d>;
 // person for the whole stream (unless the schedule says appearance_per_clip); each
 // performance gets its seed's timing, amplitude and start pose from the variation ranges.
 // Same library, ranges and schedule: the same sequence of performances (scene, seed, phases).
+// With vary_world, every performance (scheduled, setScene, demonstrate) also gives the world
+// its seed's look and placement as the exporter's clip of that seed has them
+// (PersonWorld::beginClip, from the nominal world, when the performance is chosen, before the
+// person walks over); the head camera films it as variedCameraView(..., variation(), ...).
 class PersonStream {
  public:
   // Throws std::invalid_argument for a schedule with unknown scenes (naming the known ones)
-  // or a malformed schedule (repeat without exactly one scene, an empty list).
+  // or a malformed schedule (repeat without exactly one scene, an empty list). `world` must be
+  // as built (its nominal look is saved here).
   PersonStream(World& world, person::SceneLibrary library, const person::VariationRanges& ranges,
-               const person::ScheduleSpec& schedule);
+               const person::ScheduleSpec& schedule, bool vary_world = true);
   PersonStream(const PersonStream&) = delete;
   PersonStream& operator=(const PersonStream&) = delete;
 
@@ -78,6 +83,10 @@ class PersonStream {
   // scene: false with a message naming the known scenes, and nothing changes.
   bool setScene(const std::string& scene, std::uint32_t seed, std::string* error);
   bool demonstrate(const std::string& scene, std::uint32_t seed, double* start, double* end, std::string* error);
+
+  // The current performance's variation (or the one walked to), as drawn for its seed.
+  const person::ClipVariation& variation() const { return scheduler_->variation(); }
+  bool variesWorld() const { return person_world_.vary_world; }
 
   const person::SceneLibrary& library() const { return library_; }
   const person::StreamScheduler& scheduler() const { return *scheduler_; }

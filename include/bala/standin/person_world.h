@@ -22,6 +22,7 @@
 
 #include "bala/person/interfaces.h"
 #include "bala/person/variations.h"
+#include "bala/standin/clip_variation.h"
 #include "bala/standin/world.h"
 
 namespace bala {
@@ -30,8 +31,19 @@ namespace standin {
 class PersonWorld : public person::AnchorProvider, public person::InteractionSink {
  public:
   // Reads the furniture and object poses of `world` (which must outlive this) as their
-  // homes. The world must have the catalog's objects the scripts use (README "Anchors").
+  // homes, and saves the world's nominal look (WorldVariation): make it on a world as built.
+  // The world must have the catalog's objects the scripts use (README "Anchors").
   explicit PersonWorld(World& world);
+
+  // A clip begins (ClipPlayer, StreamScheduler): unless vary_world is false, the world takes
+  // the clip's variation from its nominal state (WorldVariation::apply: lighting, colours,
+  // placement; held objects stay in the hand) and the varied placements become the homes.
+  void beginClip(const person::ClipVariation& variation) override;
+  // false: the world keeps its nominal look and placement for every clip (the live node's
+  // ~person/vary_world).
+  bool vary_world = true;
+  // How many clips began with the world varied (the live head camera counts its frames per clip).
+  std::uint64_t variedClips() const { return varied_clips_; }
 
   // AnchorProvider.
   std::optional<Eigen::Isometry3d> anchor(const std::string& name) const override;
@@ -41,6 +53,7 @@ class PersonWorld : public person::AnchorProvider, public person::InteractionSin
   bool grasp(person::Hand hand, const std::string& object, const Eigen::Isometry3d& grip) override;
   void release(person::Hand hand, const std::string& object) override;
   void press(person::Hand hand, const std::string& object, const Eigen::Isometry3d& grip) override;
+  void resetRoom() override;
   void resetObject(const std::string& object) override;
   void setArticulation(const std::string& object, double position) override;
   bool attach(person::Hand hand, const std::string& object, const Eigen::Isometry3d& grip) override;
@@ -79,6 +92,8 @@ class PersonWorld : public person::AnchorProvider, public person::InteractionSin
   void applyGrips(const person::PosedBody& body);
 
   World& world_;
+  WorldVariation variation_;  // the nominal look, saved at construction
+  std::uint64_t varied_clips_ = 0;
   std::map<std::string, std::uint16_t> objects_;        // catalog object name -> body
   std::map<std::uint16_t, Eigen::Isometry3d> homes_;    // dynamic body -> home pose
   std::map<std::uint16_t, Eigen::Vector3d> grasp_points_;  // object frame, per free object

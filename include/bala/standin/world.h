@@ -142,8 +142,11 @@ class World {
   void setBodyPose(std::uint16_t id, const Eigen::Isometry3d& pose);
   Eigen::Vector3d bodyLinearVelocity(std::uint16_t id) const;
   void applyImpulse(std::uint16_t id, const Eigen::Vector3d& impulse, const Eigen::Vector3d& world_point);
-  // A body's colour (all its parts that carry the main colour), e.g. for variations.
+  // A body's colour (all its parts that carry the main colour), e.g. for variations. Textures
+  // no body uses any more are dropped, so that recolouring every performance does not grow
+  // the texture cache.
   void setBodyColour(std::uint16_t id, const Eigen::Vector3f& colour);
+  std::size_t cachedTextureCount() const { return texture_cache_.size(); }
 
   // ---- furniture
   std::uint16_t doorId() const { return door_id_; }
