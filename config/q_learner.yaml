@@ -58,6 +58,9 @@ flip_rate_ref: 0.3
 novelty_weight_unknown: 0.5
 novelty_weight_low_score: 0.25
 novelty_weight_unstable: 0.25
+# How much the unknown-mass signal counts states the best scene has no weight on (1) rather than
+# states no scene has weight on (0), in [0, 1]. Default: 0.0.
+novelty_unknown_top_weight: 0.0
 # Novelty at or above this means "none of the scenes I know", in [0, 1]. Default: 0.4.
 novelty_threshold: 0.4
 
@@ -68,6 +71,9 @@ ask_enabled: true
 ask_after_frames: 10
 # Seconds after a question is resolved (answered, refused, expired) before the next one, s. Default: 2.0.
 cooldown: 2.0
+# Seconds after a YES about X during which "Is this X?" is not asked again while X stays the best
+# scene (novelty can still ask), s. Default: 10.0.
+repeat_cooldown: 10.0
 # Confident YES answers in a row that make a scene stable (no more confirmation questions). Default: 2.
 stable_after_yes: 2
 # A YES counts toward stability only when the scene scored at least this when asked, in [0, 1]. Default: 0.6.

@@ -31,6 +31,9 @@ PolicyDecision AskingPolicy::step(const PolicyFrame& frame) {
     return out;
   }
   out.trigger = trigger(frame);
+  if ((out.trigger == QuestionKind::kUncertain || out.trigger == QuestionKind::kConfirm) &&
+      frame.top == confirmed_column_ && frame.now_s < confirmed_until_)
+    out.trigger = QuestionKind::kNone;  // just confirmed by the human: not a doubt
   streak_ = out.trigger == QuestionKind::kNone ? 0 : streak_ + 1;
   out.streak = streak_;
   if (frame.now_s < cooldown_until_) {

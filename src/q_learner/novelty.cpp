@@ -9,12 +9,13 @@ void NoveltyMonitor::configure(const NoveltySettings& settings) {
   while (static_cast<int>(history_.size()) > std::max(1, settings_.history_frames)) history_.pop_front();
 }
 
-float NoveltyMonitor::unknownMass(const QMatrix& q, const std::vector<ActiveState>& window) const {
+float NoveltyMonitor::unknownMass(const QMatrix& q, const std::vector<ActiveState>& window, int column) const {
   double mass = 0.0, unknown = 0.0;
   const float level = std::max(settings_.familiar_level, 1e-6f);
   for (const ActiveState& state : window) {
     mass += state.activation;
-    const float familiarity = std::min(1.0f, q.rowMax(state.id) / level);
+    const float known = column < 0 ? q.rowMax(state.id) : q.value(state.id, static_cast<std::size_t>(column));
+    const float familiarity = std::clamp(known / level, 0.0f, 1.0f);
     unknown += state.activation * (1.0f - familiarity);
   }
   return mass > 0.0 ? static_cast<float>(unknown / mass) : 0.0f;
@@ -45,8 +46,14 @@ NoveltyParts NoveltyMonitor::update(const QMatrix& q, const std::vector<ActiveSt
   while (static_cast<int>(history_.size()) > std::max(1, settings_.history_frames)) history_.pop_front();
 
   NoveltyParts parts;
+  const auto best_it = std::max_element(scores.begin(), scores.end());
+  const float best = scores.empty() ? 0.0f : *best_it;
   parts.unknown_mass = unknownMass(q, window);
-  const float best = scores.empty() ? 0.0f : *std::max_element(scores.begin(), scores.end());
+  const float w_top = std::clamp(settings_.unknown_top_weight, 0.0f, 1.0f);
+  if (w_top > 0.0f && !scores.empty() && best > 0.0f) {
+    const int top = static_cast<int>(best_it - scores.begin());
+    parts.unknown_mass = (1.0f - w_top) * parts.unknown_mass + w_top * unknownMass(q, window, top);
+  }
   parts.low_score = 1.0f - std::clamp(best, 0.0f, 1.0f);
   parts.instability = instability();
   const float total = settings_.weight_unknown + settings_.weight_low_score + settings_.weight_unstable;

@@ -150,6 +150,7 @@ bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string
   recent_.clear();
   novelty_.clearHistory();
   policy_.clearStreak();
+  policy_.forgetConfirmation();
   path_ = path;
   store_.reset();
   if (path.empty()) {
@@ -412,6 +413,7 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
       change.reward(pending.window, column, 1.0f, settings_.learning_rate);
       ++record.positives;
       policy_.recordYes(&record, pending.scores[column]);
+      policy_.noteConfirmed(static_cast<int>(column), now_s);
       pushCompetitors(&change, pending.window, {column});
       change.event(SceneChange::kReinforced, proposed, pending.window);
       positive_scene = proposed;
@@ -472,6 +474,7 @@ Outcome QLearnerCore::label(const std::string& name, const TransferPriors& prior
   change.applyTo(this);
   novelty_.clearHistory();
   policy_.clearStreak();
+  policy_.forgetConfirmation();
   (void)now_s;
   return done(known ? "reinforced '" + name + "' on the current window"
                     : "learned new scene '" + name + "' (column " + std::to_string(scenes_.size() - 1) + ")");
@@ -516,6 +519,7 @@ Outcome QLearnerCore::forget(const std::string& name, double now_s) {
   if (demonstration_ && demonstration_->scene == name) demonstration_.reset();
   novelty_.clearHistory();
   policy_.clearStreak();
+  policy_.forgetConfirmation();
   events_.push_back(SceneChange{SceneChange::kForgotten, name, {}});
   return done("forgot '" + name + "'" + note);
 }
@@ -540,6 +544,7 @@ Outcome QLearnerCore::reset(const std::string& confirm, double now_s) {
   demonstration_.reset();
   novelty_.clearHistory();
   policy_.clearStreak();
+  policy_.forgetConfirmation();
   events_.push_back(SceneChange{SceneChange::kReset, "", {}});
   return done("erased " + std::to_string(erased) + " scenes" +
               (backup.empty() ? std::string() : "; the previous memory is kept in " + backup));

@@ -511,6 +511,26 @@ TEST(Novelty, UnknownMassCountsStatesNoSceneKnows) {
   EXPECT_NEAR(monitor.unknownMass(m, {{2, 1.0f}}), 1.0f - 0.1f / 0.25f, 1e-6);
 }
 
+TEST(Novelty, UnknownMassRelativeToTheBestSceneCountsOtherScenesWords) {
+  QMatrix m;
+  m.addColumn();
+  m.addColumn();
+  m.set(1, 0, 1.0f);  // state 1 belongs to scene 0 ...
+  m.set(2, 1, 1.0f);  // ... state 2 to scene 1
+  const std::vector<ActiveState> window = {{1, 1.0f}, {2, 3.0f}};
+  NoveltySettings settings;
+  NoveltyMonitor any(settings);
+  EXPECT_NEAR(any.unknownMass(m, window), 0.0f, 1e-6) << "every state is known to some scene";
+  EXPECT_NEAR(any.unknownMass(m, window, 0), 0.75f, 1e-6) << "scene 0 knows a quarter of the mass";
+  EXPECT_NEAR(any.unknownMass(m, window, 1), 0.25f, 1e-6);
+  EXPECT_NEAR(any.update(m, window, {0.9f, 0.1f}).unknown_mass, 0.0f, 1e-6) << "weight 0: the old signal";
+  settings.unknown_top_weight = 0.5f;
+  NoveltyMonitor blended(settings);
+  EXPECT_NEAR(blended.update(m, window, {0.9f, 0.1f}).unknown_mass, 0.375f, 1e-6) << "half of 0.75 (best: 0)";
+  EXPECT_NEAR(blended.update(m, window, {0.1f, 0.9f}).unknown_mass, 0.125f, 1e-6) << "half of 0.25 (best: 1)";
+  EXPECT_NEAR(blended.update(m, {{3, 1.0f}}, {0.0f, 0.0f}).unknown_mass, 1.0f, 1e-6) << "no best: the old signal";
+}
+
 TEST(Novelty, OscillatingConfidencesAreUnstableARampIsNot) {
   QMatrix m;
   m.addColumn();
@@ -602,6 +622,35 @@ TEST(AskingPolicy, StreakCooldownAndOutstanding) {
   EXPECT_LE(asked_at * 0.1, s.cooldown_s + 0.1 + 1e-9) << "a lasting doubt is asked right after it";
   f.window_ready = false;
   EXPECT_EQ(policy.step(f).waiting, Waiting::kWindow);
+}
+
+TEST(AskingPolicy, NoRepeatedQuestionAboutAJustConfirmedScene) {
+  AskingSettings s;
+  s.ask_after_frames = 1;
+  s.cooldown_s = 0.0;
+  s.repeat_cooldown_s = 10.0;
+  AskingPolicy policy(s);
+  PolicyFrame f;
+  f.window_ready = true;
+  f.top = 0;
+  f.top_score = 0.4f;  // uncertain: below the decision threshold
+  f.now_s = 1.0;
+  ASSERT_TRUE(policy.step(f).ask);
+  policy.questionResolved(f.now_s);
+  policy.noteConfirmed(0, f.now_s);
+  f.now_s = 2.0;
+  EXPECT_FALSE(policy.step(f).ask) << "the human just said it is scene 0";
+  f.top = 1;
+  EXPECT_TRUE(policy.step(f).ask) << "another scene on top is a new doubt";
+  f.top = 0;
+  f.novelty = 0.9f;
+  EXPECT_TRUE(policy.step(f).ask) << "novelty still asks";
+  f.novelty = 0.0f;
+  f.now_s = 11.5;
+  EXPECT_TRUE(policy.step(f).ask) << "after repeat_cooldown_s the doubt is asked again";
+  policy.noteConfirmed(0, f.now_s);
+  policy.forgetConfirmation();
+  EXPECT_TRUE(policy.step(f).ask) << "columns changed: the confirmation is forgotten";
 }
 
 TEST(AskingPolicy, TriggersFollowTheThresholds) {

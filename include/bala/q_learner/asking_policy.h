@@ -8,7 +8,10 @@
 // Questions stay few: some trigger must hold for ask_after_frames frames in a row (a sliding
 // window between two known scenes is briefly uncertain; the question asked is the one of the
 // last frame, since doubt often alternates between "uncertain" and "novel"), never while a question is
-// outstanding, never within cooldown_s of the last one, never while the window is filling.
+// outstanding, never within cooldown_s of the last one, never while the window is filling, and
+// not "Is this X?" again within repeat_cooldown_s of a YES about X while X is still the best
+// scene (the human just said so; measured live on the stand-in, the learner otherwise asked
+// "Is this wipe_table?" four times in one performance).
 #pragma once
 
 #include <cstdint>
@@ -38,6 +41,7 @@ struct AskingSettings {
   int stable_after_yes = 2;         // confident YES answers in a row that make a scene stable
   float stable_confidence = 0.6f;   // a YES counts toward stability only at or above this score
   double min_window_s = 0.3;        // the bag-of-words window must span at least this (seconds)
+  double repeat_cooldown_s = 10.0;  // no "Is this X?" within this of a YES about X while X is on top
 };
 
 // One frame as the policy sees it.
@@ -74,6 +78,12 @@ class AskingPolicy {
   void questionResolved(double now_s);
   // Starts over (the scenes changed under the policy).
   void clearStreak() { streak_ = 0; }
+  // A YES confirmed column at now_s (repeat_cooldown_s); forgetConfirmation when columns change.
+  void noteConfirmed(int column, double now_s) {
+    confirmed_column_ = column;
+    confirmed_until_ = now_s + settings_.repeat_cooldown_s;
+  }
+  void forgetConfirmation() { confirmed_column_ = -1; }
   double cooldownUntil() const { return cooldown_until_; }
 
   // The stopping rule, applied to a scene's record after an answer about it:
@@ -91,6 +101,8 @@ class AskingPolicy {
   AskingSettings settings_;
   int streak_ = 0;
   double cooldown_until_ = -1e300;
+  int confirmed_column_ = -1;
+  double confirmed_until_ = -1e300;
 };
 
 }  // namespace bala

@@ -1,7 +1,11 @@
 // Novelty score: "this window is none of the scenes I know", in [0, 1].
 // Three signals, each in [0, 1], combined as a weighted mean:
 //   unknown mass  the share of the window's activation on states that no learned scene
-//                 has weight on (open-set: evidence the learned columns cannot explain);
+//                 has weight on (open-set: evidence the learned columns cannot explain),
+//                 blended by unknown_top_weight with the share the best scene has no weight
+//                 on: an unlearned scene sharing the room with learned ones (open_door next to
+//                 wipe_table, measured live) is mostly "known to some scene", yet its words are
+//                 not the winner's;
 //   low score     1 - the best scene's score (open-set's max-score rejection);
 //   instability   the paper's Fig. 9: on an unknown scene the learned scenes' confidence
 //                 lines keep crossing. Measured as the rate at which the top scene changes
@@ -26,6 +30,7 @@ struct NoveltySettings {
   float weight_unknown = 0.5f;    // weights of the three signals (normalised by their sum)
   float weight_low_score = 0.25f;
   float weight_unstable = 0.25f;
+  float unknown_top_weight = 0.0f;  // 0: unknown to every scene; 1: unknown to the best scene
 };
 
 struct NoveltyParts {
@@ -46,7 +51,8 @@ class NoveltyMonitor {
   void clearHistory() { history_.clear(); }
 
   // The pieces, exposed for tests.
-  float unknownMass(const QMatrix& q, const std::vector<ActiveState>& window) const;
+  // column < 0: familiarity to any scene (the row maximum); else to that column only.
+  float unknownMass(const QMatrix& q, const std::vector<ActiveState>& window, int column = -1) const;
   float instability() const;
 
  private:
