@@ -3,6 +3,7 @@
 #   make build   builds into build/ (git-ignored; one catkin devel space build/devel)
 #   make bench   runs the benchmarks and writes results/bench.json
 #   make lint    catkin_lint -W2 on the package
+#   make e2e     the live end-to-end test with the paper-figure thresholds (RUNS=N repeats it)
 # Everything ROS runs on Debian's /usr/bin/python3; the pyenv python3 on PATH has no ROS.
 SHELL := /bin/bash
 .SHELLFLAGS := -eo pipefail -c
@@ -165,3 +166,15 @@ demo: build
 	@mkdir -p $(DEMO_DIR)
 	source $(DEVEL_SETUP) && roslaunch bala demo.launch gui:=$(if $(GUI),true,false) teacher:=$(TEACHER) \
 	  memory_dir:=$(DEMO_DIR)/memory summary_file:=$(DEMO_DIR)/summary.json
+
+# `make e2e`: the end-to-end test on the stand-in (test/integration) with the paper-figure
+# thresholds too (BALA_E2E_STRICT=1: <= 10 interactions for wipe_table vs do_nothing, no question
+# about them afterwards, take_phone flagged as new), RUNS times (default 1); about 6 min a run.
+RUNS ?= 1
+.PHONY: e2e
+e2e: build
+	@[ -f $(MODELS)/manifest.json ] || { echo "make e2e: no trained models in $(MODELS)/ (make pretrain trains them)" >&2; exit 2; }
+	@source $(DEVEL_SETUP) && failed=0; for i in $$(seq $(RUNS)); do \
+	  echo "== e2e run $$i of $(RUNS)"; BALA_E2E_STRICT=1 BALA_MODEL_DIR=$(abspath $(MODELS)) \
+	  $(PYTHON) -m pytest -q -rA -p no:cacheprovider test/integration || failed=$$((failed + 1)); done; \
+	  echo "e2e: $$failed of $(RUNS) runs had a failure"; [ $$failed -eq 0 ]

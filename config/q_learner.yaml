@@ -67,10 +67,12 @@ novelty_threshold: 0.4
 # --- asking policy
 # Ask the human at all (false: the learner only learns from ~label). Default: true.
 ask_enabled: true
-# Frames in a row some trigger (novel, uncertain, unconfirmed) must hold before asking, frames. Default: 10.
-ask_after_frames: 10
-# Seconds after a question is resolved (answered, refused, expired) before the next one, s. Default: 2.0.
-cooldown: 2.0
+# Frames in a row some trigger (novel, uncertain, unconfirmed) must hold before asking, frames.
+# ask_after_frames, cooldown and stable_after_yes were chosen together on the tuning clips (seeds
+# 250000-250002, never the test clips; README "Choosing the asking parameters"). Default: 25.
+ask_after_frames: 25
+# Seconds after a question is resolved (answered, refused, expired) before the next one, s. Default: 3.0.
+cooldown: 3.0
 # Seconds after a YES about X during which "Is this X?" is not asked again while X stays the best
 # scene (novelty can still ask), s. Default: 10.0.
 repeat_cooldown: 10.0

@@ -701,7 +701,9 @@ TEST(AskingPolicy, StoppingRuleNeedsConsecutiveConfidentYes) {
 
 // The scenario at core level: learn wipe_table vs do_nothing from a simulated teacher,
 // then recognise both without asking; a third scene is learned without losing the first two,
-// and an unlearned fourth one is flagged as new and asked about (the paper's Fig. 8 and 9).
+// and an unlearned fourth one is flagged as new and asked about (the paper's Fig. 8 and 9). Scenes
+// last 10 s, as the stand-in's do (with the shipped 2.5 s streak and 3 s cool-down, a 6 s visit
+// holds one question at most, and the scenes were not yet stable after six visits).
 TEST(Session, LearnsTwoScenesInFewInteractionsThenStopsAskingAndFlagsANewOne) {
   QLearnerSettings settings;  // the shipped defaults
   QLearnerCore core(settings);
@@ -729,7 +731,7 @@ TEST(Session, LearnsTwoScenesInFewInteractionsThenStopsAskingAndFlagsANewOne) {
       }
     }
   };
-  run({"do_nothing", "wipe_table", "do_nothing", "wipe_table", "do_nothing", "wipe_table"}, 6.0, nullptr, nullptr);
+  run({"do_nothing", "wipe_table", "do_nothing", "wipe_table", "do_nothing", "wipe_table"}, 10.0, nullptr, nullptr);
   const int learning_questions = questions;
   std::printf("session: wipe_table vs do_nothing learned with %d interactions\n", learning_questions);
   RecordProperty("learning_interactions", learning_questions);
@@ -738,17 +740,17 @@ TEST(Session, LearnsTwoScenesInFewInteractionsThenStopsAskingAndFlagsANewOne) {
   ASSERT_TRUE(core.hasScene("do_nothing"));
   for (const SceneSummary& s : core.scenes()) EXPECT_TRUE(s.stable) << s.name;
   int correct = 0, counted = 0;
-  run({"wipe_table", "do_nothing", "wipe_table", "do_nothing", "wipe_table", "do_nothing"}, 6.0, &correct, &counted);
+  run({"wipe_table", "do_nothing", "wipe_table", "do_nothing", "wipe_table", "do_nothing"}, 10.0, &correct, &counted);
   EXPECT_EQ(questions, learning_questions) << "asked again after both scenes were stable";
   EXPECT_GE(correct, counted * 95 / 100) << correct << " of " << counted;
 
   const int before_door = questions;
-  run({"open_door", "wipe_table", "open_door", "do_nothing", "open_door"}, 6.0, nullptr, nullptr);
+  run({"open_door", "wipe_table", "open_door", "do_nothing", "open_door"}, 10.0, nullptr, nullptr);
   EXPECT_TRUE(core.hasScene("open_door"));
   EXPECT_LE(questions - before_door, 6);
   correct = counted = 0;
   const int before_check = questions;
-  run({"wipe_table", "do_nothing", "open_door", "wipe_table"}, 6.0, &correct, &counted);
+  run({"wipe_table", "do_nothing", "open_door", "wipe_table"}, 10.0, &correct, &counted);
   EXPECT_GE(correct, counted * 95 / 100) << "learning open_door lost the first two: " << correct << "/" << counted;
   EXPECT_EQ(questions, before_check);
 

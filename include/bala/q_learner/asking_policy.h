@@ -36,8 +36,8 @@ struct AskingSettings {
   float decision_threshold = 0.5f;  // the best scene must score at least this to be decided
   float decision_margin = 0.15f;    // ... and lead the second by at least this
   float novelty_threshold = 0.4f;   // novelty at or above this: "none of the scenes I know"
-  int ask_after_frames = 10;        // a trigger must hold this many frames in a row
-  double cooldown_s = 2.0;          // seconds after a question is resolved before the next
+  int ask_after_frames = 25;        // a trigger must hold this many frames in a row (2.5 s at 10 Hz)
+  double cooldown_s = 3.0;          // seconds after a question is resolved before the next
   int stable_after_yes = 2;         // confident YES answers in a row that make a scene stable
   float stable_confidence = 0.6f;   // a YES counts toward stability only at or above this score
   double min_window_s = 0.3;        // the bag-of-words window must span at least this (seconds)
