@@ -3,7 +3,7 @@
 Each clip is rendered in-process by the C++ clip renderer (module ``bala._standin``: the
 person performing the scene in its own Bullet world, filmed by the robot's head camera), in
 ``jobs`` worker processes (one world per process and clip), and written as
-``clips/<id>/frames.npz`` (np.savez_compressed, key "frames", uint8 [T, H, W, 3] RGB) and
+``clips/<id>/frames.npz`` (np.savez, key "frames", uint8 [T, H, W, 3] RGB) and
 ``clips/<id>/meta.json``; ``index.json`` lists every clip with the seed range and the
 variations file. No ROS master is needed.
 """
@@ -55,7 +55,9 @@ def _render_one(job):
     clip_dir = os.path.join(s["out"], "clips", meta["id"])
     os.makedirs(clip_dir, exist_ok=True)
     frames = result["frames"]
-    np.savez_compressed(os.path.join(clip_dir, "frames.npz"), frames=frames)
+    # Stored, not deflated: the frames carry sensor noise, so deflate saved a fifth of the size at
+    # half the exporter's speed (measured: 146 vs 6091 frames/s for the packing alone).
+    np.savez(os.path.join(clip_dir, "frames.npz"), frames=frames)
     meta["script_errors"] = list(result["errors"])
     with open(os.path.join(clip_dir, "meta.json"), "w") as f:
         json.dump(meta, f)

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """export_fps: 227x227 frames per second of the offline exporter (export_corpus: render, pack
-with np.savez_compressed, write), all 22 scenes x 1 clip at 10 Hz, 2 worker processes, into a
+with np.savez, write), all 22 scenes x 1 clip at 10 Hz, 2 worker processes, into a
 temporary folder. Prints one JSON object."""
 import json
 import shutil
