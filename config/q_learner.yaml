@@ -69,7 +69,7 @@ novelty_threshold: 0.4
 ask_enabled: true
 # Frames in a row some trigger (novel, uncertain, unconfirmed) must hold before asking, frames.
 # ask_after_frames, cooldown and stable_after_yes were chosen together on the tuning clips (seeds
-# 250000-250002, never the test clips; README "Choosing the asking parameters"). Default: 25.
+# 250000-250065, never the test clips; README "Choosing the asking parameters"). Default: 25.
 ask_after_frames: 25
 # Seconds after a question is resolved (answered, refused, expired) before the next one, s. Default: 3.0.
 cooldown: 3.0

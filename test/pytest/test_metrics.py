@@ -79,3 +79,10 @@ def test_fpr_at_95_tpr():
 
 def test_mean_std_ignores_missing():
     assert m.mean_std([1.0, 3.0, float("nan"), None]) == (2.0, 1.0)
+
+
+def test_online_offline_agreement_counts_one_clip_in_twenty_as_within_005():
+    assert m.agreement(0.70, 0.75) == {"acc_difference": 0.05, "within_0.05": True}
+    assert m.agreement(0.75, 0.70)["within_0.05"]
+    assert not m.agreement(0.65, 0.75)["within_0.05"]
+    assert not m.agreement(0.70, 0.7501)["within_0.05"]

@@ -160,3 +160,11 @@ def mean_std(values):
     if values.size == 0:
         return float("nan"), float("nan")
     return float(values.mean()), float(values.std())
+
+
+def agreement(online_acc, offline_acc, tolerance=0.05):
+    """The issue's check: online and offline accuracy within tolerance. Accuracies are clip
+    fractions (one clip in 20 is exactly 0.05), so the difference is rounded before comparing:
+    0.75 - 0.70 is 0.05000000000000004 in floating point."""
+    difference = round(abs(online_acc - offline_acc), 9)
+    return {"acc_difference": difference, "within_0.05": difference <= tolerance}

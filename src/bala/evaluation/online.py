@@ -62,6 +62,7 @@ def clips_by_scene(corpus, scenes, limit=0):
     return chosen
 
 
+
 def run_online(interactive, test, scenes, order_index, orders, seed, out_file, offline_file=""):
     """Runs one order of the protocol live; writes and returns the result dict."""
     params = ProtocolParams(seed=seed + order_index)
@@ -87,8 +88,7 @@ def run_online(interactive, test, scenes, order_index, orders, seed, out_file, o
         result["offline"] = {"file": offline_file, "acc%d" % n: offline_acc,
                              "cost%d" % n: offline["cost_per_order"][order_index],
                              "acc%d_mean" % n: offline["acc%d" % n][0]}
-        result["agreement"] = {"acc_difference": abs(result["acc%d" % n] - offline_acc),
-                               "within_0.05": abs(result["acc%d" % n] - offline_acc) <= 0.05}
+        result["agreement"] = m.agreement(result["acc%d" % n], offline_acc)
     os.makedirs(os.path.dirname(os.path.abspath(out_file)), exist_ok=True)
     with open(out_file, "w") as f:
         json.dump(result, f, indent=2)
