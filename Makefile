@@ -116,7 +116,8 @@ pretrain-train: setup
 # `make eval-full`: all 22 scenes. Both export their interactive and test corpora once
 # (interactive seeds 200,000-, test seeds 300,000-; disjoint from pretraining) and write
 # results/eval.json, results/table.md and the plots. VARIATIONS=FILE renders the corpora
-# under other variation ranges (into their own folders); ORDERS=N, METHODS=bala,cnn,...
+# under other variation ranges (into their own folders); ORDERS=N, METHODS=bala,cnn,..., NOISE=the
+# wrong-answer rates of BALA's robustness runs (default 0.05,0.10; NOISE= runs none).
 EVAL_INTERACTIVE_SEEDS ?= 200000 200005
 EVAL_TEST_SEEDS ?= 300000 300004
 VARIATIONS ?=
@@ -125,9 +126,10 @@ EVAL_INTERACTIVE ?= data/corpus/interactive$(EVAL_TAG)
 EVAL_TEST ?= data/corpus/test$(EVAL_TAG)
 ORDERS ?= 5
 METHODS ?= bala,cnn,rnn,cnn_rnn,dqn
+NOISE ?= 0.05,0.10
 EVAL_OUT ?= results
 EVALUATE = source $(DEVEL_SETUP) && $(PYTHON) scripts/evaluate --models $(MODELS) --interactive $(EVAL_INTERACTIVE) \
-  --test $(EVAL_TEST) --orders $(ORDERS) --methods $(METHODS) --out $(EVAL_OUT) $(if $(VARIATIONS),--variations $(VARIATIONS))
+  --test $(EVAL_TEST) --orders $(ORDERS) --methods $(METHODS) --noise "$(NOISE)" --out $(EVAL_OUT) $(if $(VARIATIONS),--variations $(VARIATIONS))
 
 .PHONY: eval eval-full
 eval: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
