@@ -376,6 +376,7 @@ if(CATKIN_ENABLE_TESTING)
       DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
   endfunction()
   add_pytest_suite(python test/pytest)
-  # End to end with the shipped models: a shortened demo on the stand-in, then its bag replayed.
-  add_pytest_suite(integration test/integration)
+  # test/integration (a shortened live demo on the stand-in with the shipped models, then its bag
+  # replayed; about 5 min) runs under `make e2e`, not here: with it make test took 14.5 min on a
+  # machine with the packages already installed, over the 15-minute budget once apt has to run.
 endif()

@@ -8,12 +8,13 @@ recorded answers only. Each roslaunch gets its own master on a free port.
 
 Skipped, with the reason, while no model set has been shipped (make pretrain).
 
-Two groups. Every run (make test): each phase reaches its goal within its time budget, open_door
+Run by `make e2e` (about 5 min; not part of make test, for its 15-minute budget). Two groups.
+Every run: each phase reaches its goal within its time budget, open_door
 is learned without losing the first two, take_phone is asked about and learned, all four are in
 the memory, and the replayed bag learns the same scenes. With BALA_E2E_STRICT=1 (make e2e) also
 the paper's figures: <= 10 interactions for wipe_table vs do_nothing, no question about them
 afterwards, take_phone flagged as new. Those are borderline with the shipped perception and vary
-from run to run (README, "Live end to end"), so they do not gate make test."""
+from run to run (README, "Live end to end"), so a plain `pytest test/integration` leaves them out."""
 import glob
 import json
 import os
