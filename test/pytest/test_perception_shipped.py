@@ -1,6 +1,7 @@
 """The shipped model set (models/, written by `make pretrain`): loadable, within the size budget,
-its recorded held-out metrics meet the issue's targets, and it still meets a slightly lower floor
-on a small held-out set recomputed here (when the held-out corpus from `make pretrain` exists).
+its recorded held-out metrics meet the issue's targets, it still meets a slightly lower floor
+on a small held-out set recomputed here (the held-out corpus of `make pretrain`, else one clip
+per scene rendered from the held-out seeds), and it reproduces its recorded metrics there.
 
 Skipped, with the reason, while no model set has been shipped yet."""
 import os
@@ -19,6 +20,7 @@ MODELS = os.environ.get("BALA_MODEL_DIR", os.path.join(ROOT, "models"))
 HELDOUT = os.environ.get("BALA_HELDOUT_CORPUS", os.path.join(ROOT, "data", "corpus", "heldout"))
 TARGETS = {"noun_top1": 0.90, "verb_top1": 0.85}
 FLOORS = {"noun_top1": 0.85, "verb_top1": 0.80}
+REGRESSION_MARGIN = 0.08  # top-1 on a 22-clip set may fall this far below the recorded held-out value
 
 needs_models = pytest.mark.skipif(not os.path.exists(os.path.join(MODELS, "manifest.json")),
                                   reason="no shipped model set in models/ yet (make pretrain)")
@@ -50,12 +52,26 @@ def test_recorded_heldout_metrics_meet_the_targets(models):
         assert metrics[key] >= target, "%s %.4f < %.2f" % (key, metrics[key], target)
 
 
-@needs_models
-@MISSED_TARGETS
-@pytest.mark.skipif(not os.path.exists(os.path.join(HELDOUT, "index.json")),
-                    reason="no held-out corpus at %s (make pretrain exports it)" % HELDOUT)
-def test_still_above_the_floor_on_a_small_heldout_set(models):
-    corpus = Corpus(HELDOUT)
+@pytest.fixture(scope="module")
+def small_heldout(tmp_path_factory):
+    """The held-out corpus of make pretrain when present, else one clip per scene rendered now
+    from the held-out seed range (100000-: never pretraining, interactive or test clips)."""
+    if os.path.exists(os.path.join(HELDOUT, "index.json")):
+        return Corpus(HELDOUT)
+    try:
+        from bala import corpus_export
+    except ImportError as e:  # the C++ stand-in module is built by make build
+        pytest.skip("cannot render a held-out set: %s" % e)
+    out = str(tmp_path_factory.mktemp("heldout"))
+    corpus_export.export_corpus(out, None, clips_per_scene=1, first_seed=100000, jobs=2, progress=False)
+    return Corpus(out)
+
+
+@pytest.fixture(scope="module")
+def small_heldout_metrics(models, small_heldout):
+    """(noun metrics, verb metrics) of the shipped models on the small held-out set, recomputed
+    here through the inference code the nodes use (encoder, recurrence, vocabularies)."""
+    corpus = small_heldout
     chosen, seen = [], set()
     for clip in corpus.clips:  # the first clip of each scene
         if clip.scene not in seen:
@@ -78,5 +94,25 @@ def test_still_above_the_floor_on_a_small_heldout_set(models):
         verb_pos += [labels.verb_positives(models.verbs.words, words)] * len(verbs)
     nouns = top1_metrics("noun", torch.cat(noun_conf), torch.tensor(noun_pos), 0)
     verbs = top1_metrics("verb", torch.cat(verb_conf), torch.tensor(verb_pos), 0)
+    print("small held-out set: %s %s" % (nouns, verbs))
+    return nouns, verbs
+
+
+@needs_models
+@MISSED_TARGETS
+def test_still_above_the_floor_on_a_small_heldout_set(small_heldout_metrics):
+    nouns, verbs = small_heldout_metrics
     assert nouns["noun_top1"] >= FLOORS["noun_top1"], nouns
     assert verbs["verb_top1"] >= FLOORS["verb_top1"], verbs
+
+
+@needs_models
+def test_small_heldout_set_reproduces_the_recorded_metrics(models, small_heldout_metrics):
+    """A regression guard that can fail today: the shipped models, run through today's inference
+    code on fresh held-out clips, stay within REGRESSION_MARGIN of the metrics recorded when they
+    were trained (measured 2026-12-17 with one clip per scene: verb top-1 0.4658 against 0.4685
+    recorded, noun top-1 1.00 against 1.00)."""
+    nouns, verbs = small_heldout_metrics
+    recorded = models.manifest["metrics"]
+    for key, measured in (("noun_top1", nouns["noun_top1"]), ("verb_top1", verbs["verb_top1"])):
+        assert measured >= recorded[key] - REGRESSION_MARGIN, "%s %.4f, recorded %.4f" % (key, measured, recorded[key])
