@@ -12,22 +12,17 @@ import argparse
 import os
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
 import threading
 import time
 
+from bala.private_master import free_port, init_node_when_master_is_up
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 VIZ_TOPICS = ["/bala/overlay", "/bala/confidence_plot", "/bala/graph_markers"]
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def main():
@@ -71,14 +66,7 @@ def run(args, work):
     from bala.viz.images import to_bgr
 
     end = time.monotonic() + args.timeout
-    while True:
-        try:
-            rospy.init_node("demo_screenshot", anonymous=True)
-            break
-        except Exception:
-            if time.monotonic() > end:
-                raise
-            time.sleep(0.5)
+    init_node_when_master_is_up("demo_screenshot", timeout=args.timeout)
     learned, asked = set(), threading.Event()
     latest = {}
 

@@ -13,12 +13,13 @@ import argparse
 import os
 import random
 import shutil
-import socket
 import subprocess
 import sys
 import tempfile
 import threading
 import time
+
+from bala.private_master import free_port, init_node_when_master_is_up
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -33,12 +34,6 @@ WORDS = {
 # The story: (scene, seconds). Labels at the start teach the first two scenes; the rest is asked.
 STORY = [("wipe_table", 6), ("do_nothing", 6), ("wipe_table", 5), ("do_nothing", 5), ("open_door", 8),
          ("wipe_table", 4), ("take_phone", 9)]
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def main():
@@ -75,15 +70,7 @@ def run(args, work):
     from bala.srv import AskHuman, AskHumanResponse, Label
     from bala.viz.images import to_bgr
 
-    deadline = time.monotonic() + 60
-    while True:
-        try:
-            rospy.init_node("viz_screenshot", anonymous=True)
-            break
-        except Exception:
-            if time.monotonic() > deadline:
-                raise
-            time.sleep(0.5)
+    init_node_when_master_is_up("viz_screenshot")
     rospy.wait_for_service("/bala/label", timeout=90)
     rospy.wait_for_service("/bala/associate", timeout=90)
     label = rospy.ServiceProxy("/bala/label", Label)

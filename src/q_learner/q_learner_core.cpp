@@ -149,8 +149,7 @@ bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string
   demonstration_.reset();
   recent_.clear();
   novelty_.clearHistory();
-  policy_.clearStreak();
-  policy_.forgetConfirmation();
+  policy_.scenesChanged();
   path_ = path;
   store_.reset();
   if (path.empty()) {
@@ -473,8 +472,7 @@ Outcome QLearnerCore::label(const std::string& name, const TransferPriors& prior
   if (!commit(change.build(), &error)) return refuse("label not applied: the memory could not be saved: " + error);
   change.applyTo(this);
   novelty_.clearHistory();
-  policy_.clearStreak();
-  policy_.forgetConfirmation();
+  policy_.scenesChanged();
   (void)now_s;
   return done(known ? "reinforced '" + name + "' on the current window"
                     : "learned new scene '" + name + "' (column " + std::to_string(scenes_.size() - 1) + ")");
@@ -518,8 +516,7 @@ Outcome QLearnerCore::forget(const std::string& name, double now_s) {
   }
   if (demonstration_ && demonstration_->scene == name) demonstration_.reset();
   novelty_.clearHistory();
-  policy_.clearStreak();
-  policy_.forgetConfirmation();
+  policy_.scenesChanged();
   events_.push_back(SceneChange{SceneChange::kForgotten, name, {}});
   return done("forgot '" + name + "'" + note);
 }
@@ -543,8 +540,7 @@ Outcome QLearnerCore::reset(const std::string& confirm, double now_s) {
   if (pending_) resolveQuestion(now_s);
   demonstration_.reset();
   novelty_.clearHistory();
-  policy_.clearStreak();
-  policy_.forgetConfirmation();
+  policy_.scenesChanged();
   events_.push_back(SceneChange{SceneChange::kReset, "", {}});
   return done("erased " + std::to_string(erased) + " scenes" +
               (backup.empty() ? std::string() : "; the previous memory is kept in " + backup));

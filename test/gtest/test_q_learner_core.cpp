@@ -649,7 +649,7 @@ TEST(AskingPolicy, NoRepeatedQuestionAboutAJustConfirmedScene) {
   f.now_s = 11.5;
   EXPECT_TRUE(policy.step(f).ask) << "after repeat_cooldown_s the doubt is asked again";
   policy.noteConfirmed(0, f.now_s);
-  policy.forgetConfirmation();
+  policy.scenesChanged();
   EXPECT_TRUE(policy.step(f).ask) << "columns changed: the confirmation is forgotten";
 }
 

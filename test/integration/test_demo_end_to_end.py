@@ -19,13 +19,14 @@ import glob
 import json
 import os
 import signal
-import socket
 import sqlite3
 import subprocess
 import tempfile
 import time
 
 import pytest
+
+from bala.private_master import free_port
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 MODELS = os.environ.get("BALA_MODEL_DIR", os.path.join(ROOT, "models"))
@@ -39,12 +40,6 @@ paper_figure = pytest.mark.skipif(not STRICT, reason="paper-figure threshold, bo
 
 pytestmark = pytest.mark.skipif(not os.path.exists(os.path.join(MODELS, "manifest.json")),
                                 reason="no shipped model set in models/ yet (make pretrain)")
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("localhost", 0))
-        return s.getsockname()[1]
 
 
 def roslaunch(workdir, name, args, timeout_s):

@@ -76,14 +76,18 @@ class AskingPolicy {
   PolicyDecision step(const PolicyFrame& frame);
   // A question was answered, refused or expired at now_s: the cool-down starts.
   void questionResolved(double now_s);
-  // Starts over (the scenes changed under the policy).
+  // Drops the run of triggering frames (a question was resolved, or the policy waited).
   void clearStreak() { streak_ = 0; }
-  // A YES confirmed column at now_s (repeat_cooldown_s); forgetConfirmation when columns change.
+  // Starts over after the scenes changed under the policy: no streak, no recent confirmation.
+  void scenesChanged() {
+    clearStreak();
+    confirmed_column_ = -1;
+  }
+  // A YES confirmed column at now_s: no "Is this <column>?" for repeat_cooldown_s while it is on top.
   void noteConfirmed(int column, double now_s) {
     confirmed_column_ = column;
     confirmed_until_ = now_s + settings_.repeat_cooldown_s;
   }
-  void forgetConfirmation() { confirmed_column_ = -1; }
   double cooldownUntil() const { return cooldown_until_; }
 
   // The stopping rule, applied to a scene's record after an answer about it:
