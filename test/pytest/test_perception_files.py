@@ -112,6 +112,26 @@ def test_mismatched_shapes_and_format(tmp_path):
         model_files.load_cnn_file(path)
 
 
+@pytest.mark.parametrize("motion", [False, True])
+def test_lstm_file_round_trip(tmp_path, motion):
+    path = str(tmp_path / "lstm.pt")
+    model = lstm_module.VerbLSTM(motion=motion)
+    model.set_standardisation(torch.rand(4096), torch.rand(4096) + 0.5)
+    model_files.save_lstm(path, model, 12, "0" * 64)
+    loaded, window, feature_model = model_files.load_lstm_file(path)
+    assert loaded.motion == motion and window == 12 and feature_model == "0" * 64
+    assert all(torch.equal(a, b) for a, b in zip(model.state_dict().values(), loaded.state_dict().values()))
+    data = torch.load(path, weights_only=True)
+    data["motion"] = not motion  # the flag and the weights disagree: refused, naming the tensor
+    torch.save(data, path)
+    with pytest.raises(ModelFileError, match=r"mismatched: lstm.weight_ih_l0 has shape"):
+        model_files.load_lstm_file(path)
+    data["motion"] = "yes"
+    torch.save(data, path)
+    with pytest.raises(ModelFileError, match="mismatched: motion 'yes' is not true or false"):
+        model_files.load_lstm_file(path)
+
+
 def test_nan_weights_are_corrupt(tmp_path):
     path = str(tmp_path / "lstm.pt")
     model = lstm_module.VerbLSTM()

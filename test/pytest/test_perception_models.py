@@ -107,9 +107,10 @@ def test_determinism_under_a_seed():
     assert torch.equal(encoder.encode(batch), encoder.encode(batch))
 
 
-def test_lstm_shapes_and_recurrence_equals_lstm():
+@pytest.mark.parametrize("motion", [False, True])
+def test_lstm_shapes_and_recurrence_equals_lstm(motion):
     torch.manual_seed(2)
-    model = lstm_module.VerbLSTM().eval()
+    model = lstm_module.VerbLSTM(motion=motion).eval()
     model.set_standardisation(torch.rand(4096), torch.rand(4096) + 0.5)
     x = torch.rand(3, 7, 4096)
     with torch.no_grad():
@@ -121,9 +122,11 @@ def test_lstm_shapes_and_recurrence_equals_lstm():
     assert torch.allclose(fast, verbs, atol=1e-5)
 
 
-def test_window_streaming_equals_batch_windows():
+@pytest.mark.parametrize("motion", [False, True])
+def test_window_streaming_equals_batch_windows(motion):
     torch.manual_seed(3)
-    model = lstm_module.VerbLSTM().eval()
+    model = lstm_module.VerbLSTM(motion=motion).eval()
+    model.set_standardisation(torch.rand(4096), torch.rand(4096) + 0.5)
     recurrence = lstm_module.VerbRecurrence(model)
     sequence = torch.rand(9, 4096)
     window = lstm_module.VerbWindow(recurrence, 4)
@@ -149,9 +152,10 @@ def test_device_selection():
         set_threads(0)
 
 
-def test_training_path_equals_nn_lstm():
+@pytest.mark.parametrize("motion", [False, True])
+def test_training_path_equals_nn_lstm(motion):
     torch.manual_seed(6)
-    model = lstm_module.VerbLSTM(input_dropout=0.3)
+    model = lstm_module.VerbLSTM(input_dropout=0.3, motion=motion)
     model.set_standardisation(torch.rand(4096), torch.rand(4096) + 0.5)
     x = torch.rand(2, 5, 4096)
     model.eval()  # no dropout: the written-out recurrence equals torch's LSTM
@@ -162,3 +166,20 @@ def test_training_path_equals_nn_lstm():
     dropped = model._standardised(torch.ones(3, 4, 4096))
     assert torch.equal(dropped[:, 0] == 0, dropped[:, 3] == 0)
     assert 0.2 < (dropped == 0).float().mean() < 0.4
+
+
+def test_motion_input_sees_the_change_between_frames():
+    """A motion LSTM tells a sequence from its time reversal even where every frame's appearance
+    weight is zero: only the frame-to-frame change reaches it."""
+    torch.manual_seed(7)
+    model = lstm_module.VerbLSTM(motion=True).eval()
+    assert model.input_dim == 4096 and model.lstm.input_size == 8192
+    with torch.no_grad():
+        model.lstm.weight_ih_l0[:, :4096] = 0
+    rising = torch.linspace(0, 1, 6)[:, None] * torch.rand(1, 4096)
+    with torch.no_grad():
+        forward, backward = model.verb_vectors(torch.stack([rising, rising.flip(0)]))
+        constant = model.verb_vectors(rising[:1].expand(6, -1)[None])[0]
+        still = model.verb_vectors(torch.zeros(1, 6, 4096))[0]
+    assert not torch.allclose(forward, backward, atol=1e-3)
+    assert torch.allclose(constant, still, atol=1e-6)  # no change, no input

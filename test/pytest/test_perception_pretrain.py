@@ -128,3 +128,22 @@ def test_command_line(corpora, trained, tmp_path, capsys):
     assert manifest["commands"][0] == "export ..."
     assert manifest["files"]["cnn"]["sha256"] == first["files"]["cnn"]["sha256"]  # reused the finished stages
     assert pretrain.main(["--corpus", str(tmp_path / "none"), "--heldout", corpora[1], "--no-progress"]) == 2
+
+
+def test_cnn_corpus_and_motion_lstm(corpora, tmp_path):
+    """--cnn-corpus: the CNN learns from another corpus' frames (recorded in the manifest), the LSTM
+    from the pretraining corpus; --lstm-motion writes an LSTM that the model set loads as one."""
+    cnn_corpus = str(tmp_path / "cnn_corpus")
+    synthetic.write_corpus(cnn_corpus, seeds=range(10, 14), frames=4)
+    config = tiny_config(corpora, str(tmp_path), cnn_corpus=cnn_corpus, lstm_motion=True)
+    path, manifest = pretrain.run(config)
+    assert manifest["data"]["cnn"]["seed_range"] == [10, 13] and manifest["data"]["cnn"]["clips"] == 16
+    assert manifest["data"]["pretraining"]["seed_range"] == [0, 2]
+    assert manifest["lstm"]["motion"] is True and "change since the previous frame" in manifest["lstm"]["policy"]
+    pool = os.path.join(config.work, "cnn", "pool.u8")
+    assert os.path.getsize(pool) == 16 * 4 * 227 * 227 * 3  # every frame of the CNN corpus, none of the other
+    models = model_files.ModelSet(os.path.dirname(path))
+    assert models.lstm.motion and models.lstm.lstm.input_size == 2 * 4096
+    assert manifest["metrics"]["verb_top1"] >= manifest["metrics"]["verb_top1_majority_baseline"] + 0.25
+    with pytest.raises(pretrain.PretrainError, match="shares 8 clip ids with the CNN corpus"):
+        pretrain.Pretrainer(tiny_config(corpora, str(tmp_path / "b"), cnn_corpus=corpora[1]))

@@ -4,6 +4,16 @@ VerbLSTM: per-dimension standardisation of the 4096-d noun vector (mean and scal
 pretraining features, stored with the weights), then one LSTM layer of 80 units (torch's nn.LSTM,
 gate order i, f, g, o). The verb vector is the LSTM's hidden state after the last frame.
 
+Motion input (motion=True, `scripts/pretrain --lstm-motion`; off in the shipped set): each step's
+input is the frame's standardised noun vector x_t together with its change since the previous
+frame, [x_t, x_t - x_{t-1}] (zero change at a window's first frame), so the layer's input weight
+is [4H, 2 x 4096]; the node still feeds one 4096-d noun vector per frame. The two-stream idea
+(appearance + temporal difference) at the level of the CNN's output. Measured on 2026-12-17 on
+the features of the CNN shipped on 2026-12-13: a linear probe of window means gained from the
+late-minus-early difference (held-out verb top-1 0.44 -> 0.53), but the LSTM did not (0.486
+without, 0.458 with): it already sees every frame of the window, and the doubled input weight
+overfits the 440 training clips faster.
+
 Temporal policy (the node's and the offline tools'): a sliding window of the last W frames
 (W is trained with the model, `window` in lstm.pt; the paper's scene is ~100 frames at 10 Hz).
 Each new frame, the LSTM runs from a zero state over the W newest frames. This is what the LSTM
@@ -25,12 +35,13 @@ HIDDEN = 80
 
 
 class VerbLSTM(nn.Module):
-    def __init__(self, input_dim=INPUT_DIM, hidden=HIDDEN, input_dropout=0.0):
+    def __init__(self, input_dim=INPUT_DIM, hidden=HIDDEN, input_dropout=0.0, motion=False):
         super().__init__()
         self.register_buffer("input_mean", torch.zeros(input_dim))
         self.register_buffer("input_scale", torch.ones(input_dim))
         self.input_dropout = float(input_dropout)
-        self.lstm = nn.LSTM(input_dim, hidden, batch_first=True)
+        self.motion = bool(motion)
+        self.lstm = nn.LSTM(input_dim * (2 if self.motion else 1), hidden, batch_first=True)
 
     @property
     def hidden(self):
@@ -38,7 +49,15 @@ class VerbLSTM(nn.Module):
 
     @property
     def input_dim(self):
-        return self.lstm.input_size
+        """Per-frame input size (a noun vector), whether or not the motion input doubles the layer's."""
+        return self.input_mean.shape[0]
+
+    def _with_motion(self, x):
+        """[B, T, D] -> [B, T, 2D] = [x_t, x_t - x_{t-1}] with zero change at t = 0 (motion models only)."""
+        if not self.motion:
+            return x
+        change = torch.cat([torch.zeros_like(x[:, :1]), x[:, 1:] - x[:, :-1]], 1)
+        return torch.cat([x, change], 2)
 
     def standardise(self, x):
         return (x - self.input_mean) * self.input_scale
@@ -55,7 +74,7 @@ class VerbLSTM(nn.Module):
 
     def forward(self, x):
         """x: [B, T, 4096] noun vectors -> [B, T, 80] hidden states (the last one is the verb vector)."""
-        return self.lstm(self._standardised(x))[0]
+        return self.lstm(self._with_motion(self._standardised(x)))[0]
 
     def verb_vectors(self, x, standardised=False):
         """x: [B, T, 4096] -> [B, 80], the hidden state after the last frame; equal to forward(x)[:, -1].
@@ -65,7 +84,14 @@ class VerbLSTM(nn.Module):
         (nn.LSTM on the CPU does one per time step), then only the small recurrence loops."""
         x = self._standardised(x, standardised)
         lstm = self.lstm
-        projections = F.linear(x, lstm.weight_ih_l0, lstm.bias_ih_l0 + lstm.bias_hh_l0)
+        bias = lstm.bias_ih_l0 + lstm.bias_hh_l0
+        if self.motion:  # W [x, dx] = W_a x + W_m dx, without building the [B, T, 2D] input
+            dim = self.input_dim
+            change = F.linear(x, lstm.weight_ih_l0[:, dim:])
+            change = torch.cat([torch.zeros_like(change[:, :1]), change[:, 1:] - change[:, :-1]], 1)
+            projections = F.linear(x, lstm.weight_ih_l0[:, :dim], bias) + change
+        else:
+            projections = F.linear(x, lstm.weight_ih_l0, bias)
         h = x.new_zeros(x.shape[0], lstm.hidden_size)
         c = h
         for step in projections.unbind(1):  # unbind: one gradient buffer, not one per time step
@@ -87,16 +113,25 @@ class VerbRecurrence:
     """The LSTM split in two for fast inference: project() each frame once, recur() per window.
 
     recur() runs torch's fused LSTM kernel on the cached projections through an input weight that
-    is the identity (so no 4096-wide product is repeated); the result equals VerbLSTM's."""
+    is the identity (so no 4096-wide product is repeated); the result equals VerbLSTM's.
+
+    A motion model's projection of a frame is [W_a x_t + b, W_m x_t] (8H values); recur() turns a
+    window of them into the steps' inputs W_a x_t + b + W_m x_t - W_m x_{t-1} (no change at the
+    window's first frame), since W_m (x_t - x_{t-1}) = W_m x_t - W_m x_{t-1}."""
 
     def __init__(self, model, device=torch.device("cpu")):
         model = model.eval()
         hidden = model.hidden
+        self.motion = model.motion
         with torch.no_grad():
-            w_ih = model.lstm.weight_ih_l0 * model.input_scale[None, :]
-            self.w_proj = w_ih.to(device)  # [4H, D] standardisation folded in
-            self.b_proj = (model.lstm.bias_ih_l0 + model.lstm.bias_hh_l0
-                           - w_ih @ model.input_mean).to(device)
+            dim = model.input_dim
+            w_ih = model.lstm.weight_ih_l0[:, :dim] * model.input_scale[None, :]
+            b_proj = model.lstm.bias_ih_l0 + model.lstm.bias_hh_l0 - w_ih @ model.input_mean
+            if self.motion:  # the change of standardised vectors: the mean cancels, the scale stays
+                w_ih = torch.cat([w_ih, model.lstm.weight_ih_l0[:, dim:] * model.input_scale[None, :]])
+                b_proj = torch.cat([b_proj, torch.zeros_like(b_proj)])
+            self.w_proj = w_ih.to(device)  # [4H or 8H, D] standardisation folded in
+            self.b_proj = b_proj.to(device)
             recurrence = nn.LSTM(4 * hidden, hidden, batch_first=True)
             recurrence.weight_ih_l0.copy_(torch.eye(4 * hidden))
             recurrence.bias_ih_l0.zero_()
@@ -108,13 +143,21 @@ class VerbRecurrence:
 
     @torch.no_grad()
     def project(self, noun_vectors):
-        """[N, 4096] -> [N, 4H] input projections."""
+        """[N, 4096] -> [N, 4H] input projections ([N, 8H] for a motion model)."""
         return torch.addmm(self.b_proj, noun_vectors.to(self.device, torch.float32), self.w_proj.t())
+
+    def _steps(self, projections):
+        """[B, T, 4H or 8H] projections of a window -> [B, T, 4H] the steps' inputs."""
+        if not self.motion:
+            return projections
+        appearance, motion = projections.split(4 * self.hidden, 2)
+        change = torch.cat([torch.zeros_like(motion[:, :1]), motion[:, 1:] - motion[:, :-1]], 1)
+        return (appearance + change).contiguous()
 
     @torch.no_grad()
     def recur(self, projections):
-        """[B, T, 4H] -> [B, H] hidden state after the last step, from a zero state."""
-        return self.recurrence(projections)[0][:, -1]
+        """[B, T, 4H (8H)] -> [B, H] hidden state after the last step, from a zero state."""
+        return self.recurrence(self._steps(projections))[0][:, -1]
 
     @torch.no_grad()
     def windows(self, noun_vectors, window):

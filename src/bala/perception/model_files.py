@@ -4,7 +4,7 @@
                               variant and input normalisation, the LSTM window, data (corpora,
                               seed ranges), seed, commands, config, held-out metrics, timing
     MODEL_DIR/cnn.pt          {"format": "bala-cnn/1", variant, input_size, mean, std, state_dict}
-    MODEL_DIR/lstm.pt         {"format": "bala-lstm/1", input_dim, hidden, window, feature_model, state_dict}
+    MODEL_DIR/lstm.pt         {"format": "bala-lstm/1", input_dim, hidden, motion, window, feature_model, state_dict}
     MODEL_DIR/nouns.pt        {"format": "bala-vocabulary/1", kind "noun", words, prototypes, ...}
     MODEL_DIR/verbs.pt        the same for verbs
 
@@ -140,7 +140,7 @@ def load_cnn_file(path):
 
 def save_lstm(path, model, window, feature_model, dtype=torch.float32):
     return save_torch(path, {"format": LSTM_FORMAT, "input_dim": model.input_dim, "hidden": model.hidden,
-                             "window": int(window), "feature_model": feature_model,
+                             "motion": bool(model.motion), "window": int(window), "feature_model": feature_model,
                              "state_dict": _stored(model.state_dict(), dtype)})
 
 
@@ -154,7 +154,10 @@ def load_lstm_file(path):
     window = data.get("window")
     if not isinstance(window, int) or window < 1:
         raise ModelFileError(path, "mismatched: window %r is not a positive frame count" % (window,))
-    model = lstm_module.VerbLSTM()
+    motion = data.get("motion", False)  # files written before the motion input have no key
+    if not isinstance(motion, bool):
+        raise ModelFileError(path, "mismatched: motion %r is not true or false" % (motion,))
+    model = lstm_module.VerbLSTM(motion=motion)
     model.load_state_dict(_check_state(path, data.get("state_dict"), model.expected_shapes()))
     return model.eval(), window, str(data.get("feature_model", ""))
 

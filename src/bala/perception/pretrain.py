@@ -4,7 +4,14 @@ Stages (each one's results go to the work folder; a rerun resumes after the last
   1. cnn       the CNN with BN and a temporary multi-label noun head on a pool of frames per clip
                (labels: per-frame `visible` nouns, bala.perception.labels); one checkpoint per
                epoch; BN folded and the head dropped at the end. Skipped with --cnn-weights FILE
-               (an imported CNN, e.g. scripts/import_alexnet).
+               (an imported CNN, e.g. scripts/import_alexnet). --cnn-corpus DIR takes the
+               frames from another corpus (e.g. many clips at 1 frame/s: more rooms and people for
+               the same training time), so that the LSTM learns from noun vectors of clips the CNN
+               never saw, as at run time. Not the default: measured on 2026-12-17 (1320 clips,
+               seeds 1000-2319, 10 pool frames, 4 a clip an epoch, same steps) it gave held-out
+               verb top-1 0.403 against 0.486 with the shipped CNN (the default recipe, 440
+               clips), LSTM and vocabularies retrained the same way on the same corpus, although a
+               linear probe of window features preferred it (0.549 vs 0.530).
   2. features  the 4096-d noun vector of every frame of every clip (pretraining and held-out),
                computed once with the inference encoder and cached (float16, one file per clip).
   3. lstm      the LSTM on windows of W cached noun vectors, predicting the clip's caption verbs
@@ -65,6 +72,7 @@ class PretrainConfig:
     progress: bool = True
     variant: str = "bala"
     cnn_weights: str = ""  # an imported CNN file: skips stage 1
+    cnn_corpus: str = ""  # a corpus for the CNN's frames (default: the pretraining corpus)
     cnn_epochs: int = 4
     cnn_pool_per_clip: int = 24  # frames per clip kept for CNN training (spread over the clip)
     cnn_frames_per_clip: int = 12  # of those, frames per clip per epoch
@@ -82,6 +90,8 @@ class PretrainConfig:
     lstm_batch: int = 64
     lstm_lr: float = 2e-3
     lstm_input_dropout: float = 0.2
+    # Each LSTM step also sees the noun vector's change since the previous frame (bala.perception.lstm).
+    lstm_motion: bool = False
     min_word_clips: int = 2  # a caption word needs this many clips to become a class / vocabulary word
     vocab_frame_stride: int = 2  # noun prototypes from every n-th frame
     store_dtype: str = "float32"
@@ -90,13 +100,15 @@ class PretrainConfig:
     def stage_key(self, stage):
         """The settings a stage's results depend on (a resumed stage must match them)."""
         common = ["seed", "threads", "min_visible", "min_word_clips"]  # float sums depend on the thread count
-        fields = {"cnn": common + ["variant", "cnn_weights", "cnn_epochs", "cnn_pool_per_clip",
+        fields = {"cnn": common + ["variant", "cnn_weights", "cnn_corpus", "cnn_epochs", "cnn_pool_per_clip",
                                    "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "cnn_action_targets"],
-                  "lstm": common + ["variant", "cnn_weights", "cnn_epochs", "cnn_pool_per_clip", "cnn_action_targets",
-                                    "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "lstm_window", "lstm_epochs",
-                                    "lstm_windows_per_clip", "lstm_batch", "lstm_lr", "lstm_input_dropout",
-                                    "lstm_threads"]}[stage]
-        return {f: getattr(self, f) for f in fields}
+                  "lstm": common + ["variant", "cnn_weights", "cnn_corpus", "cnn_epochs", "cnn_pool_per_clip",
+                                    "cnn_action_targets", "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "lstm_window",
+                                    "lstm_epochs", "lstm_windows_per_clip", "lstm_batch", "lstm_lr",
+                                    "lstm_input_dropout", "lstm_threads", "lstm_motion"]}[stage]
+        # Options added later count only when set, so work folders written before them still resume.
+        optional = {"cnn_corpus": "", "lstm_motion": False}
+        return {f: getattr(self, f) for f in fields if optional.get(f, None) != getattr(self, f)}
 
 
 class PretrainError(RuntimeError):
@@ -157,13 +169,16 @@ class Pretrainer:
         self.config = config
         self.train = Corpus(config.corpus)
         self.heldout = Corpus(config.heldout)
+        self.cnn_corpus = Corpus(config.cnn_corpus) if config.cnn_corpus and not config.cnn_weights else self.train
         self._check_corpora()
         os.makedirs(config.work, exist_ok=True)
         self.timing = {}
         self.train_labels = CorpusLabels(self.train, config.progress)
         self.heldout_labels = CorpusLabels(self.heldout, config.progress)
+        self.cnn_labels = (self.train_labels if self.cnn_corpus is self.train
+                           else CorpusLabels(self.cnn_corpus, config.progress))
         self.noun_classes, self.noun_class_source = labels_module.cnn_classes(
-            self.train_labels.visibility, self.train_labels.words, config.min_word_clips)
+            self.cnn_labels.visibility, self.cnn_labels.words, config.min_word_clips)
         self.noun_words, self.noun_counts = labels_module.frequent_words(self.train_labels.words, "nouns",
                                                                          config.min_word_clips)
         self.verb_words, self.verb_counts = labels_module.frequent_words(self.train_labels.words, "verbs",
@@ -180,22 +195,33 @@ class Pretrainer:
         _log("%d pretraining clips, %d held-out clips; %d CNN noun classes (from %s), %d noun words, %d verbs"
              % (len(self.train.clips), len(self.heldout.clips), len(self.noun_classes), self.noun_class_source,
                 len(self.noun_words), len(self.verb_words)))
+        if self.cnn_corpus is not self.train:
+            _log("CNN frames from %s (%d clips)" % (self.cnn_corpus.root, len(self.cnn_corpus.clips)))
 
     # ------------------------------------------------------------ checks and bookkeeping
     def _check_corpora(self):
-        overlap = {c.id for c in self.train.clips} & {c.id for c in self.heldout.clips}
-        if overlap:
-            raise PretrainError("held-out corpus %s shares %d clip ids with the pretraining corpus (e.g. %s)"
-                                % (self.heldout.root, len(overlap), sorted(overlap)[0]))
-        a, b = self.train.seed_range, self.heldout.seed_range
-        if a and b and not (a[1] < b[0] or b[1] < a[0]):
-            raise PretrainError("seed ranges overlap: pretraining %s, held-out %s" % (a, b))
+        trained = [("pretraining", self.train)] + ([("CNN", self.cnn_corpus)] if self.cnn_corpus is not self.train
+                                                   else [])
+        for name, corpus in trained:
+            overlap = {c.id for c in corpus.clips} & {c.id for c in self.heldout.clips}
+            if overlap:
+                raise PretrainError("held-out corpus %s shares %d clip ids with the %s corpus (e.g. %s)"
+                                    % (self.heldout.root, len(overlap), name, sorted(overlap)[0]))
+            a, b = corpus.seed_range, self.heldout.seed_range
+            if a and b and not (a[1] < b[0] or b[1] < a[0]):
+                raise PretrainError("seed ranges overlap: %s %s, held-out %s" % (name, a, b))
+        if self.cnn_corpus is not self.train:
+            a, b = self.train.seed_range, self.cnn_corpus.seed_range
+            if a and b and not (a[1] < b[0] or b[1] < a[0]):
+                _log("warning: the CNN corpus' seeds %s overlap the pretraining corpus' %s (the LSTM then learns "
+                     "from rooms the CNN has seen)" % (b, a))
         for name, corpus, documented in (("pretraining", self.train, PRETRAIN_SEEDS),
+                                         ("CNN", self.cnn_corpus, PRETRAIN_SEEDS),
                                          ("held-out", self.heldout, HELDOUT_SEEDS)):
             r = corpus.seed_range
             if r and corpus.source == "standin" and not (documented[0] <= r[0] and r[1] <= documented[1]):
                 _log("warning: %s seeds %s are outside the documented range %s" % (name, r, documented))
-        for corpus in (self.train, self.heldout):
+        for corpus in (self.train, self.heldout, self.cnn_corpus):
             if (corpus.width, corpus.height) != (cnn_module.INPUT_SIZE, cnn_module.INPUT_SIZE):
                 raise PretrainError("%s: frames are %dx%d, the CNN takes %dx%d (re-export or re-import at 227)"
                                     % (corpus.index_path, corpus.width, corpus.height, cnn_module.INPUT_SIZE,
@@ -205,6 +231,8 @@ class Pretrainer:
         path = os.path.join(self.config.work, stage)
         os.makedirs(path, exist_ok=True)
         key = {"settings": self.config.stage_key(stage), "corpus": self.train.sha256()}
+        if self.cnn_corpus is not self.train:
+            key["cnn_corpus"] = self.cnn_corpus.sha256()
         key_path = os.path.join(path, "settings.json")
         if os.path.exists(key_path):
             with open(key_path) as stream:
@@ -236,7 +264,7 @@ class Pretrainer:
         labels_path = os.path.join(folder, "pool_labels.pt")
         size = cnn_module.INPUT_SIZE
         entries = []
-        for number, clip in enumerate(self.train.clips):
+        for number, clip in enumerate(self.cnn_corpus.clips):
             count = min(cfg.cnn_pool_per_clip, clip.frames)
             rng = _rng(cfg.seed, 1, number)
             edges = np.linspace(0, clip.frames, count + 1)
@@ -254,12 +282,12 @@ class Pretrainer:
         for number, frame in entries:
             by_clip.setdefault(number, []).append(frame)
         for number in tqdm(sorted(by_clip), desc="cnn frame pool", disable=not cfg.progress):
-            clip = self.train.clips[number]
-            frames = self.train.frames(clip)
+            clip = self.cnn_corpus.clips[number]
+            frames = self.cnn_corpus.frames(clip)
             for frame in by_clip[number]:
                 pool[row] = frames[frame]
-                target, mask = labels_module.cnn_targets(self.noun_classes, self.train_labels.visibility[number][frame],
-                                                         self.train_labels.words[number], cfg.min_visible,
+                target, mask = labels_module.cnn_targets(self.noun_classes, self.cnn_labels.visibility[number][frame],
+                                                         self.cnn_labels.words[number], cfg.min_visible,
                                                          self.cnn_action_verbs)
                 targets.append(target)
                 masks.append(mask)
@@ -337,7 +365,7 @@ class Pretrainer:
 
     def _pool_rows(self):
         rows, start = [], 0
-        for clip in self.train.clips:
+        for clip in self.cnn_corpus.clips:
             count = min(self.config.cnn_pool_per_clip, clip.frames)
             rows.append(list(range(start, start + count)))
             start += count
@@ -384,7 +412,7 @@ class Pretrainer:
         targets = torch.tensor([labels_module.verb_positives(self.verb_words, w) for w in self.train_labels.words],
                                dtype=torch.float32)
         _torch_seed(cfg.seed, 20)
-        model = lstm_module.VerbLSTM(input_dropout=cfg.lstm_input_dropout)
+        model = lstm_module.VerbLSTM(input_dropout=cfg.lstm_input_dropout, motion=cfg.lstm_motion)
         head = nn.Linear(model.hidden, len(self.verb_words))
         train = features["train"]
         total = sum(v.shape[0] for v in train)
@@ -534,10 +562,14 @@ class Pretrainer:
                     else "trained by bala.perception.pretrain (BN folded, noun head dropped)",
                     "training_classes": self.noun_classes, "training_labels": self.noun_class_source},
             "lstm": {"input_dim": lstm_module.INPUT_DIM, "hidden": lstm_module.HIDDEN, "window": cfg.lstm_window,
-                     "policy": "sliding window of the last `window` frames, from a zero state each frame",
+                     "motion": cfg.lstm_motion,
+                     "policy": "sliding window of the last `window` frames, from a zero state each frame"
+                               + (" (each step: the noun vector and its change since the previous frame)"
+                                  if cfg.lstm_motion else ""),
                      "training_classes": self.verb_words},
             "vocabularies": {"nouns": len(nouns), "verbs": len(verbs)},
             "data": {"pretraining": _corpus_record(self.train), "heldout": _corpus_record(self.heldout),
+                     "cnn": _corpus_record(self.cnn_corpus) if self.cnn_corpus is not self.train else None,
                      "seed_ranges": {"pretraining": list(PRETRAIN_SEEDS), "heldout": list(HELDOUT_SEEDS)}},
             "seed": cfg.seed,
             "config": {k: v for k, v in dataclasses.asdict(self.config).items() if k not in ("commands", "progress")},
@@ -638,6 +670,8 @@ def parse_args(argv=None):
     parser.add_argument("--no-progress", action="store_true", help="no progress bars")
     parser.add_argument("--variant", default=defaults.variant, choices=sorted(cnn_module.VARIANTS))
     parser.add_argument("--cnn-weights", default="", help="use this CNN file (e.g. from import_alexnet) instead of training")
+    parser.add_argument("--cnn-corpus", default="",
+                        help="train the CNN on this corpus' frames (default: the pretraining corpus)")
     parser.add_argument("--cnn-epochs", type=int, default=defaults.cnn_epochs)
     parser.add_argument("--cnn-pool-per-clip", type=int, default=defaults.cnn_pool_per_clip)
     parser.add_argument("--cnn-frames-per-clip", type=int, default=defaults.cnn_frames_per_clip)
@@ -651,6 +685,10 @@ def parse_args(argv=None):
     parser.add_argument("--lstm-windows-per-clip", type=int, default=defaults.lstm_windows_per_clip)
     parser.add_argument("--lstm-batch", type=int, default=defaults.lstm_batch)
     parser.add_argument("--lstm-lr", type=float, default=defaults.lstm_lr)
+    parser.add_argument("--lstm-input-dropout", type=float, default=defaults.lstm_input_dropout,
+                        help="fraction of noun-vector dimensions dropped per training window (default %(default)s)")
+    parser.add_argument("--lstm-motion", action="store_true",
+                        help="each LSTM step also sees the noun vector's change since the previous frame")
     parser.add_argument("--min-word-clips", type=int, default=defaults.min_word_clips)
     parser.add_argument("--store-dtype", default=defaults.store_dtype, choices=["float32", "float16"])
     parser.add_argument("--record-command", action="append", default=[],
@@ -659,13 +697,15 @@ def parse_args(argv=None):
     return PretrainConfig(corpus=args.corpus, heldout=args.heldout, out=args.out, work=args.work, name=args.name,
                           seed=args.seed, threads=args.threads, lstm_threads=args.lstm_threads,
                           progress=not args.no_progress, variant=args.variant,
-                          cnn_weights=args.cnn_weights, cnn_epochs=args.cnn_epochs,
+                          cnn_weights=args.cnn_weights, cnn_corpus=args.cnn_corpus, cnn_epochs=args.cnn_epochs,
                           cnn_pool_per_clip=args.cnn_pool_per_clip, cnn_frames_per_clip=args.cnn_frames_per_clip,
                           cnn_batch=args.cnn_batch, cnn_lr=args.cnn_lr, min_visible=args.min_visible,
                           cnn_action_targets=not args.no_cnn_action_targets,
                           lstm_window=args.window, lstm_epochs=args.lstm_epochs,
                           lstm_windows_per_clip=args.lstm_windows_per_clip, lstm_batch=args.lstm_batch,
-                          lstm_lr=args.lstm_lr, min_word_clips=args.min_word_clips, store_dtype=args.store_dtype,
+                          lstm_lr=args.lstm_lr, lstm_motion=args.lstm_motion,
+                          lstm_input_dropout=args.lstm_input_dropout, min_word_clips=args.min_word_clips,
+                          store_dtype=args.store_dtype,
                           commands=tuple(args.record_command))
 
 
