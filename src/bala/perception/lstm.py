@@ -10,7 +10,8 @@ frame, [x_t, x_t - x_{t-1}] (zero change at a window's first frame), so the laye
 is [4H, 2 x 4096]; the node still feeds one 4096-d noun vector per frame. The two-stream idea
 (appearance + temporal difference) at the level of the CNN's output. Measured on 2026-12-17 on
 the features of the CNN shipped on 2026-12-13: a linear probe of window means gained from the
-late-minus-early difference (held-out verb top-1 0.44 -> 0.53), but the LSTM did not (0.486
+late-minus-early difference (held-out verb top-1 0.436 -> 0.534, tools/verb_probe.py), but the
+LSTM did not (0.486
 without, 0.458 with): it already sees every frame of the window, and the doubled input weight
 overfits the 440 training clips faster.
 

@@ -10,8 +10,8 @@ Stages (each one's results go to the work folder; a rerun resumes after the last
                never saw, as at run time. Not the default: measured on 2026-12-17 (1320 clips,
                seeds 1000-2319, 10 pool frames, 4 a clip an epoch, same steps) it gave held-out
                verb top-1 0.403 against 0.486 with the shipped CNN (the default recipe, 440
-               clips), LSTM and vocabularies retrained the same way on the same corpus, although a
-               linear probe of window features preferred it (0.549 vs 0.530).
+               clips), LSTM and vocabularies retrained the same way on the same corpus; a linear
+               probe of window features (tools/verb_probe.py) scored the two alike (0.538, 0.534).
   2. features  the 4096-d noun vector of every frame of every clip (pretraining and held-out),
                computed once with the inference encoder and cached (float16, one file per clip).
   3. lstm      the LSTM on windows of W cached noun vectors, predicting the clip's caption verbs
