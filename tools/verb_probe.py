@@ -24,6 +24,7 @@ import torch.nn.functional as F
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "src"))
 from bala.perception import labels  # noqa: E402
+from bala.perception.pretrain import _cosine_lr  # noqa: E402
 from bala.perception.corpus import Corpus  # noqa: E402
 
 WINDOW = 40
@@ -101,7 +102,7 @@ def main(argv=None):
             chosen = [samples[i] for i in order[step * batch:(step + 1) * batch]]
             x = torch.stack([train[c][s:s + WINDOW] for c, s in chosen])
             for group in optimizer.param_groups:
-                group["lr"] = 2e-3 * 0.5 * (1 + math.cos(math.pi * (epoch * steps + step) / total))
+                group["lr"] = _cosine_lr(2e-3, epoch * steps + step, total)
             loss = F.binary_cross_entropy_with_logits(model(x), y_train[[c for c, _ in chosen]])
             optimizer.zero_grad()
             loss.backward()

@@ -11,9 +11,8 @@ is [4H, 2 x 4096]; the node still feeds one 4096-d noun vector per frame. The tw
 (appearance + temporal difference) at the level of the CNN's output. Measured on 2026-12-17 on
 the features of the CNN shipped on 2026-12-13: a linear probe of window means gained from the
 late-minus-early difference (held-out verb top-1 0.436 -> 0.534, tools/verb_probe.py), but the
-LSTM did not (0.486
-without, 0.458 with): it already sees every frame of the window, and the doubled input weight
-overfits the 440 training clips faster.
+LSTM did not (0.486 without, 0.458 with): it already sees every frame of the window, and the
+doubled input weight overfits the 440 training clips faster.
 
 Temporal policy (the node's and the offline tools'): a sliding window of the last W frames
 (W is trained with the model, `window` in lstm.pt; the paper's scene is ~100 frames at 10 Hz).
@@ -33,6 +32,13 @@ import torch.nn.functional as F
 
 INPUT_DIM = 4096
 HIDDEN = 80
+
+
+def frame_changes(x):
+    """[B, T, ...] -> the change since the previous step, x_t - x_{t-1}, zero at t = 0.
+
+    Linear, so it commutes with the input weight: W (x_t - x_{t-1}) = frame_changes(W x)_t."""
+    return torch.cat([torch.zeros_like(x[:, :1]), x[:, 1:] - x[:, :-1]], 1)
 
 
 class VerbLSTM(nn.Module):
@@ -57,8 +63,7 @@ class VerbLSTM(nn.Module):
         """[B, T, D] -> [B, T, 2D] = [x_t, x_t - x_{t-1}] with zero change at t = 0 (motion models only)."""
         if not self.motion:
             return x
-        change = torch.cat([torch.zeros_like(x[:, :1]), x[:, 1:] - x[:, :-1]], 1)
-        return torch.cat([x, change], 2)
+        return torch.cat([x, frame_changes(x)], 2)
 
     def standardise(self, x):
         return (x - self.input_mean) * self.input_scale
@@ -88,9 +93,8 @@ class VerbLSTM(nn.Module):
         bias = lstm.bias_ih_l0 + lstm.bias_hh_l0
         if self.motion:  # W [x, dx] = W_a x + W_m dx, without building the [B, T, 2D] input
             dim = self.input_dim
-            change = F.linear(x, lstm.weight_ih_l0[:, dim:])
-            change = torch.cat([torch.zeros_like(change[:, :1]), change[:, 1:] - change[:, :-1]], 1)
-            projections = F.linear(x, lstm.weight_ih_l0[:, :dim], bias) + change
+            projections = (F.linear(x, lstm.weight_ih_l0[:, :dim], bias)
+                           + frame_changes(F.linear(x, lstm.weight_ih_l0[:, dim:])))
         else:
             projections = F.linear(x, lstm.weight_ih_l0, bias)
         h = x.new_zeros(x.shape[0], lstm.hidden_size)
@@ -152,8 +156,7 @@ class VerbRecurrence:
         if not self.motion:
             return projections
         appearance, motion = projections.split(4 * self.hidden, 2)
-        change = torch.cat([torch.zeros_like(motion[:, :1]), motion[:, 1:] - motion[:, :-1]], 1)
-        return (appearance + change).contiguous()
+        return (appearance + frame_changes(motion)).contiguous()
 
     @torch.no_grad()
     def recur(self, projections):

@@ -119,6 +119,11 @@ def _log(message):
     print("pretrain: %s" % message, file=sys.stderr, flush=True)
 
 
+def _seed_ranges_overlap(a, b):
+    """Two inclusive [first, last] seed ranges share a seed (a missing range shares none)."""
+    return bool(a and b and not (a[1] < b[0] or b[1] < a[0]))
+
+
 def _rng(*key):
     return np.random.default_rng([int(k) for k in key])
 
@@ -175,8 +180,8 @@ class Pretrainer:
         self.timing = {}
         self.train_labels = CorpusLabels(self.train, config.progress)
         self.heldout_labels = CorpusLabels(self.heldout, config.progress)
-        self.cnn_labels = (self.train_labels if self.cnn_corpus is self.train
-                           else CorpusLabels(self.cnn_corpus, config.progress))
+        self.cnn_labels = (CorpusLabels(self.cnn_corpus, config.progress) if self.separate_cnn_corpus
+                           else self.train_labels)
         self.noun_classes, self.noun_class_source = labels_module.cnn_classes(
             self.cnn_labels.visibility, self.cnn_labels.words, config.min_word_clips)
         self.noun_words, self.noun_counts = labels_module.frequent_words(self.train_labels.words, "nouns",
@@ -195,33 +200,34 @@ class Pretrainer:
         _log("%d pretraining clips, %d held-out clips; %d CNN noun classes (from %s), %d noun words, %d verbs"
              % (len(self.train.clips), len(self.heldout.clips), len(self.noun_classes), self.noun_class_source,
                 len(self.noun_words), len(self.verb_words)))
-        if self.cnn_corpus is not self.train:
+        if self.separate_cnn_corpus:
             _log("CNN frames from %s (%d clips)" % (self.cnn_corpus.root, len(self.cnn_corpus.clips)))
 
     # ------------------------------------------------------------ checks and bookkeeping
+    @property
+    def separate_cnn_corpus(self):
+        """The CNN learns from its own corpus (--cnn-corpus), not the pretraining one."""
+        return self.cnn_corpus is not self.train
+
     def _check_corpora(self):
-        trained = [("pretraining", self.train)] + ([("CNN", self.cnn_corpus)] if self.cnn_corpus is not self.train
-                                                   else [])
-        for name, corpus in trained:
+        trained = [("pretraining", self.train, PRETRAIN_SEEDS)]
+        if self.separate_cnn_corpus:
+            trained.append(("CNN", self.cnn_corpus, PRETRAIN_SEEDS))
+            if _seed_ranges_overlap(self.train.seed_range, self.cnn_corpus.seed_range):
+                _log("warning: the CNN corpus' seeds %s overlap the pretraining corpus' %s (the LSTM then learns "
+                     "from rooms the CNN has seen)" % (self.cnn_corpus.seed_range, self.train.seed_range))
+        for name, corpus, _ in trained:
             overlap = {c.id for c in corpus.clips} & {c.id for c in self.heldout.clips}
             if overlap:
                 raise PretrainError("held-out corpus %s shares %d clip ids with the %s corpus (e.g. %s)"
                                     % (self.heldout.root, len(overlap), name, sorted(overlap)[0]))
-            a, b = corpus.seed_range, self.heldout.seed_range
-            if a and b and not (a[1] < b[0] or b[1] < a[0]):
-                raise PretrainError("seed ranges overlap: %s %s, held-out %s" % (name, a, b))
-        if self.cnn_corpus is not self.train:
-            a, b = self.train.seed_range, self.cnn_corpus.seed_range
-            if a and b and not (a[1] < b[0] or b[1] < a[0]):
-                _log("warning: the CNN corpus' seeds %s overlap the pretraining corpus' %s (the LSTM then learns "
-                     "from rooms the CNN has seen)" % (b, a))
-        for name, corpus, documented in (("pretraining", self.train, PRETRAIN_SEEDS),
-                                         ("CNN", self.cnn_corpus, PRETRAIN_SEEDS),
-                                         ("held-out", self.heldout, HELDOUT_SEEDS)):
+            if _seed_ranges_overlap(corpus.seed_range, self.heldout.seed_range):
+                raise PretrainError("seed ranges overlap: %s %s, held-out %s"
+                                    % (name, corpus.seed_range, self.heldout.seed_range))
+        for name, corpus, documented in trained + [("held-out", self.heldout, HELDOUT_SEEDS)]:
             r = corpus.seed_range
             if r and corpus.source == "standin" and not (documented[0] <= r[0] and r[1] <= documented[1]):
                 _log("warning: %s seeds %s are outside the documented range %s" % (name, r, documented))
-        for corpus in (self.train, self.heldout, self.cnn_corpus):
             if (corpus.width, corpus.height) != (cnn_module.INPUT_SIZE, cnn_module.INPUT_SIZE):
                 raise PretrainError("%s: frames are %dx%d, the CNN takes %dx%d (re-export or re-import at 227)"
                                     % (corpus.index_path, corpus.width, corpus.height, cnn_module.INPUT_SIZE,
@@ -231,7 +237,7 @@ class Pretrainer:
         path = os.path.join(self.config.work, stage)
         os.makedirs(path, exist_ok=True)
         key = {"settings": self.config.stage_key(stage), "corpus": self.train.sha256()}
-        if self.cnn_corpus is not self.train:
+        if self.separate_cnn_corpus:
             key["cnn_corpus"] = self.cnn_corpus.sha256()
         key_path = os.path.join(path, "settings.json")
         if os.path.exists(key_path):
@@ -569,7 +575,7 @@ class Pretrainer:
                      "training_classes": self.verb_words},
             "vocabularies": {"nouns": len(nouns), "verbs": len(verbs)},
             "data": {"pretraining": _corpus_record(self.train), "heldout": _corpus_record(self.heldout),
-                     "cnn": _corpus_record(self.cnn_corpus) if self.cnn_corpus is not self.train else None,
+                     "cnn": _corpus_record(self.cnn_corpus) if self.separate_cnn_corpus else None,
                      "seed_ranges": {"pretraining": list(PRETRAIN_SEEDS), "heldout": list(HELDOUT_SEEDS)}},
             "seed": cfg.seed,
             "config": {k: v for k, v in dataclasses.asdict(self.config).items() if k not in ("commands", "progress")},
