@@ -25,7 +25,8 @@ publish_queue_size: 10
 # trained with (lstm.pt, recorded in the manifest). Default: 0.
 window: 0
 
-# Seconds between two frames' stamps above which the window is cleared (frames were lost).
+# Seconds between two frames' stamps above which the window and the running baseline are
+# cleared (frames were lost).
 # A stamp older than the previous one (a looped bag) also clears it. Default: 1.0.
 max_gap: 1.0
 

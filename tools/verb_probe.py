@@ -52,6 +52,22 @@ class Probe(nn.Module):
         return self.head(self.dropout(features))
 
 
+def subtract_baseline(x, kind, ema_frames):
+    """[T, D] noun vectors -> the same minus a per-clip baseline (what stays still in view)."""
+    if kind == "none":
+        return x
+    if kind == "clip-mean":
+        return x - x.mean(0)
+    if kind == "first":
+        return x - x[:1]
+    rate = 1.0 / ema_frames
+    baseline, out = x[0].clone(), torch.empty_like(x)
+    for t in range(x.shape[0]):
+        baseline.mul_(1 - rate).add_(x[t], alpha=rate)
+        out[t] = x[t] - baseline
+    return out
+
+
 def top1(model, vectors, targets, every):
     model.eval()
     hits = count = 0
@@ -72,6 +88,11 @@ def main(argv=None):
     parser.add_argument("--train-corpus", default="data/corpus/pretrain")
     parser.add_argument("--train-step", type=int, default=1, help="use every n-th training clip")
     parser.add_argument("--heldout-corpus", default="data/corpus/heldout")
+    parser.add_argument("--baseline", choices=["none", "clip-mean", "first", "ema"], default="none",
+                        help="subtract from each noun vector its clip's mean (not causal: an upper bound), "
+                             "its clip's first frame, or a running mean (--ema-frames)")
+    parser.add_argument("--ema-frames", type=float, default=100.0,
+                        help="time constant of the running mean, frames (default %(default)s)")
     parser.add_argument("--epochs", type=int, default=24)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--threads", type=int, default=1)
@@ -80,6 +101,8 @@ def main(argv=None):
     train, train_verbs = load(args.features, args.train_split, args.train_corpus, args.train_step)
     heldout, heldout_verbs = load(args.features, "heldout", args.heldout_corpus)
     words = sorted({v for s in train_verbs + heldout_verbs for v in s})
+    train = [subtract_baseline(x, args.baseline, args.ema_frames) for x in train]
+    heldout = [subtract_baseline(x, args.baseline, args.ema_frames) for x in heldout]
     stacked = torch.cat(train)
     mean, std = stacked.mean(0), stacked.std(0).clamp(min=1e-3)
     train = [(x - mean) / std for x in train]
@@ -107,6 +130,7 @@ def main(argv=None):
             optimizer.zero_grad()
             loss.backward()
             optimizer.step()
+    print("baseline %s: " % args.baseline, end="")
     print("probe %s: %d training clips, %d held-out clips, %d verbs: held-out verb top-1 %.4f, training %.4f"
           % (args.probe, len(train), len(heldout), len(words), top1(model, heldout, y_heldout, 2),
              top1(model, train[::4], y_train[::4], 4)))

@@ -112,14 +112,15 @@ def test_mismatched_shapes_and_format(tmp_path):
         model_files.load_cnn_file(path)
 
 
-@pytest.mark.parametrize("motion", [False, True])
-def test_lstm_file_round_trip(tmp_path, motion):
+@pytest.mark.parametrize("motion,baseline", [(False, 0), (True, 0), (False, 100)])
+def test_lstm_file_round_trip(tmp_path, motion, baseline):
     path = str(tmp_path / "lstm.pt")
-    model = lstm_module.VerbLSTM(motion=motion)
+    model = lstm_module.VerbLSTM(motion=motion, baseline_frames=baseline)
     model.set_standardisation(torch.rand(4096), torch.rand(4096) + 0.5)
     model_files.save_lstm(path, model, 12, "0" * 64)
     loaded, window, feature_model = model_files.load_lstm_file(path)
     assert loaded.motion == motion and window == 12 and feature_model == "0" * 64
+    assert loaded.baseline_frames == baseline
     assert all(torch.equal(a, b) for a, b in zip(model.state_dict().values(), loaded.state_dict().values()))
     data = torch.load(path, weights_only=True)
     data["motion"] = not motion  # the flag and the weights disagree: refused, naming the tensor
@@ -130,6 +131,15 @@ def test_lstm_file_round_trip(tmp_path, motion):
     torch.save(data, path)
     with pytest.raises(ModelFileError, match="mismatched: motion 'yes' is not true or false"):
         model_files.load_lstm_file(path)
+    data["motion"] = motion
+    for bad in (-3, "100", True):
+        data["baseline_frames"] = bad
+        torch.save(data, path)
+        with pytest.raises(ModelFileError, match="mismatched: baseline_frames .* is not a frame count >= 0"):
+            model_files.load_lstm_file(path)
+    del data["baseline_frames"]  # a file from before the option: no baseline
+    torch.save(data, path)
+    assert model_files.load_lstm_file(path)[0].baseline_frames == 0
 
 
 def test_nan_weights_are_corrupt(tmp_path):

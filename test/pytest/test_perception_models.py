@@ -48,6 +48,29 @@ def test_normalisation_is_documented_imagenet_convention():
     assert cnn_module.normalise(rgb)[0, 0, 0, 0] > cnn_module.normalise(rgb)[0, 1, 0, 0]
 
 
+def test_colour_jitter():
+    """Strength 0 is the identity; a hue turn keeps grey grey and the brightness (Y) of any colour;
+    a dropped colour makes R = G = B; the matrices come from the generator alone."""
+    frames = np.random.default_rng(0).integers(0, 256, (3, 5, 5, 3), dtype=np.uint8)
+    identity = cnn_module.colour_jitter_matrices(np.random.default_rng(1), 3, 0.0)
+    assert np.allclose(identity, np.eye(3), atol=1e-6)
+    assert torch.allclose(cnn_module.normalise_jittered(frames, identity), cnn_module.normalise(frames), atol=1e-5)
+    m = cnn_module.colour_jitter_matrices(np.random.default_rng(2), 64, 1.0)
+    assert m.shape == (64, 3, 3) and m.dtype == np.float32
+    assert np.array_equal(m, cnn_module.colour_jitter_matrices(np.random.default_rng(2), 64, 1.0))
+    assert not np.allclose(m, m[:1])  # per-image transforms
+    grey = m @ np.ones(3)
+    assert np.allclose(grey, grey[:, :1], atol=1e-5)  # grey stays grey (only its brightness scales)
+    luma = np.array([0.299, 0.587, 0.114])
+    brightness = grey[:, 0]
+    colour = np.array([0.8, 0.2, 0.1])
+    assert np.allclose((m @ colour) @ luma, brightness * (colour @ luma), atol=1e-5)
+    dropped = [i for i in range(64) if np.linalg.matrix_rank(m[i], tol=1e-4) == 1]
+    assert dropped and all(np.allclose(m[i] @ colour, (m[i] @ colour)[0], atol=1e-5) for i in dropped)
+    x = cnn_module.normalise_jittered(np.full((1, 2, 2, 3), 255, np.uint8), np.eye(3, dtype=np.float32)[None] * 2)
+    assert torch.allclose(x, cnn_module.normalise(np.full((1, 2, 2, 3), 255, np.uint8)))  # clipped to white
+
+
 def test_backends_agree():
     torch.manual_seed(0)
     cnn = cnn_module.NounCNN().eval()
@@ -107,10 +130,13 @@ def test_determinism_under_a_seed():
     assert torch.equal(encoder.encode(batch), encoder.encode(batch))
 
 
-@pytest.mark.parametrize("motion", [False, True])
-def test_lstm_shapes_and_recurrence_equals_lstm(motion):
+INPUTS = [(False, 0), (True, 0), (False, 5), (True, 5)]  # (motion, baseline_frames)
+
+
+@pytest.mark.parametrize("motion,baseline", INPUTS)
+def test_lstm_shapes_and_recurrence_equals_lstm(motion, baseline):
     torch.manual_seed(2)
-    model = lstm_module.VerbLSTM(motion=motion).eval()
+    model = lstm_module.VerbLSTM(motion=motion, baseline_frames=baseline).eval()
     model.set_standardisation(torch.rand(4096), torch.rand(4096) + 0.5)
     x = torch.rand(3, 7, 4096)
     with torch.no_grad():
@@ -118,14 +144,17 @@ def test_lstm_shapes_and_recurrence_equals_lstm(motion):
         verbs = model.verb_vectors(x)
     assert hidden.shape == (3, 7, 80) and verbs.shape == (3, 80) and verbs.dtype == torch.float32
     recurrence = lstm_module.VerbRecurrence(model)
-    fast = recurrence.recur(torch.stack([recurrence.project(s) for s in x]))
+    fast = recurrence.recur(torch.stack([recurrence.baselined(recurrence.project(s)) for s in x]))
     assert torch.allclose(fast, verbs, atol=1e-5)
 
 
-@pytest.mark.parametrize("motion", [False, True])
-def test_window_streaming_equals_batch_windows(motion):
+@pytest.mark.parametrize("motion,baseline", INPUTS)
+def test_window_streaming_equals_batch_windows(motion, baseline):
+    """The node's streaming windows equal the offline windows of the same sequence, and the
+    training path on windows cut from the sequence prepared once (a running baseline runs from
+    the sequence's first frame, not each window's)."""
     torch.manual_seed(3)
-    model = lstm_module.VerbLSTM(motion=motion).eval()
+    model = lstm_module.VerbLSTM(motion=motion, baseline_frames=baseline).eval()
     model.set_standardisation(torch.rand(4096), torch.rand(4096) + 0.5)
     recurrence = lstm_module.VerbRecurrence(model)
     sequence = torch.rand(9, 4096)
@@ -136,10 +165,30 @@ def test_window_streaming_equals_batch_windows(motion):
     assert batch.shape == (6, 80)
     for i, s in enumerate(streamed[3:]):
         with torch.no_grad():
-            direct = model.verb_vectors(sequence[i:i + 4][None])[0]
+            direct = model.verb_vectors(model.standardise(sequence)[i:i + 4][None], standardised=True)[0]
         assert torch.allclose(s, batch[i], atol=1e-5) and torch.allclose(s, direct, atol=1e-5)
     window.reset()
     assert len(window) == 0 and window.push(sequence[0]) is None
+    again = [window.push(v) for v in sequence[1:]]  # after a reset the baseline starts afresh
+    assert torch.allclose(again[-1], batch[-1], atol=1e-5)
+
+
+def test_running_baseline():
+    """b_0 = x_0, b_t = (1 - 1/tau) b_{t-1} + x_t / tau; a still view gives zero input; tau = 1
+    keeps nothing; 0 means no baseline."""
+    x = torch.rand(2, 6, 3)
+    b = lstm_module.running_baseline(x, 4)
+    assert torch.allclose(b[:, 0], x[:, 0])
+    for t in range(1, 6):
+        assert torch.allclose(b[:, t], 0.75 * b[:, t - 1] + 0.25 * x[:, t], atol=1e-6)
+    still = torch.rand(1, 1, 3).expand(1, 5, 3)
+    assert torch.allclose(lstm_module.subtract_running_baseline(still, 10), torch.zeros(1, 5, 3), atol=1e-6)
+    assert torch.allclose(lstm_module.subtract_running_baseline(x, 1), torch.zeros_like(x), atol=1e-6)
+    assert lstm_module.subtract_running_baseline(x, 0) is x
+    with pytest.raises(ValueError, match="whole number of frames"):
+        lstm_module.VerbLSTM(baseline_frames=2.5)
+    with pytest.raises(ValueError, match="whole number of frames"):
+        lstm_module.VerbLSTM(baseline_frames=-1)
 
 
 def test_device_selection():
@@ -152,10 +201,10 @@ def test_device_selection():
         set_threads(0)
 
 
-@pytest.mark.parametrize("motion", [False, True])
-def test_training_path_equals_nn_lstm(motion):
+@pytest.mark.parametrize("motion,baseline", INPUTS)
+def test_training_path_equals_nn_lstm(motion, baseline):
     torch.manual_seed(6)
-    model = lstm_module.VerbLSTM(input_dropout=0.3, motion=motion)
+    model = lstm_module.VerbLSTM(input_dropout=0.3, motion=motion, baseline_frames=baseline)
     model.set_standardisation(torch.rand(4096), torch.rand(4096) + 0.5)
     x = torch.rand(2, 5, 4096)
     model.eval()  # no dropout: the written-out recurrence equals torch's LSTM

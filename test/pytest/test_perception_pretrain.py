@@ -147,3 +147,18 @@ def test_cnn_corpus_and_motion_lstm(corpora, tmp_path):
     assert manifest["metrics"]["verb_top1"] >= manifest["metrics"]["verb_top1_majority_baseline"] + 0.25
     with pytest.raises(pretrain.PretrainError, match="shares 8 clip ids with the CNN corpus"):
         pretrain.Pretrainer(tiny_config(corpora, str(tmp_path / "b"), cnn_corpus=corpora[1]))
+
+
+def test_cnn_colour_jitter(corpora, trained, tmp_path):
+    """--cnn-colour-jitter changes what the CNN learns (other weights than without), is recorded in
+    the manifest's config and repeats bit for bit under the seed."""
+    runs = []
+    for name in ("a", "b"):
+        path, manifest = pretrain.run(tiny_config(corpora, str(tmp_path / name), cnn_colour_jitter=0.5,
+                                                  lstm_epochs=2))
+        runs.append((path, manifest))
+    assert runs[0][1]["config"]["cnn_colour_jitter"] == 0.5
+    sha = {name: m["files"]["cnn"]["sha256"] for name, (_, m) in zip("ab", runs)}
+    assert sha["a"] == sha["b"]
+    assert sha["a"] != trained[2]["files"]["cnn"]["sha256"]
+    assert trained[2]["config"]["cnn_colour_jitter"] == 0.0

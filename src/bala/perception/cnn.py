@@ -123,6 +123,43 @@ def conv_flops(variant="bala", size=INPUT_SIZE):
     return flops
 
 
+# RGB -> YIQ: Y is brightness, (I, Q) the chroma plane, so a rotation of (I, Q) turns the hue.
+_RGB_TO_YIQ = np.array([[0.299, 0.587, 0.114], [0.596, -0.274, -0.322], [0.211, -0.523, 0.312]])
+_YIQ_TO_RGB = np.linalg.inv(_RGB_TO_YIQ)
+
+
+def colour_jitter_matrices(rng, count, strength):
+    """`count` random 3x3 RGB -> RGB colour transforms (float32 [count, 3, 3]) for training.
+
+    Each turns the hue by up to +-180 deg x strength, scales the saturation by 1 +- 0.5 x strength
+    and the brightness by 1 +- 0.3 x strength, and with probability 0.2 x strength drops the
+    colour altogether. Hue, saturation and brightness are linear in RGB through YIQ, so one
+    matrix per image does all three. Why: a person's shirt and trousers take any hue per clip
+    (config/variations.yaml), and with a few clips per scene a CNN can tell scenes apart by who
+    performs them rather than by what is done."""
+    strength = float(strength)
+    angle = rng.uniform(-np.pi, np.pi, count) * strength
+    saturation = rng.uniform(1 - 0.5 * strength, 1 + 0.5 * strength, count)
+    saturation[rng.random(count) < 0.2 * strength] = 0.0
+    brightness = rng.uniform(1 - 0.3 * strength, 1 + 0.3 * strength, count)
+    matrices = np.zeros((count, 3, 3))
+    for i in range(count):
+        c, s = np.cos(angle[i]) * saturation[i], np.sin(angle[i]) * saturation[i]
+        chroma = np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+        matrices[i] = brightness[i] * (_YIQ_TO_RGB @ chroma @ _RGB_TO_YIQ)
+    return matrices.astype(np.float32)
+
+
+def normalise_jittered(frames, matrices):
+    """uint8 [N, H, W, 3] RGB and [N, 3, 3] colour transforms -> normalised float32 [N, 3, H, W]
+    (channels_last), as normalise() of the transformed frames, clipped to the displayable range."""
+    x = torch.from_numpy(np.ascontiguousarray(frames)).float().div_(255.0)  # [N, H, W, 3]
+    x = torch.einsum("nhwc,ndc->nhwd", x, torch.from_numpy(matrices)).clamp_(0.0, 1.0)
+    mean = torch.tensor(MEAN).view(1, 1, 1, 3)
+    std = torch.tensor(STD).view(1, 1, 1, 3)
+    return ((x - mean) / std).permute(0, 3, 1, 2)
+
+
 def normalise(frames, device=torch.device("cpu")):
     """uint8 [N, H, W, 3] RGB (numpy or tensor) -> float32 [N, 3, H, W], channels_last in memory.
 

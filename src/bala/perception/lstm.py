@@ -14,6 +14,19 @@ late-minus-early difference (held-out verb top-1 0.436 -> 0.534, tools/verb_prob
 LSTM did not (0.486 without, 0.458 with): it already sees every frame of the window, and the
 doubled input weight overfits the 440 training clips faster.
 
+Running baseline (baseline_frames=tau > 0, `scripts/pretrain --lstm-baseline-frames`): the LSTM
+sees each noun vector minus a running mean of the stream's noun vectors,
+    d_t = x_t - b_t,   b_0 = x_0,   b_t = (1 - 1/tau) b_{t-1} + x_t / tau,
+i.e. what changed in view against what has stayed there over the last ~tau frames. Why: most of
+a noun vector is the room (furniture, light, camera pose), which differs from clip to clip
+around the same scenes, while the person's action is the part that changes; with the room in
+the input the LSTM learned the training rooms (verb top-1 0.99 on its own clips against 0.47 on
+new ones). Measured on 2026-12-18 with a linear probe of window features (tools/verb_probe.py):
+held-out verb top-1 0.521 -> 0.676 with tau = 100 frames (10 s). The baseline runs over the whole
+stream (a clip from its first frame offline, the live stream since the last reset), not per window.
+It costs no extra large product: the projection is linear, so W d_t = W x_t - (running mean of
+W x)_t, kept in the 4H-wide projection space.
+
 Temporal policy (the node's and the offline tools'): a sliding window of the last W frames
 (W is trained with the model, `window` in lstm.pt; the paper's scene is ~100 frames at 10 Hz).
 Each new frame, the LSTM runs from a zero state over the W newest frames. This is what the LSTM
@@ -34,6 +47,25 @@ INPUT_DIM = 4096
 HIDDEN = 80
 
 
+def running_baseline(x, frames):
+    """[..., T, D] -> the running mean b_t of the docstring over T (b_0 = x_0), float32."""
+    rate = 1.0 / float(frames)
+    x = x.float()
+    out = torch.empty_like(x)
+    baseline = x[..., 0, :].clone()
+    for t in range(x.shape[-2]):
+        baseline.mul_(1.0 - rate).add_(x[..., t, :], alpha=rate)
+        out[..., t, :] = baseline
+    return out
+
+
+def subtract_running_baseline(x, frames):
+    """[..., T, D] -> x_t - b_t (unchanged when frames is 0: no baseline)."""
+    if not frames:
+        return x
+    return x.float() - running_baseline(x, frames)
+
+
 def frame_changes(x):
     """[B, T, ...] -> the change since the previous step, x_t - x_{t-1}, zero at t = 0.
 
@@ -42,8 +74,12 @@ def frame_changes(x):
 
 
 class VerbLSTM(nn.Module):
-    def __init__(self, input_dim=INPUT_DIM, hidden=HIDDEN, input_dropout=0.0, motion=False):
+    def __init__(self, input_dim=INPUT_DIM, hidden=HIDDEN, input_dropout=0.0, motion=False, baseline_frames=0):
         super().__init__()
+        if int(baseline_frames) != baseline_frames or baseline_frames < 0:
+            raise ValueError("baseline_frames must be a whole number of frames >= 0 (0: no running baseline), "
+                             "got %r" % (baseline_frames,))
+        self.baseline_frames = int(baseline_frames)
         self.register_buffer("input_mean", torch.zeros(input_dim))
         self.register_buffer("input_scale", torch.ones(input_dim))
         self.input_dropout = float(input_dropout)
@@ -66,7 +102,9 @@ class VerbLSTM(nn.Module):
         return torch.cat([x, frame_changes(x)], 2)
 
     def standardise(self, x):
-        return (x - self.input_mean) * self.input_scale
+        """Noun vectors [..., T, 4096] of one sequence each -> the LSTM's input (before dropout):
+        minus the running baseline (when the model has one), then standardised."""
+        return (subtract_running_baseline(x, self.baseline_frames) - self.input_mean) * self.input_scale
 
     def _standardised(self, x, already=False):
         if not already:
@@ -79,12 +117,14 @@ class VerbLSTM(nn.Module):
         return x
 
     def forward(self, x):
-        """x: [B, T, 4096] noun vectors -> [B, T, 80] hidden states (the last one is the verb vector)."""
+        """x: [B, T, 4096] noun vectors -> [B, T, 80] hidden states (the last one is the verb vector).
+        A running baseline starts at each sequence's first frame."""
         return self.lstm(self._with_motion(self._standardised(x)))[0]
 
     def verb_vectors(self, x, standardised=False):
         """x: [B, T, 4096] -> [B, 80], the hidden state after the last frame; equal to forward(x)[:, -1].
-        standardised: x went through standardise() already (pretraining does it once, not per batch).
+        standardised: x went through standardise() already (pretraining does it once per clip, so that
+        a window's running baseline starts at its clip's first frame, as at run time).
 
         Written out for training speed: the input projection of all frames is one matrix product
         (nn.LSTM on the CPU does one per time step), then only the small recurrence loops."""
@@ -122,12 +162,16 @@ class VerbRecurrence:
 
     A motion model's projection of a frame is [W_a x_t + b, W_m x_t] (8H values); recur() turns a
     window of them into the steps' inputs W_a x_t + b + W_m x_t - W_m x_{t-1} (no change at the
-    window's first frame), since W_m (x_t - x_{t-1}) = W_m x_t - W_m x_{t-1}."""
+    window's first frame), since W_m (x_t - x_{t-1}) = W_m x_t - W_m x_{t-1}.
+
+    With a running baseline, baselined() turns a sequence's projections p_t into those of
+    x_t - b_t: p_t - (running mean of p)_t + b, because the running mean's weights sum to one."""
 
     def __init__(self, model, device=torch.device("cpu")):
         model = model.eval()
         hidden = model.hidden
         self.motion = model.motion
+        self.baseline_frames = model.baseline_frames
         with torch.no_grad():
             dim = model.input_dim
             w_ih = model.lstm.weight_ih_l0[:, :dim] * model.input_scale[None, :]
@@ -151,6 +195,13 @@ class VerbRecurrence:
         """[N, 4096] -> [N, 4H] input projections ([N, 8H] for a motion model)."""
         return torch.addmm(self.b_proj, noun_vectors.to(self.device, torch.float32), self.w_proj.t())
 
+    def baselined(self, projections):
+        """[T, 4H (8H)] projections of consecutive frames from a sequence's start -> those of the
+        frames minus their running baseline (unchanged without one)."""
+        if not self.baseline_frames:
+            return projections
+        return projections - running_baseline(projections, self.baseline_frames) + self.b_proj
+
     def _steps(self, projections):
         """[B, T, 4H or 8H] projections of a window -> [B, T, 4H] the steps' inputs."""
         if not self.motion:
@@ -165,8 +216,9 @@ class VerbRecurrence:
 
     @torch.no_grad()
     def windows(self, noun_vectors, window):
-        """Every full window of one sequence: [T, 4096] -> [T - W + 1, H] verb vectors (batched)."""
-        projections = self.project(noun_vectors)
+        """Every full window of one sequence: [T, 4096] -> [T - W + 1, H] verb vectors (batched).
+        A running baseline starts at the sequence's first frame."""
+        projections = self.baselined(self.project(noun_vectors))
         count = projections.shape[0] - window + 1
         if count <= 0:
             return torch.zeros(0, self.hidden)
@@ -176,7 +228,8 @@ class VerbRecurrence:
 
 class VerbWindow:
     """Streaming state of the sliding-window policy: push one noun vector, get the verb vector
-    once W frames are in the window (None before)."""
+    once W frames are in the window (None before). The running baseline (if the model has one)
+    goes on over the whole stream until reset()."""
 
     def __init__(self, recurrence, window):
         if window < 1:
@@ -184,15 +237,25 @@ class VerbWindow:
         self.recurrence = recurrence
         self.window = int(window)
         self.projections = collections.deque(maxlen=self.window)
+        self.baseline = None  # running mean of the projections (models with a baseline)
 
     def __len__(self):
         return len(self.projections)
 
     def reset(self):
         self.projections.clear()
+        self.baseline = None
 
     def push(self, noun_vector):
-        self.projections.append(self.recurrence.project(noun_vector.reshape(1, -1))[0])
+        projection = self.recurrence.project(noun_vector.reshape(1, -1))[0]
+        frames = self.recurrence.baseline_frames
+        if frames:
+            if self.baseline is None:
+                self.baseline = projection.clone()
+            else:
+                self.baseline.mul_(1.0 - 1.0 / frames).add_(projection, alpha=1.0 / frames)
+            projection = projection - self.baseline + self.recurrence.b_proj
+        self.projections.append(projection)
         if len(self.projections) < self.window:
             return None
         return self.recurrence.recur(torch.stack(tuple(self.projections)).unsqueeze(0))[0].cpu()

@@ -140,7 +140,8 @@ def load_cnn_file(path):
 
 def save_lstm(path, model, window, feature_model, dtype=torch.float32):
     return save_torch(path, {"format": LSTM_FORMAT, "input_dim": model.input_dim, "hidden": model.hidden,
-                             "motion": bool(model.motion), "window": int(window), "feature_model": feature_model,
+                             "motion": bool(model.motion), "baseline_frames": int(model.baseline_frames),
+                             "window": int(window), "feature_model": feature_model,
                              "state_dict": _stored(model.state_dict(), dtype)})
 
 
@@ -157,7 +158,11 @@ def load_lstm_file(path):
     motion = data.get("motion", False)  # files written before the motion input have no key
     if not isinstance(motion, bool):
         raise ModelFileError(path, "mismatched: motion %r is not true or false" % (motion,))
-    model = lstm_module.VerbLSTM(motion=motion)
+    baseline_frames = data.get("baseline_frames", 0)  # none before the running baseline
+    # An int: torch 1.13's weights_only loader refuses Python floats.
+    if isinstance(baseline_frames, bool) or not isinstance(baseline_frames, int) or baseline_frames < 0:
+        raise ModelFileError(path, "mismatched: baseline_frames %r is not a frame count >= 0" % (baseline_frames,))
+    model = lstm_module.VerbLSTM(motion=motion, baseline_frames=baseline_frames)
     model.load_state_dict(_check_state(path, data.get("state_dict"), model.expected_shapes()))
     return model.eval(), window, str(data.get("feature_model", ""))
 

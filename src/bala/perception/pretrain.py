@@ -78,6 +78,8 @@ class PretrainConfig:
     cnn_frames_per_clip: int = 12  # of those, frames per clip per epoch
     cnn_batch: int = 32
     cnn_lr: float = 1e-3
+    # Colour augmentation of the CNN's training frames (cnn.colour_jitter_matrices), 0 = none.
+    cnn_colour_jitter: float = 0.0
     min_visible: float = 0.002  # a noun counts as in view from this fraction of the image's pixels
     # The CNN's temporary head also predicts the clip's caption verbs per frame (labels.cnn_targets):
     # with objects in view alone, the head taught the CNN nearly nothing that tells scenes apart
@@ -92,6 +94,11 @@ class PretrainConfig:
     lstm_input_dropout: float = 0.2
     # Each LSTM step also sees the noun vector's change since the previous frame (bala.perception.lstm).
     lstm_motion: bool = False
+    # The LSTM sees each noun vector minus the running mean of its clip's (stream's) noun vectors,
+    # with this time constant in frames; 0 = the vectors as they are (bala.perception.lstm).
+    # Measured on 2026-12-18 (held-out verb top-1, the same CNN and corpora): 0.405 without,
+    # 0.679 with 100 frames; with the CNN shipped on 2026-12-13 0.486, 0.687 (100), 0.646 (200).
+    lstm_baseline_frames: int = 100
     min_word_clips: int = 2  # a caption word needs this many clips to become a class / vocabulary word
     vocab_frame_stride: int = 2  # noun prototypes from every n-th frame
     store_dtype: str = "float32"
@@ -101,13 +108,15 @@ class PretrainConfig:
         """The settings a stage's results depend on (a resumed stage must match them)."""
         common = ["seed", "threads", "min_visible", "min_word_clips"]  # float sums depend on the thread count
         fields = {"cnn": common + ["variant", "cnn_weights", "cnn_corpus", "cnn_epochs", "cnn_pool_per_clip",
-                                   "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "cnn_action_targets"],
+                                   "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "cnn_action_targets", "cnn_colour_jitter"],
                   "lstm": common + ["variant", "cnn_weights", "cnn_corpus", "cnn_epochs", "cnn_pool_per_clip",
-                                    "cnn_action_targets", "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "lstm_window",
+                                    "cnn_action_targets", "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "cnn_colour_jitter",
+                                    "lstm_window",
                                     "lstm_epochs", "lstm_windows_per_clip", "lstm_batch", "lstm_lr",
-                                    "lstm_input_dropout", "lstm_threads", "lstm_motion"]}[stage]
+                                    "lstm_input_dropout", "lstm_threads", "lstm_motion",
+                                    "lstm_baseline_frames"]}[stage]
         # Options added later count only when set, so work folders written before them still resume.
-        optional = {"cnn_corpus": "", "lstm_motion": False}
+        optional = {"cnn_corpus": "", "lstm_motion": False, "cnn_colour_jitter": 0.0, "lstm_baseline_frames": 0}
         return {f: getattr(self, f) for f in fields if optional.get(f, None) != getattr(self, f)}
 
 
@@ -347,7 +356,12 @@ class Pretrainer:
                 rows = chosen[step * cfg.cnn_batch:(step + 1) * cfg.cnn_batch]
                 batch = np.stack([pool[r][:, ::-1] if f else pool[r] for r, f in
                                   zip(rows, flips[step * cfg.cnn_batch:(step + 1) * cfg.cnn_batch])])
-                x = cnn_module.normalise(batch).contiguous(memory_format=torch.channels_last)
+                if cfg.cnn_colour_jitter > 0:
+                    x = cnn_module.normalise_jittered(batch, cnn_module.colour_jitter_matrices(
+                        rng, len(batch), cfg.cnn_colour_jitter))
+                else:
+                    x = cnn_module.normalise(batch)
+                x = x.contiguous(memory_format=torch.channels_last)
                 y, m = targets[rows], masks[rows]
                 global_step = (epoch - 1) * steps_per_epoch + step
                 for group in optimizer.param_groups:
@@ -418,20 +432,24 @@ class Pretrainer:
         targets = torch.tensor([labels_module.verb_positives(self.verb_words, w) for w in self.train_labels.words],
                                dtype=torch.float32)
         _torch_seed(cfg.seed, 20)
-        model = lstm_module.VerbLSTM(input_dropout=cfg.lstm_input_dropout, motion=cfg.lstm_motion)
+        model = lstm_module.VerbLSTM(input_dropout=cfg.lstm_input_dropout, motion=cfg.lstm_motion,
+                                     baseline_frames=cfg.lstm_baseline_frames)
         head = nn.Linear(model.hidden, len(self.verb_words))
-        train = features["train"]
+        # Each clip's running baseline from its first frame, before the windows are cut from it.
+        train = [lstm_module.subtract_running_baseline(v, cfg.lstm_baseline_frames) for v in features["train"]]
         total = sum(v.shape[0] for v in train)
         mean = sum(v.double().sum(0) for v in train) / total
         var = sum(((v.double() - mean) ** 2).sum(0) for v in train) / total
         model.set_standardisation(mean.float(), var.sqrt().float())
         # Standardised once here instead of in every batch; float16 like the cache unless a value
         # would not fit (a near-constant dimension with an outlier).
+        model.baseline_frames = 0  # subtracted above already
         standardised = []
         for vectors in train:
             vectors = model.standardise(vectors.float())
             standardised.append(vectors.half() if vectors.abs().max() < 6e4 else vectors)
         train = standardised
+        model.baseline_frames = int(cfg.lstm_baseline_frames)
         if os.path.exists(final):
             model.load_state_dict(torch.load(final, weights_only=True))
             _log("lstm: done before (%s)" % final)
@@ -568,8 +586,10 @@ class Pretrainer:
                     else "trained by bala.perception.pretrain (BN folded, noun head dropped)",
                     "training_classes": self.noun_classes, "training_labels": self.noun_class_source},
             "lstm": {"input_dim": lstm_module.INPUT_DIM, "hidden": lstm_module.HIDDEN, "window": cfg.lstm_window,
-                     "motion": cfg.lstm_motion,
+                     "motion": cfg.lstm_motion, "baseline_frames": cfg.lstm_baseline_frames,
                      "policy": "sliding window of the last `window` frames, from a zero state each frame"
+                               + ((", each noun vector minus its running mean over the stream (time constant "
+                                   "%d frames)" % cfg.lstm_baseline_frames) if cfg.lstm_baseline_frames else "")
                                + (" (each step: the noun vector and its change since the previous frame)"
                                   if cfg.lstm_motion else ""),
                      "training_classes": self.verb_words},
@@ -683,6 +703,8 @@ def parse_args(argv=None):
     parser.add_argument("--cnn-frames-per-clip", type=int, default=defaults.cnn_frames_per_clip)
     parser.add_argument("--cnn-batch", type=int, default=defaults.cnn_batch)
     parser.add_argument("--cnn-lr", type=float, default=defaults.cnn_lr)
+    parser.add_argument("--cnn-colour-jitter", type=float, default=defaults.cnn_colour_jitter,
+                        help="colour augmentation of the CNN's training frames, 0-1 (default %(default)s: none)")
     parser.add_argument("--min-visible", type=float, default=defaults.min_visible)
     parser.add_argument("--no-cnn-action-targets", action="store_true",
                         help="train the CNN's temporary head on nouns in view only (no caption verbs)")
@@ -695,6 +717,9 @@ def parse_args(argv=None):
                         help="fraction of noun-vector dimensions dropped per training window (default %(default)s)")
     parser.add_argument("--lstm-motion", action="store_true",
                         help="each LSTM step also sees the noun vector's change since the previous frame")
+    parser.add_argument("--lstm-baseline-frames", type=int, default=defaults.lstm_baseline_frames,
+                        help="the LSTM sees noun vectors minus their running mean over about this many frames "
+                             "(default %(default)s; 0: none)")
     parser.add_argument("--min-word-clips", type=int, default=defaults.min_word_clips)
     parser.add_argument("--store-dtype", default=defaults.store_dtype, choices=["float32", "float16"])
     parser.add_argument("--record-command", action="append", default=[],
@@ -705,11 +730,13 @@ def parse_args(argv=None):
                           progress=not args.no_progress, variant=args.variant,
                           cnn_weights=args.cnn_weights, cnn_corpus=args.cnn_corpus, cnn_epochs=args.cnn_epochs,
                           cnn_pool_per_clip=args.cnn_pool_per_clip, cnn_frames_per_clip=args.cnn_frames_per_clip,
-                          cnn_batch=args.cnn_batch, cnn_lr=args.cnn_lr, min_visible=args.min_visible,
+                          cnn_batch=args.cnn_batch, cnn_lr=args.cnn_lr,
+                          cnn_colour_jitter=args.cnn_colour_jitter, min_visible=args.min_visible,
                           cnn_action_targets=not args.no_cnn_action_targets,
                           lstm_window=args.window, lstm_epochs=args.lstm_epochs,
                           lstm_windows_per_clip=args.lstm_windows_per_clip, lstm_batch=args.lstm_batch,
                           lstm_lr=args.lstm_lr, lstm_motion=args.lstm_motion,
+                          lstm_baseline_frames=args.lstm_baseline_frames,
                           lstm_input_dropout=args.lstm_input_dropout, min_word_clips=args.min_word_clips,
                           store_dtype=args.store_dtype,
                           commands=tuple(args.record_command))
