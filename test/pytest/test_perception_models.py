@@ -173,6 +173,20 @@ def test_window_streaming_equals_batch_windows(motion, baseline):
     assert torch.allclose(again[-1], batch[-1], atol=1e-5)
 
 
+def test_run_in_frames_feed_the_baseline_only():
+    """windows(x, W, run_in=r): the windows of x alone, with a baseline that ran over r first,
+    as in a stream where x follows r; equal to the windows of [r, x] that end inside x."""
+    torch.manual_seed(4)
+    model = lstm_module.VerbLSTM(baseline_frames=6).eval()
+    recurrence = lstm_module.VerbRecurrence(model)
+    before, sequence = torch.rand(5, 4096), torch.rand(8, 4096)
+    joined = recurrence.windows(torch.cat([before, sequence]), 4)
+    assert torch.allclose(recurrence.windows(sequence, 4, run_in=before), joined[5:], atol=1e-5)
+    assert not torch.allclose(recurrence.windows(sequence, 4), joined[5:], atol=1e-3)
+    plain = lstm_module.VerbRecurrence(lstm_module.VerbLSTM().eval())  # no baseline: run-in ignored
+    assert torch.equal(plain.windows(sequence, 4, run_in=before), plain.windows(sequence, 4))
+
+
 def test_running_baseline():
     """b_0 = x_0, b_t = (1 - 1/tau) b_{t-1} + x_t / tau; a still view gives zero input; tau = 1
     keeps nothing; 0 means no baseline."""

@@ -7,6 +7,9 @@ import shutil
 
 import pytest
 
+import torch
+
+from bala.perception import lstm as lstm_module
 from bala.perception import model_files, pretrain, synthetic
 from bala.perception.corpus import Corpus
 
@@ -162,3 +165,25 @@ def test_cnn_colour_jitter(corpora, trained, tmp_path):
     assert sha["a"] == sha["b"]
     assert sha["a"] != trained[2]["files"]["cnn"]["sha256"]
     assert trained[2]["config"]["cnn_colour_jitter"] == 0.0
+
+
+def test_stream_starts(corpora, trained, tmp_path):
+    """With a running baseline, each training clip also comes after the end of another clip; the
+    held-out metrics then include the stream case (each clip after another held-out clip), and
+    without stream starts the LSTM differs."""
+    assert trained[2]["config"]["lstm_stream_starts"] and trained[2]["lstm"]["baseline_frames"] == 30
+    assert "verb_stream_top1" in trained[2]["metrics"]
+    config = tiny_config(corpora, str(tmp_path), lstm_stream_starts=False, lstm_epochs=2)
+    trainer = pretrain.Pretrainer(config)
+    clips = [torch.rand(6, 3), torch.rand(7, 3)]
+    sequences, clip_of = trainer._baselined_sequences(clips, 4, True, 23)
+    assert clip_of == [0, 0, 1, 1] and [len(x) for x in sequences] == [6, 6, 7, 7]
+    assert torch.allclose(sequences[0], lstm_module.subtract_running_baseline(clips[0], 4))
+    ran_in = lstm_module.subtract_running_baseline(torch.cat([clips[1][-4:], clips[0]]), 4)[4:]
+    assert torch.allclose(sequences[1], ran_in)  # the only other clip ran in first
+    assert trainer._baselined_sequences(clips, 0, True, 23) == (clips, [0, 1])
+    without = pretrain.run(config)[1]
+    with_starts = pretrain.run(dataclasses.replace(config, work=str(tmp_path / "work2"), out=str(tmp_path / "m2"),
+                                                   lstm_stream_starts=True))[1]
+    assert without["files"]["cnn"]["sha256"] == with_starts["files"]["cnn"]["sha256"]
+    assert without["files"]["lstm"]["sha256"] != with_starts["files"]["lstm"]["sha256"]

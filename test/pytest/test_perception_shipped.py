@@ -38,10 +38,10 @@ def test_shipped_models_load_and_fit_the_budget(models):
     assert models.manifest["commands"], "the manifest must say how the models were made"
 
 
-# Known gap, kept visible rather than hidden: the shipped set (make pretrain, 2026-12-13) records
-# verb_top1 0.4685 against the 0.85 target (issue 5 is open; README "Perception"). strict: once a
+# Known gap, kept visible rather than hidden: the shipped set (make pretrain, 2026-12-18) records
+# verb_top1 0.6812 against the 0.85 target (issue 5 is open; README "Perception"). strict: once a
 # retrained model set meets the targets this XPASSes and fails, so the marker must be removed.
-MISSED_TARGETS = pytest.mark.xfail(strict=True, reason="shipped models: held-out verb top-1 0.4685 < 0.85 (issue 5)")
+MISSED_TARGETS = pytest.mark.xfail(strict=True, reason="shipped models: held-out verb top-1 0.6812 < 0.85 (issue 5)")
 
 
 @needs_models
@@ -110,7 +110,7 @@ def test_still_above_the_floor_on_a_small_heldout_set(small_heldout_metrics):
 def test_small_heldout_set_reproduces_the_recorded_metrics(models, small_heldout_metrics):
     """A regression guard that can fail today: the shipped models, run through today's inference
     code on fresh held-out clips, stay within REGRESSION_MARGIN of the metrics recorded when they
-    were trained (measured 2026-12-17 with one clip per scene: verb top-1 0.4658 against 0.4685
+    were trained (measured 2026-12-18 with one clip per scene: verb top-1 0.7557 against 0.6812
     recorded, noun top-1 1.00 against 1.00)."""
     nouns, verbs = small_heldout_metrics
     recorded = models.manifest["metrics"]

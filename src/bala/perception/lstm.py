@@ -22,8 +22,10 @@ a noun vector is the room (furniture, light, camera pose), which differs from cl
 around the same scenes, while the person's action is the part that changes; with the room in
 the input the LSTM learned the training rooms (verb top-1 0.99 on its own clips against 0.47 on
 new ones). Measured on 2026-12-18 with a linear probe of window features (tools/verb_probe.py):
-held-out verb top-1 0.521 -> 0.676 with tau = 100 frames (10 s). The baseline runs over the whole
-stream (a clip from its first frame offline, the live stream since the last reset), not per window.
+held-out verb top-1 0.521 -> 0.676 with tau = 100 frames (10 s); the LSTM itself 0.405 -> 0.68
+(the shipped set: tau = 30 frames, trained on stream starts too, bala.perception.pretrain). The
+baseline runs over the whole stream (a clip from its first frame offline, or after run_in frames
+of what came before; the live stream since the last reset), not per window.
 It costs no extra large product: the projection is linear, so W d_t = W x_t - (running mean of
 W x)_t, kept in the 4H-wide projection space.
 
@@ -215,10 +217,14 @@ class VerbRecurrence:
         return self.recurrence(self._steps(projections))[0][:, -1]
 
     @torch.no_grad()
-    def windows(self, noun_vectors, window):
+    def windows(self, noun_vectors, window, run_in=None):
         """Every full window of one sequence: [T, 4096] -> [T - W + 1, H] verb vectors (batched).
-        A running baseline starts at the sequence's first frame."""
-        projections = self.baselined(self.project(noun_vectors))
+        A running baseline starts at the sequence's first frame, or at run_in's ([R, 4096]: frames
+        seen before the sequence, which feed the baseline only)."""
+        if run_in is not None and len(run_in) and self.baseline_frames:
+            projections = self.baselined(self.project(torch.cat([run_in, noun_vectors])))[len(run_in):]
+        else:
+            projections = self.baselined(self.project(noun_vectors))
         count = projections.shape[0] - window + 1
         if count <= 0:
             return torch.zeros(0, self.hidden)

@@ -96,9 +96,16 @@ class PretrainConfig:
     lstm_motion: bool = False
     # The LSTM sees each noun vector minus the running mean of its clip's (stream's) noun vectors,
     # with this time constant in frames; 0 = the vectors as they are (bala.perception.lstm).
-    # Measured on 2026-12-18 (held-out verb top-1, the same CNN and corpora): 0.405 without,
-    # 0.679 with 100 frames; with the CNN shipped on 2026-12-13 0.486, 0.687 (100), 0.646 (200).
-    lstm_baseline_frames: int = 100
+    # Measured on 2026-12-18 (held-out verb top-1, the same CNN and corpora; README "The shipped
+    # model set"): 0.405 without; 0.679 with 100 frames from each clip's own start only; with
+    # stream starts 0.681 (30 frames), 0.635 (50), 0.610 (100).
+    lstm_baseline_frames: int = 30
+    # With a running baseline, each training clip also comes as a stream's clip: its baseline run
+    # in over the end of another clip first, as in a live stream, where scenes follow each other
+    # (measured on 2026-12-18: an LSTM trained on baselines from each clip's own start, 100
+    # frames, scored 0.679 that way but 0.264 after another clip; with stream starts and 30
+    # frames 0.681 and 0.531).
+    lstm_stream_starts: bool = True
     min_word_clips: int = 2  # a caption word needs this many clips to become a class / vocabulary word
     vocab_frame_stride: int = 2  # noun prototypes from every n-th frame
     store_dtype: str = "float32"
@@ -114,9 +121,10 @@ class PretrainConfig:
                                     "lstm_window",
                                     "lstm_epochs", "lstm_windows_per_clip", "lstm_batch", "lstm_lr",
                                     "lstm_input_dropout", "lstm_threads", "lstm_motion",
-                                    "lstm_baseline_frames"]}[stage]
+                                    "lstm_baseline_frames", "lstm_stream_starts"]}[stage]
         # Options added later count only when set, so work folders written before them still resume.
-        optional = {"cnn_corpus": "", "lstm_motion": False, "cnn_colour_jitter": 0.0, "lstm_baseline_frames": 0}
+        optional = {"cnn_corpus": "", "lstm_motion": False, "cnn_colour_jitter": 0.0, "lstm_baseline_frames": 0,
+                    "lstm_stream_starts": False}
         return {f: getattr(self, f) for f in fields if optional.get(f, None) != getattr(self, f)}
 
 
@@ -156,6 +164,12 @@ def _restore_optimizer(optimizer, state):
     full = optimizer.state_dict()
     full["state"] = state
     optimizer.load_state_dict(full)
+
+
+def _another(rng, count, index):
+    """A uniformly drawn index in range(count) other than `index` (count >= 2)."""
+    other = int(rng.integers(count - 1))
+    return other + (other >= index)
 
 
 def _cosine_lr(base, step, total):
@@ -435,8 +449,10 @@ class Pretrainer:
         model = lstm_module.VerbLSTM(input_dropout=cfg.lstm_input_dropout, motion=cfg.lstm_motion,
                                      baseline_frames=cfg.lstm_baseline_frames)
         head = nn.Linear(model.hidden, len(self.verb_words))
-        # Each clip's running baseline from its first frame, before the windows are cut from it.
-        train = [lstm_module.subtract_running_baseline(v, cfg.lstm_baseline_frames) for v in features["train"]]
+        # Each clip's running baseline from its first frame, before the windows are cut from it,
+        # and (lstm_stream_starts) once more after the last baseline_frames frames of another clip.
+        train, clip_of = self._baselined_sequences(features["train"], cfg.lstm_baseline_frames,
+                                                   cfg.lstm_baseline_frames and cfg.lstm_stream_starts, 23)
         total = sum(v.shape[0] for v in train)
         mean = sum(v.double().sum(0) for v in train) / total
         var = sum(((v.double() - mean) ** 2).sum(0) for v in train) / total
@@ -458,7 +474,7 @@ class Pretrainer:
         _log("lstm: " + set_threads(cfg.lstm_threads))
         parameters = list(model.parameters()) + list(head.parameters())
         optimizer = torch.optim.AdamW(parameters, lr=cfg.lstm_lr, weight_decay=1e-4)
-        per_epoch = len(train) * cfg.lstm_windows_per_clip
+        per_epoch = len(features["train"]) * cfg.lstm_windows_per_clip
         steps_per_epoch = math.ceil(per_epoch / cfg.lstm_batch)
         total_steps = steps_per_epoch * cfg.lstm_epochs
         start_epoch = self._latest_epoch(folder, cfg.lstm_epochs)
@@ -472,15 +488,19 @@ class Pretrainer:
         for epoch in bar:
             rng = _rng(cfg.seed, 21, epoch)
             _torch_seed(cfg.seed, 22, epoch)
-            samples = [(c, int(rng.integers(0, train[c].shape[0] - window + 1)))
-                       for c in range(len(train)) for _ in range(cfg.lstm_windows_per_clip)]
+            versions = len(train) // len(features["train"])  # sequences per clip (1, or 2 with stream starts)
+            samples = []
+            for c in range(len(features["train"])):
+                for _ in range(cfg.lstm_windows_per_clip):
+                    v = c * versions + (int(rng.integers(versions)) if versions > 1 else 0)
+                    samples.append((v, int(rng.integers(0, train[v].shape[0] - window + 1))))
             order = rng.permutation(len(samples))
             model.train()
             losses = []
             for step in range(steps_per_epoch):
                 chosen = [samples[i] for i in order[step * cfg.lstm_batch:(step + 1) * cfg.lstm_batch]]
                 x = torch.stack([train[c][s:s + window].float() for c, s in chosen])
-                y = targets[[c for c, _ in chosen]]
+                y = targets[[clip_of[v] for v, _ in chosen]]
                 global_step = (epoch - 1) * steps_per_epoch + step
                 for group in optimizer.param_groups:
                     group["lr"] = _cosine_lr(cfg.lstm_lr, global_step, total_steps)
@@ -503,6 +523,24 @@ class Pretrainer:
         return model.eval()
 
     # ------------------------------------------------------------ stage 4: vocabularies
+    def _baselined_sequences(self, clips, frames, stream_starts, stage):
+        """Each clip's noun vectors minus their running baseline (from its own first frame), and
+        with stream_starts a second copy whose baseline ran first over the last `frames` frames
+        of another clip (seeded choice). Returns (sequences, clip index of each), clip by clip."""
+        if not frames:
+            return list(clips), list(range(len(clips)))
+        rng = _rng(self.config.seed, stage)
+        sequences, clip_of = [], []
+        for c, vectors in enumerate(clips):
+            sequences.append(lstm_module.subtract_running_baseline(vectors, frames))
+            clip_of.append(c)
+            if stream_starts and len(clips) > 1:
+                before = clips[_another(rng, len(clips), c)][-frames:].float()
+                sequences.append(lstm_module.subtract_running_baseline(torch.cat([before, vectors.float()]),
+                                                                       frames)[before.shape[0]:])
+                clip_of.append(c)
+        return sequences, clip_of
+
     def _noun_samples(self, labels, vectors, stride):
         rows, positives = [], []
         for number, clip_vectors in enumerate(vectors):
@@ -512,10 +550,17 @@ class Pretrainer:
                                                               labels.words[number], self.config.min_visible))
         return torch.stack(rows).float(), torch.tensor(positives, dtype=torch.bool)
 
-    def _verb_samples(self, labels, vectors, recurrence, last_only=False):
+    def _verb_samples(self, labels, vectors, recurrence, last_only=False, after_other=None):
+        """Verb vectors of every window (last_only: of each clip's last) with their positives.
+        after_other (a seed stage): each clip's running baseline first runs over the end of
+        another clip of the same set, as in a stream (no effect on a model without a baseline)."""
         rows, positives, clip_of = [], [], []
+        rng = _rng(self.config.seed, after_other) if after_other is not None else None
         for number, clip_vectors in enumerate(vectors):
-            verbs = recurrence.windows(clip_vectors.float(), self.config.lstm_window)
+            run_in = None
+            if rng is not None and recurrence.baseline_frames and len(vectors) > 1:
+                run_in = vectors[_another(rng, len(vectors), number)][-recurrence.baseline_frames:].float()
+            verbs = recurrence.windows(clip_vectors.float(), self.config.lstm_window, run_in)
             if last_only:
                 verbs = verbs[-1:]
             rows.append(verbs)
@@ -530,6 +575,11 @@ class Pretrainer:
         nouns = build_vocabulary("noun", self.noun_words, vectors, positives, self.noun_counts, seed=cfg.seed)
         recurrence = lstm_module.VerbRecurrence(lstm)
         verb_vectors, verb_positive, _ = self._verb_samples(self.train_labels, features["train"], recurrence)
+        if recurrence.baseline_frames and cfg.lstm_stream_starts:  # prototypes of both starts, as in training
+            more_vectors, more_positive, _ = self._verb_samples(self.train_labels, features["train"], recurrence,
+                                                                after_other=25)
+            verb_vectors = torch.cat([verb_vectors, more_vectors])
+            verb_positive = torch.cat([verb_positive, more_positive])
         verbs = build_vocabulary("verb", self.verb_words, verb_vectors, verb_positive, self.verb_counts, seed=cfg.seed)
         majority = {"noun": nouns.words[int(torch.argmax(positives[:, [self.noun_words.index(w) for w in nouns.words]]
                                                          .sum(0)))],
@@ -547,9 +597,12 @@ class Pretrainer:
         positives = positives[:, [self.noun_words.index(w) for w in nouns.words]]
         metrics.update(top1_metrics("noun", nouns.confidences(vectors), positives, nouns.words.index(majority["noun"])))
         recurrence = lstm_module.VerbRecurrence(lstm)
-        for suffix, last_only in (("", False), ("_clip_end", True)):
+        variants = [("", False, None), ("_clip_end", True, None)]
+        if recurrence.baseline_frames:  # each held-out clip after another one, as in a live stream
+            variants.append(("_stream", False, 24))
+        for suffix, last_only, after_other in variants:
             verb_vectors, verb_positive, _ = self._verb_samples(self.heldout_labels, features["heldout"], recurrence,
-                                                                last_only)
+                                                                last_only, after_other)
             verb_positive = verb_positive[:, [self.verb_words.index(w) for w in verbs.words]]
             result = top1_metrics("verb", verbs.confidences(verb_vectors), verb_positive,
                                   verbs.words.index(majority["verb"]))
@@ -720,6 +773,9 @@ def parse_args(argv=None):
     parser.add_argument("--lstm-baseline-frames", type=int, default=defaults.lstm_baseline_frames,
                         help="the LSTM sees noun vectors minus their running mean over about this many frames "
                              "(default %(default)s; 0: none)")
+    parser.add_argument("--no-lstm-stream-starts", action="store_true",
+                        help="train the LSTM on running baselines from each clip's own first frame only "
+                             "(default: also after the end of another clip, as in a stream)")
     parser.add_argument("--min-word-clips", type=int, default=defaults.min_word_clips)
     parser.add_argument("--store-dtype", default=defaults.store_dtype, choices=["float32", "float16"])
     parser.add_argument("--record-command", action="append", default=[],
@@ -737,6 +793,7 @@ def parse_args(argv=None):
                           lstm_windows_per_clip=args.lstm_windows_per_clip, lstm_batch=args.lstm_batch,
                           lstm_lr=args.lstm_lr, lstm_motion=args.lstm_motion,
                           lstm_baseline_frames=args.lstm_baseline_frames,
+                          lstm_stream_starts=not args.no_lstm_stream_starts,
                           lstm_input_dropout=args.lstm_input_dropout, min_word_clips=args.min_word_clips,
                           store_dtype=args.store_dtype,
                           commands=tuple(args.record_command))
