@@ -35,3 +35,14 @@ def test_transitions_do_not_open_clips_and_interactions_are_attributed_by_stamp(
     tracker.on_interaction(6.6, SimpleNamespace())
     assert tracker.interactions_per_scene() == {"a": 1, "b": 2}
     assert [c.clip_id for c in tracker.clips] == ["a-1"]
+
+
+def test_a_scene_learned_from_the_answer_was_new_when_asked():
+    """The answer to "this looks new, what is it?" can teach the scene before the Interaction
+    message arrives; whether the scene was new is decided by stamps."""
+    tracker = RunTracker()
+    tracker.on_belief(1.0, ["a"], [0.9], 0.1, "a")
+    tracker.on_belief(4.0, ["a", "b"], [0.2, 0.9], 0.1, "b")  # learned from the answer about 3.5
+    assert tracker.learned == ["a", "b"]
+    assert tracker.learned_before("a", 3.5) and not tracker.learned_before("b", 3.5)
+    assert tracker.learned_before("b", 4.0) and not tracker.learned_before("c", 9.0)

@@ -46,7 +46,8 @@ class DemoDirector:
 
     def on_interaction(self, msg):
         truth = self.tracker.truth_at(msg.question_stamp.to_sec())
-        if truth is not None and not msg.proposed_scene and truth[1] not in self.tracker.learned:
+        if (truth is not None and not msg.proposed_scene
+                and not self.tracker.learned_before(truth[1], msg.question_stamp.to_sec())):
             self.flagged_new.setdefault(truth[1], "asked 'what is it?'")
         answer = ANSWER.get(msg.answer, "?")
         if msg.scene_name:

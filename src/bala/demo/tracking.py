@@ -43,6 +43,7 @@ class RunTracker:
         self.clips = []          # closed ClipRecords
         self.interactions = []   # (question_stamp, truth scene or None, Interaction-like dict)
         self.learned = []        # scene names in order of learning
+        self.learned_stamp = {}  # scene -> stamp of the first belief that knew it
         self._truth = []         # (stamp, scene, clip_id, phase) for attribution
 
     def on_truth(self, stamp, scene, clip_id, phase):
@@ -73,6 +74,7 @@ class RunTracker:
         for scene in scenes:
             if scene not in self.learned:
                 self.learned.append(scene)
+                self.learned_stamp[scene] = stamp
         if self.current is not None and stamp >= self.current.start:
             self.current.beliefs.append((stamp, dict(zip(scenes, confidences)), novelty, decision))
 
@@ -83,6 +85,12 @@ class RunTracker:
                 best = entry
                 break
         return best
+
+    def learned_before(self, scene, stamp):
+        """Whether a belief up to `stamp` already knew `scene`. A question's answer can teach its
+        scene before the Interaction message arrives, so "was it new when asked?" is decided by
+        stamps, not by what is known on arrival."""
+        return scene in self.learned_stamp and self.learned_stamp[scene] <= stamp
 
     def on_interaction(self, question_stamp, record):
         truth = self.truth_at(question_stamp)
