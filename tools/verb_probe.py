@@ -23,7 +23,7 @@ import torch.nn as nn
 import torch.nn.functional as F
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "src"))
-from bala.perception import labels  # noqa: E402
+from bala.perception import labels, lstm  # noqa: E402
 from bala.perception.pretrain import _cosine_lr  # noqa: E402
 from bala.perception.corpus import Corpus  # noqa: E402
 
@@ -60,12 +60,7 @@ def subtract_baseline(x, kind, ema_frames):
         return x - x.mean(0)
     if kind == "first":
         return x - x[:1]
-    rate = 1.0 / ema_frames
-    baseline, out = x[0].clone(), torch.empty_like(x)
-    for t in range(x.shape[0]):
-        baseline.mul_(1 - rate).add_(x[t], alpha=rate)
-        out[t] = x[t] - baseline
-    return out
+    return lstm.subtract_running_baseline(x, ema_frames)
 
 
 def top1(model, vectors, targets, every):

@@ -49,23 +49,30 @@ INPUT_DIM = 4096
 HIDDEN = 80
 
 
-def running_baseline(x, frames):
-    """[..., T, D] -> the running mean b_t of the docstring over T (b_0 = x_0), float32."""
+def advance_baseline(baseline, x, frames):
+    """One step of the running mean, in place: b <- (1 - 1/frames) b + x / frames."""
     rate = 1.0 / float(frames)
+    return baseline.mul_(1.0 - rate).add_(x, alpha=rate)
+
+
+def running_baseline(x, frames, run_in=None):
+    """[..., T, D] -> the running mean b_t of the docstring over T (b_0 = x_0), float32.
+    run_in [..., R, D]: frames before x that feed the baseline first (b_0 then starts at their first)."""
+    if run_in is not None and run_in.shape[-2]:
+        return running_baseline(torch.cat([run_in.float(), x.float()], -2), frames)[..., run_in.shape[-2]:, :]
     x = x.float()
     out = torch.empty_like(x)
     baseline = x[..., 0, :].clone()
     for t in range(x.shape[-2]):
-        baseline.mul_(1.0 - rate).add_(x[..., t, :], alpha=rate)
-        out[..., t, :] = baseline
+        out[..., t, :] = advance_baseline(baseline, x[..., t, :], frames)
     return out
 
 
-def subtract_running_baseline(x, frames):
-    """[..., T, D] -> x_t - b_t (unchanged when frames is 0: no baseline)."""
+def subtract_running_baseline(x, frames, run_in=None):
+    """[..., T, D] -> x_t - b_t (unchanged when frames is 0: no baseline); run_in as in running_baseline."""
     if not frames:
         return x
-    return x.float() - running_baseline(x, frames)
+    return x.float() - running_baseline(x, frames, run_in)
 
 
 def frame_changes(x):
@@ -105,8 +112,12 @@ class VerbLSTM(nn.Module):
 
     def standardise(self, x):
         """Noun vectors [..., T, 4096] of one sequence each -> the LSTM's input (before dropout):
-        minus the running baseline (when the model has one), then standardised."""
-        return (subtract_running_baseline(x, self.baseline_frames) - self.input_mean) * self.input_scale
+        minus the running baseline (when the model has one), then scale()d."""
+        return self.scale(subtract_running_baseline(x, self.baseline_frames))
+
+    def scale(self, x):
+        """The per-dimension standardisation alone (of vectors whose baseline is subtracted already)."""
+        return (x - self.input_mean) * self.input_scale
 
     def _standardised(self, x, already=False):
         if not already:
@@ -202,7 +213,11 @@ class VerbRecurrence:
         frames minus their running baseline (unchanged without one)."""
         if not self.baseline_frames:
             return projections
-        return projections - running_baseline(projections, self.baseline_frames) + self.b_proj
+        return self.relative(projections, running_baseline(projections, self.baseline_frames))
+
+    def relative(self, projections, baseline):
+        """Projections of frames and of their running baseline -> the projections of x_t - b_t."""
+        return projections - baseline + self.b_proj
 
     def _steps(self, projections):
         """[B, T, 4H or 8H] projections of a window -> [B, T, 4H] the steps' inputs."""
@@ -221,7 +236,7 @@ class VerbRecurrence:
         """Every full window of one sequence: [T, 4096] -> [T - W + 1, H] verb vectors (batched).
         A running baseline starts at the sequence's first frame, or at run_in's ([R, 4096]: frames
         seen before the sequence, which feed the baseline only)."""
-        if run_in is not None and len(run_in) and self.baseline_frames:
+        if run_in is not None and len(run_in) and self.baseline_frames:  # one product, as for one sequence
             projections = self.baselined(self.project(torch.cat([run_in, noun_vectors])))[len(run_in):]
         else:
             projections = self.baselined(self.project(noun_vectors))
@@ -259,8 +274,8 @@ class VerbWindow:
             if self.baseline is None:
                 self.baseline = projection.clone()
             else:
-                self.baseline.mul_(1.0 - 1.0 / frames).add_(projection, alpha=1.0 / frames)
-            projection = projection - self.baseline + self.recurrence.b_proj
+                advance_baseline(self.baseline, projection, frames)
+            projection = self.recurrence.relative(projection, self.baseline)
         self.projections.append(projection)
         if len(self.projections) < self.window:
             return None

@@ -4,7 +4,7 @@
                               variant and input normalisation, the LSTM window, data (corpora,
                               seed ranges), seed, commands, config, held-out metrics, timing
     MODEL_DIR/cnn.pt          {"format": "bala-cnn/1", variant, input_size, mean, std, state_dict}
-    MODEL_DIR/lstm.pt         {"format": "bala-lstm/1", input_dim, hidden, motion, window, feature_model, state_dict}
+    MODEL_DIR/lstm.pt         {"format": "bala-lstm/1", input_dim, hidden, motion, baseline_frames, window, feature_model, state_dict}
     MODEL_DIR/nouns.pt        {"format": "bala-vocabulary/1", kind "noun", words, prototypes, ...}
     MODEL_DIR/verbs.pt        the same for verbs
 

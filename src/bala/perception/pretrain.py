@@ -459,13 +459,11 @@ class Pretrainer:
         model.set_standardisation(mean.float(), var.sqrt().float())
         # Standardised once here instead of in every batch; float16 like the cache unless a value
         # would not fit (a near-constant dimension with an outlier).
-        model.baseline_frames = 0  # subtracted above already
         standardised = []
         for vectors in train:
-            vectors = model.standardise(vectors.float())
+            vectors = model.scale(vectors.float())  # the baseline is subtracted above already
             standardised.append(vectors.half() if vectors.abs().max() < 6e4 else vectors)
         train = standardised
-        model.baseline_frames = int(cfg.lstm_baseline_frames)
         if os.path.exists(final):
             model.load_state_dict(torch.load(final, weights_only=True))
             _log("lstm: done before (%s)" % final)
@@ -484,14 +482,15 @@ class Pretrainer:
             head.load_state_dict(state["head"])
             _restore_optimizer(optimizer, state["optimizer"])
             _log("lstm: resuming after epoch %d of %d" % (start_epoch, cfg.lstm_epochs))
+        versions = len(train) // len(features["train"])  # sequences per clip (1, or 2 with stream starts)
         bar = tqdm(range(start_epoch + 1, cfg.lstm_epochs + 1), desc="lstm epochs", disable=not cfg.progress)
         for epoch in bar:
             rng = _rng(cfg.seed, 21, epoch)
             _torch_seed(cfg.seed, 22, epoch)
-            versions = len(train) // len(features["train"])  # sequences per clip (1, or 2 with stream starts)
             samples = []
             for c in range(len(features["train"])):
                 for _ in range(cfg.lstm_windows_per_clip):
+                    # no draw with one version per clip: the same windows as before stream starts
                     v = c * versions + (int(rng.integers(versions)) if versions > 1 else 0)
                     samples.append((v, int(rng.integers(0, train[v].shape[0] - window + 1))))
             order = rng.permutation(len(samples))
@@ -535,9 +534,8 @@ class Pretrainer:
             sequences.append(lstm_module.subtract_running_baseline(vectors, frames))
             clip_of.append(c)
             if stream_starts and len(clips) > 1:
-                before = clips[_another(rng, len(clips), c)][-frames:].float()
-                sequences.append(lstm_module.subtract_running_baseline(torch.cat([before, vectors.float()]),
-                                                                       frames)[before.shape[0]:])
+                before = clips[_another(rng, len(clips), c)][-frames:]
+                sequences.append(lstm_module.subtract_running_baseline(vectors, frames, run_in=before))
                 clip_of.append(c)
         return sequences, clip_of
 
