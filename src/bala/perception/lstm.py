@@ -20,8 +20,8 @@ sees each noun vector minus a running mean of the stream's noun vectors,
 i.e. what changed in view against what has stayed there over the last ~tau frames. Why: most of
 a noun vector is the room (furniture, light, camera pose), which differs from clip to clip
 around the same scenes, while the person's action is the part that changes; with the room in
-the input the LSTM learned the training rooms (verb top-1 0.99 on its own clips against 0.47 on
-new ones). Measured on 2026-12-18 with a linear probe of window features (tools/verb_probe.py):
+the input the LSTM learned the training rooms (a linear verb probe of its input fits its own
+clips at 0.99 and new ones at 0.52; the LSTM scored 0.47 on new ones). Measured on 2026-12-18 with a linear probe of window features (tools/verb_probe.py):
 held-out verb top-1 0.521 -> 0.676 with tau = 100 frames (10 s); the LSTM itself 0.405 -> 0.68
 (the shipped set: tau = 30 frames, trained on stream starts too, bala.perception.pretrain). The
 baseline runs over the whole stream (a clip from its first frame offline, or after run_in frames

@@ -103,7 +103,7 @@ class PretrainConfig:
     # With a running baseline, each training clip also comes as a stream's clip: its baseline run
     # in over the end of another clip first, as in a live stream, where scenes follow each other
     # (measured on 2026-12-18: an LSTM trained on baselines from each clip's own start, 100
-    # frames, scored 0.679 that way but 0.264 after another clip; with stream starts and 30
+    # frames, scored 0.679 that way but 0.298 after another clip; with stream starts and 30
     # frames 0.681 and 0.531).
     lstm_stream_starts: bool = True
     min_word_clips: int = 2  # a caption word needs this many clips to become a class / vocabulary word
