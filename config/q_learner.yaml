@@ -11,24 +11,35 @@
 max_states: 1000000
 
 # --- window: activation of a state = its SceneWords weight x the factor of its kind
-# Factor of NOUN states (from the CNN's bag of words), dimensionless. Default: 1.0.
-noun_factor: 1.0
+# Factor of NOUN states (from the CNN's bag of words), dimensionless. 0 leaves nouns out of the
+# scores: the stand-in's noun candidates hardly differ between scenes (held-out noun top-1 equals
+# the majority word) and cost accuracy on the tuning clips (README "Cosine scores"); raise it for
+# a CNN whose nouns tell scenes apart (an imported AlexNet on real images). Default: 0.0.
+noun_factor: 0.0
 # Factor of VERB states (from the LSTM's bag of words), dimensionless. Default: 1.0.
 verb_factor: 1.0
-# Factor of ASSOCIATED states (reached through the knowledge graph, not seen), dimensionless. Default: 0.5.
-associated_factor: 0.5
+# Factor of ASSOCIATED states (reached through the knowledge graph, not seen), dimensionless.
+# 0: associations shape a new scene's transfer priors only (0.3 cost accuracy on the tuning clips). Default: 0.0.
+associated_factor: 0.0
 # Windows (frames) averaged into the evidence that an answer or a label rewards. Default: 5.
 evidence_frames: 5
 
-# --- update rule (reward-prediction error: Q += rate * (a_i / max a) * (reward - score))
-# Share of the prediction error a YES corrects, in [0, 1]. Default: 0.5.
-learning_rate: 0.5
-# Share of the prediction error a NO (or a competitor push-down) corrects, in [0, 1]. Default: 0.5.
-negative_learning_rate: 0.5
+# --- scores and update rule (include/bala/q_learner/q_learner_core.h, README "q_learner")
+# true: a scene's score is the cosine between the window's activations and its Q column, and a
+# positive reward steps the column toward the window's pattern (Q += rate * (a_i / max a - Q));
+# false: the activation-weighted mean of the column, and every reward is the reward-prediction
+# error step Q += rate * (a_i / max a) * (reward - score). Default: true.
+cosine_scores: true
+# Share of the prediction error (cosine: of the step toward the pattern) a YES corrects, in [0, 1]. Default: 0.3.
+learning_rate: 0.3
+# Share of the prediction error a NO (or a competitor push-down) corrects, in [0, 1]. Default: 0.2.
+negative_learning_rate: 0.2
 # Share of the error the first example of a new scene corrects, in [0, 1]. Default: 1.0.
 new_scene_learning_rate: 1.0
-# On a positive reward, other scenes scoring at least this on the window are pushed toward 0, in [0, 1]. Default: 0.2.
-competitor_floor: 0.2
+# On a positive reward, other scenes scoring at least this on the window are pushed toward 0;
+# above 1 nobody is pushed. Off by default: with cosine scores, scenes share most words, and the
+# push-down erased what the others had learned (forgetting, tuning clips). Default: 1.01.
+competitor_floor: 1.01
 # Q value given to a transfer prior of weight 1 in a new column (the words of the scene's name
 # seen in the stream), in [0, 1]. Default: 0.5.
 transfer_prior_scale: 0.5

@@ -13,6 +13,9 @@ namespace {
 Outcome refuse(const std::string& why) { return Outcome{false, why}; }
 Outcome done(const std::string& what) { return Outcome{true, what}; }
 
+// Prototype values below this are stored as 0 (cosine_scores), so decayed states leave the column.
+constexpr float kDropValue = 1e-3f;
+
 std::uint64_t cellKey(std::uint32_t id, std::size_t column) {
   return (static_cast<std::uint64_t>(column) << 32) | id;
 }
@@ -60,6 +63,18 @@ class QLearnerCore::ChangeBuilder {
     if (it != edits_.end()) return it->second;
     return column < core_.q_.columns() ? core_.q_.value(id, column) : 0.0f;
   }
+  // Sum of squares of the column with this change's edits.
+  double columnNorm2(std::size_t column) const {
+    double norm2 = column < core_.q_.columns() ? core_.q_.columnNorm2(column) : 0.0;
+    for (const auto& edit : edits_) {
+      if ((edit.first >> 32) != column) continue;
+      const std::uint32_t id = static_cast<std::uint32_t>(edit.first & 0xffffffffu);
+      const double before = column < core_.q_.columns() ? core_.q_.value(id, column) : 0.0;
+      norm2 += static_cast<double>(edit.second) * edit.second - before * before;
+    }
+    return std::max(0.0, norm2);
+  }
+
   void set(std::uint32_t id, std::size_t column, float v) {
     if (!core_.q_.hasRow(id) && !new_rows_.count(id)) {
       if (core_.q_.rows() + new_rows_.size() >= core_.q_.maxRows()) return;  // memory bound: skip
@@ -70,19 +85,42 @@ class QLearnerCore::ChangeBuilder {
 
   float score(const std::vector<ActiveState>& window, std::size_t column) const {
     double sum = 0.0, mass = 0.0;
+    const bool cosine = core_.settings_.cosine_scores;
     for (const ActiveState& s : window) {
-      mass += s.activation;
+      mass += cosine ? static_cast<double>(s.activation) * s.activation : s.activation;
       sum += static_cast<double>(s.activation) * value(s.id, column);
     }
-    return mass > 0.0 ? static_cast<float>(sum / mass) : 0.0f;
+    if (!cosine) return mass > 0.0 ? static_cast<float>(sum / mass) : 0.0f;
+    const double norm2 = columnNorm2(column);
+    return mass > 0.0 && norm2 > 0.0 ? static_cast<float>(std::clamp(sum / std::sqrt(mass * norm2), 0.0, 1.0)) : 0.0f;
   }
 
-  // The reward-prediction-error update of one column toward target on window.
+  // The reward update of one column toward target on window (the rule: q_learner_core.h).
   void reward(const std::vector<ActiveState>& window, std::size_t column, float target, float rate) {
     if (window.empty()) return;
     float strongest = 0.0f;
     for (const ActiveState& s : window) strongest = std::max(strongest, s.activation);
     if (strongest <= 0.0f) return;
+    if (core_.settings_.cosine_scores && target > 0.0f) {
+      // Prototype step: the column moves toward the window's pattern (strongest state = 1),
+      // so states the window lacks decay; values this small are dropped to keep rows sparse.
+      std::unordered_map<std::uint32_t, float> pattern;
+      for (const ActiveState& s : window) pattern[s.id] = std::max(pattern[s.id], s.activation / strongest);
+      std::set<std::uint32_t> ids;
+      if (column < core_.q_.columns())
+        for (std::uint32_t id : core_.q_.idsInColumn(column)) ids.insert(id);
+      for (const auto& edit : edits_)
+        if ((edit.first >> 32) == column) ids.insert(static_cast<std::uint32_t>(edit.first & 0xffffffffu));
+      for (const auto& entry : pattern) ids.insert(entry.first);
+      for (std::uint32_t id : ids) {
+        const auto it = pattern.find(id);
+        const float old = value(id, column);
+        float v = old + target * rate * ((it == pattern.end() ? 0.0f : it->second) - old);
+        if (v < kDropValue) v = 0.0f;
+        if (v != old) set(id, column, v);
+      }
+      return;
+    }
     const float error = target - score(window, column);
     for (const ActiveState& s : window)
       set(s.id, column, value(s.id, column) + rate * (s.activation / strongest) * error);
@@ -231,7 +269,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   tick(now_s);
   std::vector<ActiveState> window = buildWindow(frame);
   for (const ActiveState& s : window) q_.ensureRow(s.id);  // rows are allocated the first time an id is seen
-  const std::vector<float> scores = q_.scores(window);
+  const std::vector<float> scores = q_.scores(window, settings_.cosine_scores);
   const NoveltyParts novelty = novelty_.update(q_, window, scores);
   const std::vector<std::size_t> order = ranking(scores);
 
@@ -344,8 +382,17 @@ void QLearnerCore::learnNamed(ChangeBuilder* change, const std::string& name, co
   int column = change->columnOf(name);
   if (column < 0) {
     column = static_cast<int>(change->addScene(name));
-    for (const auto& prior : priors) change->set(prior.first, column, settings_.transfer_prior_scale * prior.second);
-    change->reward(window, column, 1.0f, settings_.new_scene_learning_rate);
+    if (settings_.cosine_scores) {
+      // The prototype step would decay priors that the window lacks: they go in after it,
+      // where they do not lower a state the window already has.
+      change->reward(window, column, 1.0f, settings_.new_scene_learning_rate);
+      for (const auto& prior : priors)
+        change->set(prior.first, column,
+                    std::max(change->value(prior.first, column), settings_.transfer_prior_scale * prior.second));
+    } else {
+      for (const auto& prior : priors) change->set(prior.first, column, settings_.transfer_prior_scale * prior.second);
+      change->reward(window, column, 1.0f, settings_.new_scene_learning_rate);
+    }
     change->event(SceneChange::kLearned, name, window);
   } else {
     change->reward(window, column, 1.0f, settings_.learning_rate);

@@ -57,7 +57,13 @@ bool QLearnerNode::start(std::string* error) {
   QLearnerSettings s;
   for (const std::string& name : qLearnerSettingNames()) {
     double value = 0.0;
-    if (!pnh_.getParam(name, value)) continue;  // absent: the documented default
+    bool flag = false;
+    if (pnh_.getParam(name, value)) {
+    } else if (pnh_.getParam(name, flag)) {  // the on/off settings (cosine_scores) are YAML booleans
+      value = flag ? 1.0 : 0.0;
+    } else {
+      continue;  // absent: the documented default
+    }
     std::string problem;
     if (!setQLearnerSetting(&s, name, value, &problem)) {
       *error = problem + " (~" + name + ", see config/q_learner.yaml)";

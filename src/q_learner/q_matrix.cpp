@@ -1,6 +1,7 @@
 #include "bala/q_learner/q_matrix.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace bala {
 
@@ -8,12 +9,14 @@ void QMatrix::removeColumn(std::size_t column) {
   if (column >= columns_) return;
   for (std::vector<float>& row : rows_)
     if (row.size() > column) row.erase(row.begin() + static_cast<std::ptrdiff_t>(column));
+  norm2_.erase(norm2_.begin() + static_cast<std::ptrdiff_t>(column));
   --columns_;
 }
 
 void QMatrix::clear() {
   row_of_.clear();
   rows_.clear();
+  norm2_.clear();
   columns_ = 0;
 }
 
@@ -42,8 +45,19 @@ bool QMatrix::set(std::uint32_t id, std::size_t column, float value) {
     if (value == 0.0f) return true;  // implicit zero already
     row.resize(columns_, 0.0f);
   }
+  norm2_[column] = std::max(0.0, norm2_[column] + static_cast<double>(value) * value -
+                                      static_cast<double>(row[column]) * row[column]);
   row[column] = value;
   return true;
+}
+
+std::vector<std::uint32_t> QMatrix::idsInColumn(std::size_t column) const {
+  std::vector<std::uint32_t> ids;
+  for (const auto& entry : row_of_) {
+    const std::vector<float>& row = rows_[entry.second];
+    if (column < row.size() && row[column] != 0.0f) ids.push_back(entry.first);
+  }
+  return ids;
 }
 
 float QMatrix::rowMax(std::uint32_t id) const {
@@ -52,11 +66,11 @@ float QMatrix::rowMax(std::uint32_t id) const {
   return *std::max_element(row->begin(), row->end());
 }
 
-std::vector<float> QMatrix::scores(const std::vector<ActiveState>& window) const {
+std::vector<float> QMatrix::scores(const std::vector<ActiveState>& window, bool cosine) const {
   std::vector<double> sums(columns_, 0.0);
   double mass = 0.0;
   for (const ActiveState& state : window) {
-    mass += state.activation;
+    mass += cosine ? static_cast<double>(state.activation) * state.activation : state.activation;
     const std::vector<float>* row = rowOf(state.id);
     if (!row) continue;
     const std::size_t n = std::min(row->size(), columns_);
@@ -64,7 +78,13 @@ std::vector<float> QMatrix::scores(const std::vector<ActiveState>& window) const
   }
   std::vector<float> out(columns_, 0.0f);
   if (mass <= 0.0) return out;
-  for (std::size_t c = 0; c < columns_; ++c) out[c] = static_cast<float>(sums[c] / mass);
+  for (std::size_t c = 0; c < columns_; ++c) {
+    if (!cosine) {
+      out[c] = static_cast<float>(sums[c] / mass);
+    } else if (norm2_[c] > 0.0) {
+      out[c] = static_cast<float>(std::clamp(sums[c] / std::sqrt(mass * norm2_[c]), 0.0, 1.0));
+    }
+  }
   return out;
 }
 

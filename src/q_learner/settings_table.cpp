@@ -39,6 +39,7 @@ const std::map<std::string, Entry>& table() {
       {"new_scene_learning_rate", field(&QLearnerSettings::new_scene_learning_rate, 0.0)},
       {"competitor_floor", field(&QLearnerSettings::competitor_floor, 0.0)},
       {"transfer_prior_scale", field(&QLearnerSettings::transfer_prior_scale, 0.0)},
+      {"cosine_scores", field(&QLearnerSettings::cosine_scores, 0.0)},
       {"question_timeout", field(&QLearnerSettings::question_timeout_s, 0.0)},
       {"answer_grace", field(&QLearnerSettings::answer_grace_s, 0.0)},
       {"demonstration_duration", field(&QLearnerSettings::demonstration_s, 0.0)},

@@ -141,6 +141,19 @@ QLearnerSettings testSettings() {
   return s;
 }
 
+// The mean rule (cosine_scores false) with every kind and the competitor push-down on: the
+// update rule's formulas as q_learner_core.h states them.
+QLearnerSettings meanRuleSettings() {
+  QLearnerSettings s = testSettings();
+  s.cosine_scores = false;
+  s.noun_factor = 1.0f;
+  s.associated_factor = 0.5f;
+  s.learning_rate = 0.5f;
+  s.negative_learning_rate = 0.5f;
+  s.competitor_floor = 0.2f;
+  return s;
+}
+
 // Windows averaged into the evidence of an answer or a label (the default settings).
 const int kEvidence = QLearnerSettings().evidence_frames;
 
@@ -204,6 +217,34 @@ TEST(QMatrix, ScoresAreActivationWeightedMeansWithUnknownStatesDiluting) {
   const std::vector<float> s = m.scores({{1, 1.0f}, {2, 0.5f}, {3, 0.5f}});  // 3 has no row
   ASSERT_EQ(s.size(), 1u);
   EXPECT_NEAR(s[0], (1.0 * 1.0 + 0.5 * 0.5 + 0.5 * 0.0) / 2.0, 1e-6);
+}
+
+TEST(QMatrix, CosineScoresCompareThePatternAndTrackTheColumnNorms) {
+  QMatrix m;
+  m.addColumn();
+  m.addColumn();
+  m.set(1, 0, 1.0f);
+  m.set(2, 0, 1.0f);  // column 0: words 1 and 2
+  m.set(1, 1, 1.0f);
+  m.set(2, 1, 1.0f);
+  m.set(3, 1, 1.0f);
+  m.set(4, 1, 1.0f);  // column 1: words 1 to 4
+  EXPECT_NEAR(m.columnNorm2(1), 4.0, 1e-9);
+  const std::vector<ActiveState> window = {{1, 1.0f}, {2, 1.0f}};
+  // The mean rule scores both columns 1 on window {1, 2}; the cosine prefers the matching one.
+  const std::vector<float> mean = m.scores(window);
+  EXPECT_FLOAT_EQ(mean[0], 1.0f);
+  EXPECT_FLOAT_EQ(mean[1], 1.0f);
+  const std::vector<float> cosine = m.scores(window, true);
+  EXPECT_NEAR(cosine[0], 1.0, 1e-6);
+  EXPECT_NEAR(cosine[1], 2.0 / std::sqrt(2.0 * 4.0), 1e-6);
+  m.set(4, 1, 0.0f);
+  EXPECT_NEAR(m.columnNorm2(1), 3.0, 1e-9);
+  m.removeColumn(0);
+  EXPECT_NEAR(m.columnNorm2(0), 3.0, 1e-9);  // the norms shift with the columns
+  EXPECT_EQ(m.idsInColumn(0).size(), 3u);
+  m.addColumn();
+  EXPECT_FLOAT_EQ(m.scores(window, true)[1], 0.0f);  // an all-zero column scores 0
 }
 
 TEST(QMatrix, RowLimitBoundsMemory) {
@@ -296,7 +337,7 @@ TEST(Validation, BadLabelNamesAreRefusedWithAReasonAndChangeNothing) {
 class UpdateRule : public ::testing::Test {
  protected:
   void SetUp() override {
-    settings = testSettings();
+    settings = rule();
     core = QLearnerCore(settings);
     ASSERT_TRUE(core.open("", &report, &error));
   }
@@ -315,11 +356,22 @@ class UpdateRule : public ::testing::Test {
     EXPECT_TRUE(d.question.has_value());
     return d.question ? *d.question : Question();
   }
+  virtual QLearnerSettings rule() const { return meanRuleSettings(); }
   QLearnerSettings settings;
   QLearnerCore core;
   OpenReport report;
   std::string error;
   double now = 0.0;
+};
+
+// The shipped rule: cosine scores, prototype steps on positive rewards.
+class CosineRule : public UpdateRule {
+ protected:
+  QLearnerSettings rule() const override {
+    QLearnerSettings s = testSettings();
+    s.noun_factor = 1.0f;  // the synthetic windows below are nouns
+    return s;
+  }
 };
 
 TEST_F(UpdateRule, LabelGrowsAColumnAtTheNewSceneRate) {
@@ -412,6 +464,62 @@ TEST_F(UpdateRule, TransferPriorsInitialiseTheNewColumn) {
   EXPECT_NEAR(scores[core.column("clean_floor")], 0.4f, 1e-6);
   const Outcome bad = core.label("x", {{1, 1.5f}}, now);
   EXPECT_FALSE(bad.ok);
+}
+
+TEST_F(CosineRule, LabelStoresTheWindowsPatternAndYesStepsTowardTheNewOne) {
+  show(frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 0.5f}}));
+  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  EXPECT_NEAR(q(core, 1, "wipe_table"), 1.0f, 1e-6);  // new_scene_learning_rate 1: the pattern a_i / max a
+  EXPECT_NEAR(q(core, 2, "wipe_table"), 0.5f, 1e-6);
+  show(frameOf({{1, kKindNoun, 1.0f}, {3, kKindNoun, 1.0f}}));
+  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  const float rate = settings.learning_rate;
+  EXPECT_NEAR(q(core, 1, "wipe_table"), 1.0f, 1e-6);
+  EXPECT_NEAR(q(core, 2, "wipe_table"), 0.5f * (1.0f - rate), 1e-6);  // not in the window: decays
+  EXPECT_NEAR(q(core, 3, "wipe_table"), rate, 1e-6);
+  const float cosine = core.matrix().scores({{1, 1.0f}, {3, 1.0f}}, true)[0];
+  EXPECT_NEAR(cosine, (1.0f + rate) / std::sqrt(2.0f * (1.0f + std::pow(0.5f * (1.0f - rate), 2.0f) + rate * rate)),
+              1e-5);
+}
+
+TEST_F(CosineRule, AColumnHighOnSharedWordsDoesNotWinEveryWindow) {
+  // scene_b's windows hold scene_a's words and more: under the mean rule scene_b would score 1 on
+  // scene_a's window too; with cosines scene_a keeps it.
+  const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
+  const WordsFrame b = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}, {3, kKindNoun, 1.0f}, {4, kKindNoun, 1.0f}});
+  show(a);
+  ASSERT_TRUE(core.label("scene_a", {}, now).ok);
+  show(b);
+  ASSERT_TRUE(core.label("scene_b", {}, now).ok);
+  FrameDecision d = feed(&core, a, 1, &now);
+  EXPECT_GT(d.confidences[core.column("scene_a")], d.confidences[core.column("scene_b")]);
+  EXPECT_NEAR(q(core, 1, "scene_a"), 1.0f, 1e-6);  // no competitor push-down (competitor_floor > 1)
+  d = feed(&core, b, 1, &now);
+  EXPECT_GT(d.confidences[core.column("scene_b")], d.confidences[core.column("scene_a")]);
+}
+
+TEST_F(CosineRule, NoLowersTheProposalsScoreOnTheWindow) {
+  const WordsFrame shared = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
+  show(shared);
+  settings.new_scene_learning_rate = 0.4f;
+  core.configure(settings);
+  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  const WordsFrame other = frameOf({{1, kKindNoun, 1.0f}, {30, kKindNoun, 1.0f}});
+  const Question question = askAbout(other);
+  ASSERT_EQ(question.proposed_scene, "wipe_table");
+  const float before = core.matrix().scores(core.evidence(), true)[0];
+  const float q2 = q(core, 2, "wipe_table");
+  ASSERT_TRUE(core.answer(HumanAnswer{question.id, AnswerValue::kNo, "", false}, {}, now).ok);
+  EXPECT_LT(core.matrix().scores(core.evidence(), true)[0], before);
+  EXPECT_FLOAT_EQ(q(core, 2, "wipe_table"), q2);  // a NO touches the window's states only
+}
+
+TEST_F(CosineRule, TransferPriorsSurviveTheFirstStep) {
+  show(frameOf({{40, kKindNoun, 1.0f}, {41, kKindVerb, 1.0f}}));
+  ASSERT_TRUE(core.label("clean_floor", {{10, 0.8f}, {41, 0.2f}}, now).ok);
+  EXPECT_NEAR(q(core, 10, "clean_floor"), settings.transfer_prior_scale * 0.8f, 1e-6);
+  EXPECT_NEAR(q(core, 41, "clean_floor"), 1.0f, 1e-6);  // a prior never lowers a seen state
+  EXPECT_GT(core.matrix().scores({{10, 1.0f}}, true)[core.column("clean_floor")], 0.0f);
 }
 
 TEST_F(UpdateRule, KindFactorsWeakenAssociatedStates) {

@@ -38,7 +38,7 @@ def test_bad_settings_and_frames_are_refused():
 
 
 def frame(learner, scene_ids, t):
-    return learner.observe(scene_ids, [0] * len(scene_ids), [1.0] * len(scene_ids), t - 3.0, t, t)
+    return learner.observe(scene_ids, [1] * len(scene_ids), [1.0] * len(scene_ids), t - 3.0, t, t)  # VERB states
 
 
 def test_learns_two_scenes_from_answers_and_stops_asking():

@@ -3,7 +3,12 @@
 // labels, forgetting, and SQLite persistence (one transaction per update).
 //
 // Scores. For window activations a_i (SceneWords weight x kind factor) and column c:
-//   score_c = sum_i a_i Q[i][c] / sum_i a_i,   Q in [0, 1], so score_c in [0, 1].
+//   cosine_scores (the default):  score_c = sum_i a_i Q[i][c] / (|a| |Q[.][c]|)
+//   otherwise (the mean rule):    score_c = sum_i a_i Q[i][c] / sum_i a_i
+// Q in [0, 1], so score_c in [0, 1]. The cosine compares the window's pattern of words with
+// the column's: with many scenes sharing words (take, pick, ...) the mean rule lets a column
+// that is high on the shared words score high on every such window; the cosine does not
+// (README "Cosine scores", measured on the tuning clips).
 // The decision is the best scene when its score >= decision_threshold, it leads the second by
 // >= decision_margin and the novelty is below novelty_threshold; otherwise none ("").
 //
@@ -13,6 +18,12 @@
 // so the whole window's prediction error is shared by its states in proportion to their
 // activation; states already predicting the scene (distinctive words) absorb the error
 // and shared background words are not over-credited.
+// With cosine_scores a positive reward (r = 1) is a prototype step instead: the column moves
+// toward the window's pattern p_i = a_i / max_j a_j, over the window's states and the
+// column's own,
+//   Q[i][c] <- Q[i][c] + rate * (p_i - Q[i][c])   (p_i = 0 for a state the window lacks),
+// so the column is a running average of the windows confirmed as the scene; values below
+// 1e-3 are dropped. Rewards r = 0 keep the rule above (with the cosine score as prediction).
 //   YES on X        r = 1 for X (learning_rate); every other scene scoring >= competitor_floor
 //                   on the window gets r = 0 (negative_learning_rate): scenes are exclusive.
 //   NO on X         r = 0 for X (negative_learning_rate); if the human names Y, r = 1 for Y
@@ -20,7 +31,8 @@
 //   label Y         as a named Y: r = 1 for Y, competitors pushed down.
 //   new column Y    starts at transfer_prior_scale * w for each transfer prior (id, w) (the
 //                   knowledge-graph associations of Y's words), then gets r = 1 on the window
-//                   at new_scene_learning_rate.
+//                   at new_scene_learning_rate (cosine_scores: the step first, then each
+//                   prior raises its state to transfer_prior_scale * w if it is lower).
 // The rewarded evidence is the mean activation over the last evidence_frames windows (for an
 // answer: those before the question was asked), which removes per-frame word flicker.
 #pragma once
@@ -43,16 +55,17 @@ namespace bala {
 
 struct QLearnerSettings {
   // Window: activation = weight x factor of the state's kind.
-  float noun_factor = 1.0f;
+  float noun_factor = 0.0f;         // the stand-in's nouns barely differ between scenes (README)
   float verb_factor = 1.0f;
-  float associated_factor = 0.5f;  // reached through the knowledge graph, not seen: weaker evidence
+  float associated_factor = 0.0f;  // reached through the knowledge graph, not seen (README)
   int evidence_frames = 5;         // windows averaged into the evidence an answer or label rewards
   // Update rule.
-  float learning_rate = 0.5f;             // share of the prediction error a YES corrects
-  float negative_learning_rate = 0.5f;    // share a NO (or a competitor push-down) corrects
+  float learning_rate = 0.3f;             // share of the error (or the step to the pattern) a YES corrects
+  float negative_learning_rate = 0.2f;    // share a NO (or a competitor push-down) corrects
   float new_scene_learning_rate = 1.0f;   // share the first example of a new scene corrects
-  float competitor_floor = 0.2f;          // on a positive reward, other scenes scoring >= this go toward 0
+  float competitor_floor = 1.01f;         // on a positive reward, other scenes scoring >= this go toward 0 (> 1: off)
   float transfer_prior_scale = 0.5f;      // Q value of a transfer prior with weight 1
+  bool cosine_scores = true;              // score = cosine, positive rewards = prototype steps (above)
   // Questions.
   double question_timeout_s = 10.0;  // time the human has (sent with the question)
   double answer_grace_s = 2.0;       // extra wait for the transport before the question expires

@@ -24,7 +24,10 @@ class QMatrix {
   std::size_t maxRows() const { return max_rows_; }
 
   // Appends an all-zero column and returns its index.
-  std::size_t addColumn() { return columns_++; }
+  std::size_t addColumn() {
+    norm2_.push_back(0.0);
+    return columns_++;
+  }
   // Removes column `column`; the columns after it shift down by one.
   void removeColumn(std::size_t column);
   // Removes every row and column.
@@ -45,7 +48,14 @@ class QMatrix {
   // Per-column activation-weighted mean of the Q values over the window:
   //   score[c] = sum_i a_i Q[i][c] / sum_i a_i.
   // States without a row count in the denominator (unknown states dilute every score).
-  std::vector<float> scores(const std::vector<ActiveState>& window) const;
+  // cosine: the cosine between the window and the column instead,
+  //   score[c] = sum_i a_i Q[i][c] / (|a| |Q[.][c]|)   (0 for an all-zero column),
+  // which compares the window's pattern with the column's and ignores their scales.
+  std::vector<float> scores(const std::vector<ActiveState>& window, bool cosine = false) const;
+  // Sum of squares of column `column` (kept up to date by set()).
+  double columnNorm2(std::size_t column) const { return column < norm2_.size() ? norm2_[column] : 0.0; }
+  // Ids with a non-zero value in column `column`.
+  std::vector<std::uint32_t> idsInColumn(std::size_t column) const;
 
   // Visits every stored non-zero value as (id, column, value); for persistence and tests.
   template <typename Visitor>
@@ -64,6 +74,7 @@ class QMatrix {
   std::size_t columns_ = 0;
   std::unordered_map<std::uint32_t, std::uint32_t> row_of_;  // state id -> index into rows_
   std::vector<std::vector<float>> rows_;                     // may be shorter than columns_ (zeros)
+  std::vector<double> norm2_;                                // per column: sum of squared values
 };
 
 }  // namespace bala
