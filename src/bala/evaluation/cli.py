@@ -31,6 +31,11 @@ def parse_args(argv):
     p.add_argument("--variations", default="", help="variations file of the corpora (recorded in eval.json)")
     p.add_argument("--cache", default="build/eval_cache", help="cache of per-clip perception outputs")
     p.add_argument("--out", default="results", help="folder for eval.json, table.md and the plots")
+    p.add_argument("--tuning", action="store_true",
+                   help="--test is a tuning corpus (seeds in the interactive range, none shared with --interactive): "
+                        "for choosing parameters without the test clips")
+    p.add_argument("--q-setting", action="append", default=[], metavar="NAME=VALUE",
+                   help="a q_learner setting for BALA (config/q_learner.yaml; true/false for on/off), repeatable")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=0)
     return p.parse_args(argv)
@@ -44,6 +49,27 @@ def check_seeds(name, corpus):
         raise SystemExit("evaluate: the %s corpus %s has seeds outside %d-%d (e.g. %d): seed ranges must be "
                          "disjoint from pretraining and from each other" % (name, corpus.root, lo, hi, bad[0]))
     return [min(seeds), max(seeds)] if seeds else None
+
+
+def parse_q_settings(items):
+    """["name=value", ...] -> {name: float}; true/false -> 1/0. Unknown names are refused by the core."""
+    settings = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip():
+            raise SystemExit("evaluate: --q-setting wants NAME=VALUE, got %r" % item)
+        word = value.strip().lower()
+        try:
+            settings[name.strip()] = 1.0 if word == "true" else 0.0 if word == "false" else float(word)
+        except ValueError:
+            raise SystemExit("evaluate: --q-setting %s: %r is not a number or true/false" % (name, value))
+    if settings:
+        from bala import _q_core
+        try:
+            _q_core.QLearner(settings)
+        except ValueError as e:
+            raise SystemExit("evaluate: --q-setting: %s" % e)
+    return settings
 
 
 def main(argv=None):
@@ -61,8 +87,14 @@ def main(argv=None):
     graph = args.graph or os.path.join(args.models, "knowledge.db")
     if not os.path.exists(graph):
         raise SystemExit("evaluate: no knowledge graph %s (make pretrain builds models/knowledge.db)" % graph)
+    q_settings = parse_q_settings(args.q_setting)
     corpora = {"interactive": Corpus(args.interactive), "test": Corpus(args.test)}
-    seed_ranges = {name: check_seeds(name, corpus) for name, corpus in corpora.items()}
+    seed_ranges = {name: check_seeds("interactive" if name == "test" and args.tuning else name, corpus)
+                   for name, corpus in corpora.items()}
+    if args.tuning:
+        shared = {c.seed for c in corpora["test"].clips} & {c.seed for c in corpora["interactive"].clips}
+        if shared:
+            raise SystemExit("evaluate: the tuning corpus shares seeds with the interactive corpus (e.g. %d)" % min(shared))
     seed_ranges["pretraining"] = models.manifest.get("data", {}).get("seed_ranges", {}).get("pretraining")
     available = sorted(set(c.scene for c in corpora["test"].clips) & set(c.scene for c in corpora["interactive"].clips))
     if args.scenes == "paper4":
@@ -91,7 +123,7 @@ def main(argv=None):
     noise = tuple(float(v) for v in args.noise.split(",") if v.strip())
     bar = tqdm(desc="evaluation", bar_format="{desc}: {elapsed}")
     started = time.time()
-    results = evaluate(clips["interactive"], clips["test"], lambda: BalaLearner(graph, workdir), scenes,
+    results = evaluate(clips["interactive"], clips["test"], lambda: BalaLearner(graph, workdir, q_settings), scenes,
                        orders=args.orders, methods=[m for m in args.methods.split(",") if m], noise=noise,
                        params=params, seed=args.seed, progress=lambda m: bar.set_description_str(m))
     bar.close()
@@ -99,6 +131,7 @@ def main(argv=None):
              "models": {part: models.id(part) for part in ("cnn", "lstm", "nouns", "verbs")},
              "corpora": {name: c.root for name, c in corpora.items()},
              "command": "evaluate " + " ".join(sys.argv[1:] if argv is None else argv),
+             "test_role": "tuning" if args.tuning else "test", "q_settings": q_settings,
              "wall_seconds_total": time.time() - started}
     write_outputs(results, args.out, extra)
     with open(os.path.join(args.out, "table.md")) as f:

@@ -1,0 +1,32 @@
+"""scripts/evaluate's argument handling: q_learner settings for tuning runs, seed-range checks."""
+import pytest
+
+from bala.evaluation import cli
+
+
+def test_q_settings_parse_numbers_and_booleans():
+    assert cli.parse_q_settings(["cosine_scores=false", "learning_rate=0.3", "noun_factor = 1"]) == {
+        "cosine_scores": 0.0, "learning_rate": 0.3, "noun_factor": 1.0}
+    assert cli.parse_q_settings(["cosine_scores=TRUE"]) == {"cosine_scores": 1.0}
+    assert cli.parse_q_settings([]) == {}
+
+
+@pytest.mark.parametrize("item, message", [("learning_rate", "NAME=VALUE"), ("=0.3", "NAME=VALUE"),
+                                           ("learning_rate=fast", "not a number"),
+                                           ("no_such_setting=1", "unknown q_learner setting"),
+                                           ("cooldown=-1", "out of range")])
+def test_bad_q_settings_are_refused_with_a_reason(item, message):
+    with pytest.raises(SystemExit, match=message):
+        cli.parse_q_settings([item])
+
+
+class FakeCorpus:
+    def __init__(self, seeds):
+        self.root = "fake"
+        self.clips = [type("Clip", (), {"seed": s})() for s in seeds]
+
+
+def test_seed_ranges_are_checked_per_role():
+    assert cli.check_seeds("interactive", FakeCorpus([250000, 250065])) == [250000, 250065]
+    with pytest.raises(SystemExit, match="outside 300000-399999"):
+        cli.check_seeds("test", FakeCorpus([250000]))  # a tuning corpus is not a test corpus
