@@ -406,6 +406,7 @@ void QLearnerCore::learnNamed(ChangeBuilder* change, const std::string& name, co
 
 void QLearnerCore::pushCompetitors(ChangeBuilder* change, const std::vector<ActiveState>& window,
                                    const std::vector<std::size_t>& exclude) {
+  if (settings_.competitor_floor > 1.0f) return;  // off: no score can reach it (and no scores to compute)
   for (std::size_t c = 0; c < change->columns(); ++c) {
     if (std::find(exclude.begin(), exclude.end(), c) != exclude.end()) continue;
     if (change->score(window, c) >= settings_.competitor_floor)
