@@ -63,6 +63,25 @@ def clips_by_scene(corpus, scenes, limit=0):
 
 
 
+def compare_with_offline(result, offline_file, n, order_index):
+    """Adds the offline BALA run of the same order (the n-scene run of an eval.json, which may
+    hold runs of several scene counts) and the agreement to result."""
+    with open(offline_file) as f:
+        evaluation = json.load(f)
+    run = evaluation.get("runs", {}).get(str(n))
+    if run is None:
+        if len(evaluation.get("scenes", [])) != n:
+            raise ValueError("%s has no %d-scene run (run make eval first)" % (offline_file, n))
+        run = evaluation
+    offline = run["methods"]["bala"]
+    offline_acc = offline["acc_per_order"][order_index]
+    result["offline"] = {"file": offline_file, "acc%d" % n: offline_acc,
+                         "cost%d" % n: offline["cost_per_order"][order_index],
+                         "acc%d_mean" % n: offline["acc%d" % n][0]}
+    result["agreement"] = m.agreement(result["acc%d" % n], offline_acc)
+    return result
+
+
 def run_online(interactive, test, scenes, order_index, orders, seed, out_file, offline_file=""):
     """Runs one order of the protocol live; writes and returns the result dict."""
     params = ProtocolParams(seed=seed + order_index)
@@ -82,13 +101,7 @@ def run_online(interactive, test, scenes, order_index, orders, seed, out_file, o
               "steps": [vars(s) for s in run.steps], "final_decisions": run.final_decisions,
               "clips": player.clips, "wall_seconds": time.monotonic() - started}
     if offline_file and os.path.exists(offline_file):
-        with open(offline_file) as f:
-            offline = json.load(f)["methods"]["bala"]
-        offline_acc = offline["acc_per_order"][order_index]
-        result["offline"] = {"file": offline_file, "acc%d" % n: offline_acc,
-                             "cost%d" % n: offline["cost_per_order"][order_index],
-                             "acc%d_mean" % n: offline["acc%d" % n][0]}
-        result["agreement"] = m.agreement(result["acc%d" % n], offline_acc)
+        compare_with_offline(result, offline_file, n, order_index)
     os.makedirs(os.path.dirname(os.path.abspath(out_file)), exist_ok=True)
     with open(out_file, "w") as f:
         json.dump(result, f, indent=2)
