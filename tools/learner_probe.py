@@ -19,8 +19,6 @@ import torch
 
 from bala.evaluation.features import FeatureExtractor
 from bala.evaluation.learner import BalaLearner
-from bala.knowledge.scene_words import NS
-from bala.knowledge.store import NOUN, VERB
 from bala.perception.corpus import Corpus
 from bala.perception.model_files import ModelSet
 
@@ -92,12 +90,7 @@ def learner_windows(learner, clips, factors):
         windows = []
         for i in range(f["frames"]):
             t += 0.1
-            stamp = int(t * NS)
-            outputs, _ = learner.words.on_candidates(NOUN, stamp, *f["nouns"][i])
-            if f["verbs"][i] is not None:
-                more, _ = learner.words.on_candidates(VERB, stamp, *f["verbs"][i])
-                outputs += more
-            for o in outputs:
+            for o in learner.scene_words(t, f["nouns"][i], f["verbs"][i]):
                 if i < SKIP:
                     continue
                 w = {}

@@ -84,15 +84,10 @@ class QLearnerCore::ChangeBuilder {
   }
 
   float score(const std::vector<ActiveState>& window, std::size_t column) const {
-    double sum = 0.0, mass = 0.0;
     const bool cosine = core_.settings_.cosine_scores;
-    for (const ActiveState& s : window) {
-      mass += cosine ? static_cast<double>(s.activation) * s.activation : s.activation;
-      sum += static_cast<double>(s.activation) * value(s.id, column);
-    }
-    if (!cosine) return mass > 0.0 ? static_cast<float>(sum / mass) : 0.0f;
-    const double norm2 = columnNorm2(column);
-    return mass > 0.0 && norm2 > 0.0 ? static_cast<float>(std::clamp(sum / std::sqrt(mass * norm2), 0.0, 1.0)) : 0.0f;
+    double dot = 0.0;
+    for (const ActiveState& s : window) dot += static_cast<double>(s.activation) * value(s.id, column);
+    return QMatrix::score(dot, QMatrix::windowMass(window, cosine), cosine ? columnNorm2(column) : 0.0, cosine);
   }
 
   // The reward update of one column toward target on window (the rule: q_learner_core.h).
@@ -115,7 +110,7 @@ class QLearnerCore::ChangeBuilder {
       for (std::uint32_t id : ids) {
         const auto it = pattern.find(id);
         const float old = value(id, column);
-        float v = old + target * rate * ((it == pattern.end() ? 0.0f : it->second) - old);
+        float v = old + rate * ((it == pattern.end() ? 0.0f : it->second) - old);
         if (v < kDropValue) v = 0.0f;
         if (v != old) set(id, column, v);
       }

@@ -57,12 +57,10 @@ bool QLearnerNode::start(std::string* error) {
   QLearnerSettings s;
   for (const std::string& name : qLearnerSettingNames()) {
     double value = 0.0;
-    bool flag = false;
-    if (pnh_.getParam(name, value)) {
-    } else if (pnh_.getParam(name, flag)) {  // the on/off settings (cosine_scores) are YAML booleans
+    if (!pnh_.getParam(name, value)) {
+      bool flag = false;  // the on/off settings (cosine_scores) are YAML booleans
+      if (!pnh_.getParam(name, flag)) continue;  // absent: the documented default
       value = flag ? 1.0 : 0.0;
-    } else {
-      continue;  // absent: the documented default
     }
     std::string problem;
     if (!setQLearnerSetting(&s, name, value, &problem)) {

@@ -1,4 +1,7 @@
 """scripts/evaluate's argument handling: q_learner settings for tuning runs, seed-range checks."""
+import json
+from types import SimpleNamespace
+
 import pytest
 
 from bala.evaluation import cli
@@ -20,16 +23,15 @@ def test_bad_q_settings_are_refused_with_a_reason(item, message):
         cli.parse_q_settings([item])
 
 
-class FakeCorpus:
-    def __init__(self, seeds):
-        self.root = "fake"
-        self.clips = [type("Clip", (), {"seed": s})() for s in seeds]
+def corpus_of(seeds):
+    """What check_seeds reads of a Corpus: its root and its clips' seeds."""
+    return SimpleNamespace(root="corpus", clips=[SimpleNamespace(seed=s) for s in seeds])
 
 
 def test_seed_ranges_are_checked_per_role():
-    assert cli.check_seeds("interactive", FakeCorpus([250000, 250065])) == [250000, 250065]
+    assert cli.check_seeds("interactive", corpus_of([250000, 250065])) == [250000, 250065]
     with pytest.raises(SystemExit, match="outside 300000-399999"):
-        cli.check_seeds("test", FakeCorpus([250000]))  # a tuning corpus is not a test corpus
+        cli.check_seeds("test", corpus_of([250000]))  # a tuning corpus is not a test corpus
 
 
 def test_online_agreement_reads_the_run_with_the_same_scene_count(tmp_path):
@@ -42,12 +44,12 @@ def test_online_agreement_reads_the_run_with_the_same_scene_count(tmp_path):
     # make eval then make eval-full: the top level is the 22-scene run, runs holds both
     evaluation = dict(run(22, [0.66, 0.58]), runs={"4": run(4, [1.0, 0.9]), "22": run(22, [0.66, 0.58])})
     path = tmp_path / "eval.json"
-    path.write_text(__import__("json").dumps(evaluation))
+    path.write_text(json.dumps(evaluation))
     result = online.compare_with_offline({"acc4": 0.95}, str(path), 4, 1)
     assert result["offline"]["acc4"] == 0.9
     assert result["agreement"] == {"acc_difference": 0.05, "within_0.05": True}
     result = online.compare_with_offline({"acc4": 0.85}, str(path), 4, 0)
     assert result["agreement"]["within_0.05"] is False
-    path.write_text(__import__("json").dumps(run(22, [0.66])))
+    path.write_text(json.dumps(run(22, [0.66])))
     with pytest.raises(ValueError, match="no 4-scene run"):
         online.compare_with_offline({"acc4": 0.85}, str(path), 4, 0)

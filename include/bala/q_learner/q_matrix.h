@@ -52,6 +52,11 @@ class QMatrix {
   //   score[c] = sum_i a_i Q[i][c] / (|a| |Q[.][c]|)   (0 for an all-zero column),
   // which compares the window's pattern with the column's and ignores their scales.
   std::vector<float> scores(const std::vector<ActiveState>& window, bool cosine = false) const;
+  // The two halves of one score, shared with the learner's pending changes: the window's part of
+  // the denominator (sum_i a_i, or sum_i a_i^2 for the cosine), and the score from the dot product
+  // sum_i a_i Q[i][c] (0 when the window or, for the cosine, the column is empty).
+  static double windowMass(const std::vector<ActiveState>& window, bool cosine);
+  static float score(double dot, double window_mass, double column_norm2, bool cosine);
   // Sum of squares of column `column` (kept up to date by set()).
   double columnNorm2(std::size_t column) const { return column < norm2_.size() ? norm2_[column] : 0.0; }
   // Ids with a non-zero value in column `column`.

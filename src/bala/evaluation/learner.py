@@ -39,19 +39,23 @@ class BalaLearner:
     def frame(self, stamp, nouns, verbs):
         """One frame's candidates ((ids, words, confidences) per kind; verbs None before the
         LSTM window fills) -> the learner's belief dicts (usually one)."""
-        stamp_ns = int(round(stamp * NS))
-        outputs, _ = self.words.on_candidates(NOUN, stamp_ns, *nouns)
-        if verbs is not None:
-            more, _ = self.words.on_candidates(VERB, stamp_ns, *verbs)
-            outputs += more
         beliefs = []
-        for out in outputs:
+        for out in self.scene_words(stamp, nouns, verbs):
             entries = out.entries
             belief = self.q.observe([e.id for e in entries], [e.kind for e in entries], [e.weight for e in entries],
                                     out.window_start / NS, out.window_end / NS, out.stamp / NS)
             beliefs.append(belief)
         self._sync_events()
         return beliefs
+
+    def scene_words(self, stamp, nouns, verbs):
+        """One frame's candidates into knowledge_node's core -> its SceneWords outputs (usually one)."""
+        stamp_ns = int(round(stamp * NS))
+        outputs, _ = self.words.on_candidates(NOUN, stamp_ns, *nouns)
+        if verbs is not None:
+            more, _ = self.words.on_candidates(VERB, stamp_ns, *verbs)
+            outputs += more
+        return outputs
 
     def answer(self, question, reply, now):
         """Gives the teacher's Answer to a question dict; returns (ok, message)."""
