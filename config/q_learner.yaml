@@ -82,8 +82,17 @@ ask_enabled: true
 # ask_after_frames, cooldown and stable_after_yes were chosen together on the tuning clips (seeds
 # 250000-250065, never the test clips; README "Choosing the asking parameters"). Default: 25.
 ask_after_frames: 25
+# true: those frames must also share one best scene (a change of the best scene starts the count
+# again): a window whose best scene keeps changing is between scenes, not showing one. Chosen on
+# the tuning clips and recorded live runs (README "Asking on a live stream"). Default: true.
+same_top_streak: true
 # Seconds after a question is resolved (answered, refused, expired) before the next one, s. Default: 3.0.
 cooldown: 3.0
+# Seconds after a question the human could not answer (UNKNOWN, or expired unanswered) before the
+# next one, s. Live, such questions come while the person walks between scenes, and the next
+# seconds are more of the walk (tools/live_replay.py on recorded demo runs; README "Asking on a
+# live stream"). Default: 8.0.
+unanswered_cooldown: 8.0
 # Seconds after a YES about X during which "Is this X?" is not asked again while X stays the best
 # scene (novelty can still ask), s. Default: 10.0.
 repeat_cooldown: 10.0

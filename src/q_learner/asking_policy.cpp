@@ -34,6 +34,8 @@ PolicyDecision AskingPolicy::step(const PolicyFrame& frame) {
   if ((out.trigger == QuestionKind::kUncertain || out.trigger == QuestionKind::kConfirm) &&
       frame.top == confirmed_column_ && frame.now_s < confirmed_until_)
     out.trigger = QuestionKind::kNone;  // just confirmed by the human: not a doubt
+  if (settings_.same_top_streak && frame.top != streak_top_) streak_ = 0;
+  streak_top_ = frame.top;
   streak_ = out.trigger == QuestionKind::kNone ? 0 : streak_ + 1;
   out.streak = streak_;
   if (frame.now_s < cooldown_until_) {
@@ -45,8 +47,8 @@ PolicyDecision AskingPolicy::step(const PolicyFrame& frame) {
   return out;
 }
 
-void AskingPolicy::questionResolved(double now_s) {
-  cooldown_until_ = now_s + settings_.cooldown_s;
+void AskingPolicy::questionResolved(double now_s, bool answered) {
+  cooldown_until_ = now_s + (answered ? settings_.cooldown_s : settings_.unanswered_cooldown_s);
   clearStreak();
 }
 

@@ -354,15 +354,15 @@ Question QLearnerCore::makeQuestion(QuestionKind kind, int top, const std::vecto
 bool QLearnerCore::tick(double now_s) {
   if (demonstration_ && now_s >= demonstration_->until_s) finishDemonstration(now_s);
   if (pending_ && now_s >= pending_->deadline_s) {
-    resolveQuestion(now_s);
+    resolveQuestion(now_s, false);
     return true;
   }
   return false;
 }
 
-void QLearnerCore::resolveQuestion(double now_s) {
+void QLearnerCore::resolveQuestion(double now_s, bool answered) {
   pending_.reset();
-  policy_.questionResolved(now_s);
+  policy_.questionResolved(now_s, answered);
 }
 
 std::optional<Question> QLearnerCore::outstandingQuestion() const {
@@ -433,7 +433,7 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
   if (!name.empty() && !validateSceneName(name, &why)) return refuse("answer refused: " + why);
   if (!validatePriors(priors, &why)) return refuse("answer refused: " + why);
   if (answer.answer == AnswerValue::kUnknown) {
-    resolveQuestion(now_s);
+    resolveQuestion(now_s, false);
     return done("no answer to question " + std::to_string(id) + ": nothing learned");
   }
   if (!proposed.empty() && !name.empty()) {

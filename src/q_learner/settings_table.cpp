@@ -56,9 +56,11 @@ const std::map<std::string, Entry>& table() {
       {"novelty_threshold", nested(&QLearnerSettings::asking, &AskingSettings::novelty_threshold, 0.0)},
       {"ask_after_frames", nested(&QLearnerSettings::asking, &AskingSettings::ask_after_frames, 1.0)},
       {"cooldown", nested(&QLearnerSettings::asking, &AskingSettings::cooldown_s, 0.0)},
+      {"unanswered_cooldown", nested(&QLearnerSettings::asking, &AskingSettings::unanswered_cooldown_s, 0.0)},
       {"repeat_cooldown", nested(&QLearnerSettings::asking, &AskingSettings::repeat_cooldown_s, 0.0)},
       {"stable_after_yes", nested(&QLearnerSettings::asking, &AskingSettings::stable_after_yes, 1.0)},
       {"stable_confidence", nested(&QLearnerSettings::asking, &AskingSettings::stable_confidence, 0.0)},
+      {"same_top_streak", nested(&QLearnerSettings::asking, &AskingSettings::same_top_streak, 0.0)},
       {"min_window", nested(&QLearnerSettings::asking, &AskingSettings::min_window_s, 0.0)},
   };
   return entries;

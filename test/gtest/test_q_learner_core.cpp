@@ -585,12 +585,16 @@ TEST_F(UpdateRule, ATimedOutOrUnknownAnswerChangesNothing) {
       << "a late answer is refused";
   EXPECT_TRUE(core.scenes().empty());
   EXPECT_EQ(core.counters().interactions, 0u);
-  now = deadline;
+  now = deadline + settings.asking.unanswered_cooldown_s;  // an expired question cools down as unanswered
   question = askAbout(window);
   const Outcome unknown = core.answer(HumanAnswer{question.id, AnswerValue::kUnknown, "", false}, {}, now);
   EXPECT_TRUE(unknown.ok);
   EXPECT_TRUE(core.scenes().empty());
   EXPECT_EQ(core.counters().interactions, 0u);
+  FrameDecision out;
+  std::string reason;
+  ASSERT_TRUE(core.observe(window, now + settings.asking.unanswered_cooldown_s - 0.05, &out, &reason)) << reason;
+  EXPECT_EQ(out.waiting, Waiting::kCooldown) << "the human could not tell: the longer cool-down runs";
 }
 
 TEST_F(UpdateRule, DemonstrationIsLearnedAsOneUpdateAfterItsFrames) {
@@ -759,6 +763,57 @@ TEST(AskingPolicy, NoRepeatedQuestionAboutAJustConfirmedScene) {
   policy.noteConfirmed(0, f.now_s);
   policy.scenesChanged();
   EXPECT_TRUE(policy.step(f).ask) << "columns changed: the confirmation is forgotten";
+}
+
+TEST(AskingPolicy, TheStreakNeedsOneBestScene) {
+  AskingSettings s;
+  s.ask_after_frames = 3;
+  AskingPolicy policy(s);
+  PolicyFrame f;
+  f.window_ready = true;
+  f.top_score = 0.3f;  // uncertain every frame
+  for (int i = 0; i < 12; ++i) {  // the best scene alternates: the stream is between scenes
+    f.now_s = 0.1 * i;
+    f.top = i % 2;
+    EXPECT_FALSE(policy.step(f).ask) << "frame " << i;
+  }
+  f.top = 1;
+  f.now_s += 0.1;
+  EXPECT_FALSE(policy.step(f).ask) << "second frame with scene 1 on top";
+  f.now_s += 0.1;
+  EXPECT_TRUE(policy.step(f).ask) << "third frame with scene 1 on top";
+
+  s.same_top_streak = false;  // the earlier rule: any trigger counts, whichever scene is on top
+  AskingPolicy any_top(s);
+  int asked = -1;
+  for (int i = 0; i < 12 && asked < 0; ++i) {
+    f.now_s = 0.1 * i;
+    f.top = i % 2;
+    if (any_top.step(f).ask) asked = i;
+  }
+  EXPECT_EQ(asked, 2);
+}
+
+TEST(AskingPolicy, AnUnansweredQuestionCoolsDownLonger) {
+  AskingSettings s;
+  s.ask_after_frames = 1;
+  s.cooldown_s = 2.0;
+  s.unanswered_cooldown_s = 6.0;
+  AskingPolicy policy(s);
+  PolicyFrame f;
+  f.window_ready = true;
+  f.novelty = 0.9f;
+  auto first_ask_after = [&](double resolved) {
+    for (int i = 1; i <= 100; ++i) {
+      f.now_s = resolved + 0.1 * i;
+      if (policy.step(f).ask) return 0.1 * i;
+    }
+    return -1.0;
+  };
+  policy.questionResolved(0.0, true);
+  EXPECT_NEAR(first_ask_after(0.0), 2.0, 0.1 + 1e-9) << "answered: cooldown_s";
+  policy.questionResolved(10.0, false);
+  EXPECT_NEAR(first_ask_after(10.0), 6.0, 0.1 + 1e-9) << "not answered: unanswered_cooldown_s";
 }
 
 TEST(AskingPolicy, TriggersFollowTheThresholds) {

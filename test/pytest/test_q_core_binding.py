@@ -67,3 +67,13 @@ def test_learns_two_scenes_from_answers_and_stops_asking():
         t += 1.0
     kinds = [e["kind"] for e in learner.take_events()]
     assert kinds.count("learned") == 2
+
+
+def test_config_documents_every_core_setting_with_its_default():
+    with open(CONFIG) as f:
+        values = yaml.safe_load(f)
+    defaults = _q_core.default_settings()
+    missing = sorted(set(_q_core.setting_names()) - set(values))
+    assert not missing, "config/q_learner.yaml lacks %s" % missing
+    differ = {k: (values[k], defaults[k]) for k in defaults if float(values[k]) != pytest.approx(float(defaults[k]))}
+    assert not differ, "config/q_learner.yaml (value, core default) differ: %s" % differ

@@ -5,10 +5,13 @@
 //    until the scene is stable (stable_after_yes confident YES answers in a row), then stop;
 //  * open-set recognition: ask "what is this?" when the novelty score passes its threshold,
 //    instead of forcing the window onto a known scene.
-// Questions stay few: some trigger must hold for ask_after_frames frames in a row (a sliding
-// window between two known scenes is briefly uncertain; the question asked is the one of the
-// last frame, since doubt often alternates between "uncertain" and "novel"), never while a question is
-// outstanding, never within cooldown_s of the last one, never while the window is filling, and
+// Questions stay few: some trigger must hold for ask_after_frames frames in a row with the same
+// best scene (a sliding window between two known scenes is briefly uncertain, and a stream whose
+// best scene keeps changing is moving between scenes, not showing one: same_top_streak; the
+// question asked is the one of the last frame, since doubt often alternates between "uncertain"
+// and "novel"), never while a question is outstanding, never within cooldown_s of the last one
+// (unanswered_cooldown_s after one the human could not answer: live, those are asked while the
+// person walks between scenes, and the next seconds are more of the walk), never while the window is filling, and
 // not "Is this X?" again within repeat_cooldown_s of a YES about X while X is still the best
 // scene (the human just said so; measured live on the stand-in, the learner otherwise asked
 // "Is this wipe_table?" four times in one performance).
@@ -38,10 +41,12 @@ struct AskingSettings {
   float novelty_threshold = 0.4f;   // novelty at or above this: "none of the scenes I know"
   int ask_after_frames = 25;        // a trigger must hold this many frames in a row (2.5 s at 10 Hz)
   double cooldown_s = 3.0;          // seconds after a question is resolved before the next
+  double unanswered_cooldown_s = 8.0;  // ... after one the human could not answer (UNKNOWN, or expired)
   int stable_after_yes = 2;         // confident YES answers in a row that make a scene stable
   float stable_confidence = 0.6f;   // a YES counts toward stability only at or above this score
   double min_window_s = 0.3;        // the bag-of-words window must span at least this (seconds)
   double repeat_cooldown_s = 10.0;  // no "Is this X?" within this of a YES about X while X is on top
+  bool same_top_streak = true;      // the streak restarts when the best scene changes
 };
 
 // One frame as the policy sees it.
@@ -74,8 +79,9 @@ class AskingPolicy {
   QuestionKind trigger(const PolicyFrame& frame) const;
   // Advances the policy by one frame.
   PolicyDecision step(const PolicyFrame& frame);
-  // A question was answered, refused or expired at now_s: the cool-down starts.
-  void questionResolved(double now_s);
+  // A question was answered, refused or expired at now_s: the cool-down starts
+  // (unanswered_cooldown_s when answered == false: the human could not tell, or was not there).
+  void questionResolved(double now_s, bool answered = true);
   // Drops the run of triggering frames (a question was resolved, or the policy waited).
   void clearStreak() { streak_ = 0; }
   // Starts over after the scenes changed under the policy: no streak, no recent confirmation.
@@ -104,6 +110,7 @@ class AskingPolicy {
  private:
   AskingSettings settings_;
   int streak_ = 0;
+  int streak_top_ = -1;
   double cooldown_until_ = -1e300;
   int confirmed_column_ = -1;
   double confirmed_until_ = -1e300;

@@ -188,7 +188,7 @@ class QLearnerCore {
                   const TransferPriors& priors, bool correction, std::size_t* column_out);
   void pushCompetitors(ChangeBuilder* change, const std::vector<ActiveState>& window,
                        const std::vector<std::size_t>& exclude);
-  void resolveQuestion(double now_s);
+  void resolveQuestion(double now_s, bool answered = true);
   void finishDemonstration(double now_s);
   Question makeQuestion(QuestionKind kind, int top, const std::vector<float>& scores, double now_s);
   std::string sceneList() const;

@@ -5,7 +5,9 @@
 """
 import argparse
 import os
+import shutil
 import sys
+import tempfile
 import time
 
 from bala.evaluation.runner import METHODS, evaluate, write_outputs
@@ -36,6 +38,9 @@ def parse_args(argv):
                         "for choosing parameters without the test clips")
     p.add_argument("--q-setting", action="append", default=[], metavar="NAME=VALUE",
                    help="a q_learner setting for BALA (config/q_learner.yaml; true/false for on/off), repeatable")
+    p.add_argument("--stream", choices=("clips", "continuous"), default="clips",
+                   help="BALA's LSTM stream: restarted at each clip, or one stream over the clips as played, as "
+                        "lstm_node sees the live stand-in (default clips)")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=0)
     return p.parse_args(argv)
@@ -76,7 +81,7 @@ def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
     from tqdm import tqdm
 
-    from bala.evaluation.features import FeatureExtractor
+    from bala.evaluation.features import ContinuousVerbs, FeatureExtractor
     from bala.evaluation.learner import BalaLearner
     from bala.perception.corpus import Corpus
     from bala.perception.model_files import ModelSet
@@ -118,15 +123,20 @@ def main(argv=None):
         features = [extractor.clip(corpus, c) for c in tqdm(chosen, desc="perception (%s clips)" % name)]
         clips[name] = {s: [f for f in features if f["scene"] == s] for s in scenes}
 
-    workdir = os.path.join(args.cache, "learner")
-    params = ProtocolParams(rate_hz=corpora["test"].rate_hz, seed=args.seed)
+    # A folder of this run's own: the learner's copy of the knowledge graph changes as it learns, and
+    # two evaluations sharing one copy (run side by side on one cache) would learn into each other's.
+    os.makedirs(args.cache, exist_ok=True)
+    workdir = tempfile.mkdtemp(prefix="learner-", dir=args.cache)
+    params = ProtocolParams(rate_hz=corpora["test"].rate_hz, seed=args.seed, stream=args.stream)
     noise = tuple(float(v) for v in args.noise.split(",") if v.strip())
     bar = tqdm(desc="evaluation", bar_format="{desc}: {elapsed}")
     started = time.time()
     results = evaluate(clips["interactive"], clips["test"], lambda: BalaLearner(graph, workdir, q_settings), scenes,
                        orders=args.orders, methods=[m for m in args.methods.split(",") if m], noise=noise,
-                       params=params, seed=args.seed, progress=lambda m: bar.set_description_str(m))
+                       params=params, seed=args.seed, progress=lambda m: bar.set_description_str(m),
+                       make_verbs=lambda: ContinuousVerbs(models, extractor.top_k, extractor.ranking))
     bar.close()
+    shutil.rmtree(workdir, ignore_errors=True)
     extra = {"seed_ranges": seed_ranges, "variations": args.variations or corpora["test"].index.get("variations"),
              "models": {part: models.id(part) for part in ("cnn", "lstm", "nouns", "verbs")},
              "corpora": {name: c.root for name, c in corpora.items()},

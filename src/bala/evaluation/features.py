@@ -3,8 +3,12 @@
 For every frame of a clip: the CNN noun vector and its top-k noun candidates (what cnn_node
 publishes), and once the LSTM's window is full the verb vector and its top-k verb candidates
 (what lstm_node publishes), with the same models and the same code paths (batched). The
-LSTM's window restarts at each clip: clips are played with a gap longer than lstm_node's
-max_gap, which clears its window too."""
+LSTM's window restarts at each clip (the protocol's stream "clips": as if a gap longer than
+lstm_node's max_gap, which clears its window, came before each clip).
+
+ContinuousVerbs is the other stream ("continuous"): one LSTM stream over every clip in the
+order they are played, its window and running baseline carried from clip to clip, as lstm_node
+sees the live stand-in, whose person performs one scene after another."""
 import hashlib
 import json
 import os
@@ -78,3 +82,49 @@ class FeatureExtractor:
         with open(path + ".json.tmp", "w") as f:
             json.dump(light, f)
         os.replace(path + ".json.tmp", path + ".json")  # the json last: its presence means complete
+
+
+class ContinuousVerbs:
+    """lstm_node's view of the protocol's stream: the clips' cached noun vectors, in the order they
+    are played, through one sliding window and one running baseline (bala.perception.lstm's
+    VerbWindow, batched per clip; equal to it up to the cache's float16 noun vectors). A clip
+    gets verb candidates from its first frame once the stream has seen a window of frames."""
+
+    def __init__(self, models, top_k=5, ranking="evidence"):
+        self.recurrence = lstm_module.VerbRecurrence(models.lstm)
+        self.window = models.window
+        self.verbs = models.verbs
+        self.top_k = top_k
+        self.ranking = ranking
+        self.baseline = None   # running mean of the projections so far
+        self.tail = None       # the last window - 1 (baselined) projections
+
+    @torch.no_grad()
+    def clip(self, features):
+        """One clip's features (FeatureExtractor.clip) -> its per-frame verb candidates (None while
+        the stream holds less than a window), advancing the stream past the clip."""
+        projections = self.recurrence.project(torch.from_numpy(np.asarray(features["cnn"], np.float32)))
+        frames = self.recurrence.baseline_frames
+        if frames:
+            relative = torch.empty_like(projections)
+            for t in range(projections.shape[0]):
+                if self.baseline is None:
+                    self.baseline = projections[t].clone()
+                else:
+                    lstm_module.advance_baseline(self.baseline, projections[t], frames)
+                relative[t] = self.recurrence.relative(projections[t], self.baseline)
+            projections = relative
+        sequence = projections if self.tail is None else torch.cat([self.tail, projections])
+        self.tail = sequence[-(self.window - 1):].clone() if self.window > 1 else sequence[:0].clone()
+        count = sequence.shape[0] - self.window + 1
+        rows = [None] * len(features["cnn"])
+        if count <= 0:
+            return rows
+        stacked = sequence.unfold(0, self.window, 1).permute(0, 2, 1).contiguous()
+        vectors = self.recurrence.recur(stacked)
+        confidences = self.verbs.ranked(vectors, self.ranking)
+        values, ids = torch.topk(confidences, min(self.top_k, len(self.verbs.words)), dim=1)
+        first = len(rows) - count
+        for j, (i, v) in enumerate(zip(ids.tolist(), values.tolist())):
+            rows[first + j] = (i, [self.verbs.words[k] for k in i], v)
+        return rows

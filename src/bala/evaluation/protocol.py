@@ -37,6 +37,7 @@ class ProtocolParams:
     answer_delay_s: float = 0.5
     error_rate: float = 0.0        # cooperator's wrong answers
     seed: int = 0
+    stream: str = "clips"          # "clips": the LSTM starts at each clip; "continuous": one LSTM stream (features.ContinuousVerbs)
 
 
 @dataclass
@@ -62,8 +63,10 @@ class RunResult:
 class StreamPlayer:
     """Plays clips into a learner and answers its questions with a cooperator."""
 
-    def __init__(self, learner, cooperator, params, trace=None):
+    def __init__(self, learner, cooperator, params, trace=None, verbs=None):
+        """verbs: features.ContinuousVerbs for the "continuous" stream; None plays each clip's own verbs."""
         self.learner = learner
+        self.verbs = verbs
         self.cooperator = cooperator
         self.params = params
         self.t = 1000.0
@@ -75,10 +78,11 @@ class StreamPlayer:
         dt = 1.0 / self.params.rate_hz
         start = self.t
         scenes_rows, novelty, asked = [], [], []
+        verbs = self.verbs.clip(clip) if self.verbs is not None else clip["verbs"]
         for i in range(clip["frames"]):
             self.t = start + i * dt
             self._deliver(learning)
-            for belief in self.learner.frame(self.t, clip["nouns"][i], clip["verbs"][i]):
+            for belief in self.learner.frame(self.t, clip["nouns"][i], verbs[i]):
                 q = belief["question"]
                 if q is not None:
                     asked.append(q)
@@ -112,16 +116,23 @@ class StreamPlayer:
         self.pending = keep
 
 
-def run_order(make_learner, order, interactive, test, params):
+def run_order(make_learner, order, interactive, test, params, make_verbs=None):
     """One cross-validation run of the protocol, offline.
 
     make_learner(): a fresh learner; order: scene names in order of introduction;
-    interactive / test: {scene: [clip features]}. Returns a RunResult."""
+    interactive / test: {scene: [clip features]}; make_verbs(): a fresh features.ContinuousVerbs
+    (required for params.stream "continuous"). Returns a RunResult."""
+    if params.stream not in ("clips", "continuous"):
+        raise ValueError("stream must be 'clips' or 'continuous', not %r" % params.stream)
+    if params.stream == "continuous" and make_verbs is None:
+        raise ValueError("the continuous stream needs make_verbs (the LSTM that runs over it)")
     learner = make_learner()
     cooperator = SimulatedCooperator(error_rate=params.error_rate, seed=params.seed)
     trace = []
+    verbs = make_verbs() if params.stream == "continuous" else None
     try:
-        return run_protocol(StreamPlayer(learner, cooperator, params, trace), order, interactive, test, params, trace)
+        return run_protocol(StreamPlayer(learner, cooperator, params, trace, verbs), order, interactive, test, params,
+                            trace)
     finally:
         close = getattr(learner, "close", None)
         if close:

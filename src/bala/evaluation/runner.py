@@ -135,8 +135,9 @@ def scene_orders(scenes, orders, seed):
 
 
 def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS, noise=(0.05, 0.10),
-             params=None, seed=0, progress=print):
-    """interactive / test: {scene: [clip features]}. Returns the results dict (eval.json)."""
+             params=None, seed=0, progress=print, make_verbs=None):
+    """interactive / test: {scene: [clip features]}; make_verbs: see protocol.run_order (BALA's
+    stream; the baselines classify clips). Returns the results dict (eval.json)."""
     params = params or ProtocolParams()
     started = time.time()
     n = len(scenes)
@@ -148,7 +149,8 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
         acc, cost, forget, aurocs, fprs, stable = [], [], [], [], [], []
         for i, order in enumerate(orders_list):
             progress("bala: order %d/%d" % (i + 1, orders))
-            run = run_order(make_learner, order, interactive, test, ProtocolParams(**{**vars(params), "seed": seed + i}))
+            run = run_order(make_learner, order, interactive, test, ProtocolParams(**{**vars(params), "seed": seed + i}),
+                            make_verbs)
             bala_runs.append(run)
             acc.append(np.mean(list(run.accuracy_rows[-1].values())))
             cost.append(m.cost({s.scene: s.interactions for s in run.steps}))
@@ -166,7 +168,7 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
             for i, order in enumerate(orders_list):
                 progress("bala: %d%% wrong answers, order %d/%d" % (round(rate * 100), i + 1, orders))
                 run = run_order(make_learner, order, interactive, test,
-                                ProtocolParams(**{**vars(params), "seed": seed + i, "error_rate": rate}))
+                                ProtocolParams(**{**vars(params), "seed": seed + i, "error_rate": rate}), make_verbs)
                 noisy.append(np.mean(list(run.accuracy_rows[-1].values())))
             entry["acc%d_noise%02d" % (n, round(rate * 100))] = m.mean_std(noisy)
         first = bala_runs[0]
