@@ -25,7 +25,7 @@ import os
 import torch
 
 from bala.evaluation.cli import parse_q_settings
-from bala.evaluation.live_replay import extract, replay
+from bala.evaluation.live_replay import extract, replay, story_checks
 from bala.perception.model_files import ModelSet
 
 
@@ -40,24 +40,27 @@ def main(argv=None):
     torch.set_num_threads(1)
     q_settings = parse_q_settings(args.q_setting)
     models = ModelSet(args.models)
-    totals = {"questions": 0, "walk_questions": 0, "reasks": 0, "flag_misses": 0, "wrong_clips": 0}  # flag misses: learned scenes never flagged as new
+    runs = []
     for bag in args.bags:
         data = extract(bag, models, args.cache)
         run = replay(data, os.path.join(args.models, "knowledge.db"), os.path.join(args.cache, "work"), q_settings,
                      args.verbose)
+        checks = story_checks(run)
+        runs.append((run, checks))
         print("%s: %d questions (%d during walks, %d unanswered); per scene %s" % (
             os.path.basename(bag), run["questions"], run["walk_questions"], run["no_answer"], run["per_scene"]))
-        print("  asked again after the next scene appeared: %s" % run["reasks_after_next"])
+        print("  e2e checks: phase 1 %d questions, %d later about do_nothing/wipe_table, take_phone %s" % (
+            checks["phase1"], checks["asked_again"], "flagged as new" if checks["flagged"] else "not flagged"))
         print("  flagged as new before learned: %s" % run["flagged"])
         print("  learned %s; known clips right %.2f of %d; wrong %s" % (
             run["learned"], run["known_clip_accuracy"], run["known_clips"], run["wrong_clips"]))
-        totals["questions"] += run["questions"]
-        totals["walk_questions"] += run["walk_questions"]
-        totals["reasks"] += sum(run["reasks_after_next"].values())
-        totals["flag_misses"] += sum(1 for s in run["learned"] if not run["flagged"].get(s))
-        totals["wrong_clips"] += len(run["wrong_clips"])
-    print("total: %s" % totals)
-
+    n = float(len(runs))
+    print("mean over %d runs: phase 1 %.1f questions (%d runs <= 10), %.1f later about do_nothing/wipe_table "
+          "(%d runs with 0), take_phone flagged in %d, %.1f questions per run, %.1f during walks" % (
+              n, sum(c["phase1"] for _, c in runs) / n, sum(c["phase1"] <= 10 for _, c in runs),
+              sum(c["asked_again"] for _, c in runs) / n, sum(c["asked_again"] == 0 for _, c in runs),
+              sum(c["flagged"] for _, c in runs), sum(r["questions"] for r, _ in runs) / n,
+              sum(r["walk_questions"] for r, _ in runs) / n))
 
 if __name__ == "__main__":
     main()

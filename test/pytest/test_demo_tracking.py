@@ -46,3 +46,18 @@ def test_a_scene_learned_from_the_answer_was_new_when_asked():
     assert tracker.learned == ["a", "b"]
     assert tracker.learned_before("a", 3.5) and not tracker.learned_before("b", 3.5)
     assert tracker.learned_before("b", 4.0) and not tracker.learned_before("c", 9.0)
+
+
+def test_new_scene_flags_only_count_scenes_not_yet_learned():
+    from bala.demo.tracking import NewSceneFlags
+    flags = NewSceneFlags(threshold=0.5)
+    flags.on_belief("take_phone", {"do_nothing"}, 0.49)
+    assert flags.flagged == {}
+    flags.on_belief("do_nothing", {"do_nothing"}, 0.9)  # known: novelty on it is a false alarm, not a flag
+    flags.on_question("wipe_table", "do_nothing", False)  # "Is this do_nothing?" does not say "new"
+    flags.on_question("open_door", "", True)  # already learned when asked
+    assert flags.flagged == {}
+    flags.on_belief("take_phone", {"do_nothing"}, 0.61)
+    flags.on_question("wipe_table", "", False)
+    flags.on_question("take_phone", "", False)  # the first way a scene was flagged is kept
+    assert flags.flagged == {"take_phone": "novelty 0.61", "wipe_table": "asked 'what is it?'"}

@@ -94,3 +94,15 @@ def test_the_continuous_stream_needs_its_lstm():
         run_order(lambda: None, [], {}, {}, ProtocolParams(stream="continuous"))
     with pytest.raises(ValueError, match="stream"):
         run_order(lambda: None, [], {}, {}, ProtocolParams(stream="sideways"))
+
+
+def test_story_checks_count_as_the_e2e_test_does():
+    from bala.evaluation.live_replay import story_checks
+    run = {"first_seen": {"do_nothing": 1.0, "wipe_table": 20.0, "open_door": 60.0, "take_phone": 100.0},
+           "flagged": {"take_phone": "novelty 0.61"},
+           "question_list": [(5.0, "do_nothing", "stand", "?", "NO", "do_nothing"),
+                             (59.0, "open_door", "transition", "wipe_table", "UNKNOWN", ""),
+                             (70.0, "wipe_table", "transition", "open_door", "UNKNOWN", ""),  # walking to wipe_table
+                             (80.0, "wipe_table", "wipe", "wipe_table", "YES", ""),
+                             (110.0, "take_phone", "reach", "do_nothing", "NO", "take_phone")]}
+    assert story_checks(run) == {"phase1": 2, "asked_again": 2, "flagged": True}

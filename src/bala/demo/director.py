@@ -11,6 +11,7 @@ import rospy
 import yaml
 
 from bala.demo.stage import LiveStage
+from bala.demo.tracking import NewSceneFlags
 
 ANSWER = {0: "no answer", 1: "YES", 2: "NO"}
 
@@ -27,8 +28,7 @@ class DemoDirector:
             self.story = yaml.safe_load(f)
         self.summary_file = rospy.get_param("~summary_file", "")
         self.memory_dir = rospy.get_param("~memory_dir", "")
-        self.novelty_threshold = self.story.get("novelty_threshold", 0.5)
-        self.flagged_new = {}
+        self.flags = NewSceneFlags(self.story.get("novelty_threshold", 0.5))
         self.start_wall = time.monotonic()
         self.stage = LiveStage(self.story.get("skip_seconds", 3.0), on_clip=self.report_clip,
                                on_belief=self.on_belief, on_interaction=self.on_interaction)
@@ -41,14 +41,14 @@ class DemoDirector:
             say("  >> learned a new scene: %s (%d scenes known, %d interactions so far)"
                 % (scene, len(self.tracker.learned), msg.interactions))
         truth = self.stage.last_truth
-        if truth is not None and truth.scene not in known_before and msg.novelty >= self.novelty_threshold:
-            self.flagged_new.setdefault(truth.scene, "novelty %.2f" % msg.novelty)
+        if truth is not None:
+            self.flags.on_belief(truth.scene, known_before, msg.novelty)
 
     def on_interaction(self, msg):
-        truth = self.tracker.truth_at(msg.question_stamp.to_sec())
-        if (truth is not None and not msg.proposed_scene
-                and not self.tracker.learned_before(truth[1], msg.question_stamp.to_sec())):
-            self.flagged_new.setdefault(truth[1], "asked 'what is it?'")
+        stamp = msg.question_stamp.to_sec()
+        truth = self.tracker.truth_at(stamp)
+        if truth is not None:
+            self.flags.on_question(truth[1], msg.proposed_scene, self.tracker.learned_before(truth[1], stamp))
         answer = ANSWER.get(msg.answer, "?")
         if msg.scene_name:
             answer += ", it is %s" % msg.scene_name
@@ -125,7 +125,7 @@ class DemoDirector:
             per_scene = self.tracker.interactions_per_scene()
             learned = list(self.tracker.learned)
             accuracy = self.tracker.accuracy(final_clips)
-            flagged = dict(self.flagged_new)
+            flagged = dict(self.flags.flagged)
         say("\n== Summary")
         say("  scenes learned:        %s" % ", ".join(learned))
         for scene in learned:

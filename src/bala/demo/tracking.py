@@ -113,3 +113,22 @@ class RunTracker:
     def known_clips(self):
         """Closed clips whose scene was already learned when they started (running accuracy)."""
         return [c for c in self.clips if c.scene in c.learned_at_start]
+
+
+class NewSceneFlags:
+    """Which scenes were flagged as new before they were learned (the demo's summary and the e2e
+    test's check; the paper's Fig. 9): a belief with novelty >= threshold while the true scene was
+    not yet known, or a "what is it?" question (no proposed scene) about a scene not yet learned
+    at the question's stamp. flagged: {scene: how}, the first way each scene was flagged."""
+
+    def __init__(self, threshold=0.5):
+        self.threshold = threshold
+        self.flagged = {}
+
+    def on_belief(self, truth_scene, known_before, novelty):
+        if truth_scene and truth_scene not in known_before and novelty >= self.threshold:
+            self.flagged.setdefault(truth_scene, "novelty %.2f" % novelty)
+
+    def on_question(self, truth_scene, proposed_scene, learned_before):
+        if truth_scene and not proposed_scene and not learned_before:
+            self.flagged.setdefault(truth_scene, "asked 'what is it?'")

@@ -21,7 +21,7 @@ import sys
 import numpy as np
 import torch
 
-from bala.demo.tracking import RunTracker
+from bala.demo.tracking import NewSceneFlags, RunTracker
 from bala.evaluation.learner import BalaLearner
 from bala.perception.streams import NounStream, VerbStream
 from bala.teachers.answers import ANSWER_NAMES, Question
@@ -77,7 +77,7 @@ def replay(data, graph_db, workdir, q_settings, verbose=False):
     ti = 0
     pending = []            # (due, question dict, truth at its stamp)
     questions = []          # (stamp, truth scene, phase, kind, answer)
-    flagged = {}
+    flags = NewSceneFlags(NOVELTY_FLAG)
     first_seen = {}         # scene -> stamp of its first non-walk truth
     try:
         for stamp, nouns, verbs in data["frames"]:
@@ -107,32 +107,37 @@ def replay(data, graph_db, workdir, q_settings, verbose=False):
             for belief in learner.frame(stamp, nouns, verbs):
                 tracker.on_belief(stamp, belief["scenes"], belief["confidences"], belief["novelty"], belief["decision"])
                 now = history.at(stamp)
-                if now and now[2] != TRANSITION_PHASE and now[0] not in known_before and \
-                        belief["novelty"] >= NOVELTY_FLAG:
-                    flagged.setdefault(now[0], "novelty %.2f" % belief["novelty"])
+                if now:
+                    flags.on_belief(now[0], known_before, belief["novelty"])
                 q = belief["question"]
                 if q is not None:
                     at = history.at(q["stamp"])
-                    if at and not q["proposed_scene"] and at[2] != TRANSITION_PHASE and \
-                            not tracker.learned_before(at[0], q["stamp"]):
-                        flagged.setdefault(at[0], "asked 'what is it?'")
+                    if at:
+                        flags.on_question(at[0], q["proposed_scene"], tracker.learned_before(at[0], q["stamp"]))
                     pending.append((stamp + ANSWER_DELAY_S, q, at))
         tracker.finish(data["frames"][-1][0])
         learned = learner.scenes()
     finally:
         learner.close()
     order = sorted(first_seen, key=first_seen.get)
-    reasks = {}
-    for i, scene in enumerate(order[:-1]):
-        later = first_seen[order[i + 1]]
-        reasks[scene] = sum(1 for q in questions if q[1] == scene and q[0] >= later and q[2] != TRANSITION_PHASE)
     known = tracker.known_clips()
     return {"question_list": questions, "first_seen": first_seen, "questions": len(questions),
             "walk_questions": sum(1 for q in questions if q[2] == TRANSITION_PHASE or q[1] is None),
             "no_answer": sum(1 for q in questions if q[4] == "UNKNOWN"),
             "per_scene": {s: sum(1 for q in questions if q[1] == s and q[2] != TRANSITION_PHASE) for s in order},
-            "reasks_after_next": reasks,
-            "flagged": {s: flagged.get(s, "") for s in order},
+            "flagged": {s: flags.flagged.get(s, "") for s in order},
             "learned": learned,
             "known_clip_accuracy": RunTracker.accuracy(known), "known_clips": len(known),
             "wrong_clips": [(c.scene, c.decision) for c in known if c.decision != c.scene]}
+
+
+def story_checks(run, first=("do_nothing", "wipe_table"), next_scene="open_door", novel="take_phone"):
+    """The e2e test's paper-figure checks on a replayed run of the demo story (test/integration):
+    questions before `next_scene` first appeared (phase 1, target <= 10), questions about the
+    `first` scenes after it (walks count for the scene walked to, as the test counts them; target
+    0), and whether `novel` was flagged as new."""
+    start = run["first_seen"].get(next_scene, float("inf"))
+    questions = run["question_list"]
+    return {"phase1": sum(1 for q in questions if q[0] < start),
+            "asked_again": sum(1 for q in questions if q[0] >= start and q[1] in first),
+            "flagged": bool(run["flagged"].get(novel))}
