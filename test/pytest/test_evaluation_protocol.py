@@ -64,3 +64,29 @@ def test_unlearned_scenes_look_novel(run):
     assert run.novelty_positive and run.novelty_negative
     assert auroc(run.novelty_positive, run.novelty_negative) > 0.8
 
+
+
+def test_a_continuous_stream_plays_the_verbs_its_lstm_gives(tmp_path):
+    """stream "continuous": each clip's verbs come from make_verbs()'s stream, in the order played."""
+    class Recorder:
+        def __init__(self):
+            self.played = []
+
+        def clip(self, features):
+            self.played.append(features["clip_id"])
+            return features["verbs"]  # the clip's own verbs: the run must equal the "clips" one
+
+    order = ["do_nothing", "wipe_table"]
+    interactive = {s: [synthetic_clip(s, 200000 + i) for i in range(4)] for s in order}
+    test = {s: [synthetic_clip(s, 300000 + i) for i in range(2)] for s in order}
+    recorders = []
+
+    def make_verbs():
+        recorders.append(Recorder())
+        return recorders[-1]
+    learner = lambda: BalaLearner(None, str(tmp_path), {"cooldown": 1.0})
+    continuous = run_order(learner, order, interactive, test, ProtocolParams(seed=1, stream="continuous"), make_verbs)
+    clips = run_order(learner, order, interactive, test, ProtocolParams(seed=1))
+    assert len(recorders) == 1 and len(recorders[0].played) >= 2 * (len(order) + 1)
+    assert continuous.accuracy_rows == clips.accuracy_rows
+    assert [s.interactions for s in continuous.steps] == [s.interactions for s in clips.steps]
