@@ -13,10 +13,11 @@ with the simulated cooperator answering from the ground truth at each question's
 0.5 s, as simulated_cooperator does live (walks between scenes: no answer).
 
 The stream is the recorded one: scenes come when the recording's story showed them, whatever
-this learner learns. Printed per bag: the questions (with the truth they were about), the
-questions asked during walks, the questions about a scene after the next scene appeared
-(re-asks), whether each scene was flagged as new before it was learned (the demo director's
-rule: novelty >= 0.5 while unlearned, or a "what is it?" about it), and the clip decisions.
+this learner learns. Printed per bag: the questions (with the truth they were about; all of them
+with --verbose), those asked during walks, the e2e test's paper-figure checks
+(live_replay.story_checks), which scenes were flagged as new before they were learned (the demo
+director's rule, bala.demo.tracking.NewSceneFlags), and the clip decisions; then the mean over the
+bags (README "Asking on a live stream").
 The bags of make e2e and make demo play the stand-in's interactive seeds (200000-), never the
 test clips, so settings may be chosen with this tool."""
 import argparse
@@ -61,6 +62,7 @@ def main(argv=None):
               sum(c["asked_again"] for _, c in runs) / n, sum(c["asked_again"] == 0 for _, c in runs),
               sum(c["flagged"] for _, c in runs), sum(r["questions"] for r, _ in runs) / n,
               sum(r["walk_questions"] for r, _ in runs) / n))
+
 
 if __name__ == "__main__":
     main()

@@ -20,6 +20,14 @@ from bala.perception import cnn as cnn_module
 from bala.perception import lstm as lstm_module
 
 
+def top_candidates(vocabulary, vectors, top_k, ranking):
+    """[N, D] vectors -> per row (ids, words, confidences) of its top_k words by `ranking`, as the
+    nodes publish them (batched)."""
+    confidences = vocabulary.ranked(vectors, ranking)
+    values, ids = torch.topk(confidences, min(top_k, len(vocabulary.words)), dim=1)
+    return [(i.tolist(), [vocabulary.words[j] for j in i.tolist()], v.tolist()) for i, v in zip(ids, values)]
+
+
 class FeatureExtractor:
     def __init__(self, models, top_k=5, batch=16, cache_dir="", ranking="evidence"):
         self.models = models
@@ -35,9 +43,7 @@ class FeatureExtractor:
         self.key = hashlib.sha256(key.encode()).hexdigest()[:16]
 
     def _candidates(self, vocabulary, vectors):
-        confidences = vocabulary.ranked(vectors, self.ranking)
-        values, ids = torch.topk(confidences, min(self.top_k, len(vocabulary.words)), dim=1)
-        return [(i.tolist(), [vocabulary.words[j] for j in i.tolist()], v.tolist()) for i, v in zip(ids, values)]
+        return top_candidates(vocabulary, vectors, self.top_k, self.ranking)
 
     def clip(self, corpus, clip):
         cached = self._load(clip)
@@ -103,28 +109,12 @@ class ContinuousVerbs:
     def clip(self, features):
         """One clip's features (FeatureExtractor.clip) -> its per-frame verb candidates (None while
         the stream holds less than a window), advancing the stream past the clip."""
-        projections = self.recurrence.project(torch.from_numpy(np.asarray(features["cnn"], np.float32)))
-        frames = self.recurrence.baseline_frames
-        if frames:
-            relative = torch.empty_like(projections)
-            for t in range(projections.shape[0]):
-                if self.baseline is None:
-                    self.baseline = projections[t].clone()
-                else:
-                    lstm_module.advance_baseline(self.baseline, projections[t], frames)
-                relative[t] = self.recurrence.relative(projections[t], self.baseline)
-            projections = relative
+        projections, self.baseline = self.recurrence.continue_baseline(
+            self.recurrence.project(torch.from_numpy(np.asarray(features["cnn"], np.float32))), self.baseline)
         sequence = projections if self.tail is None else torch.cat([self.tail, projections])
         self.tail = sequence[-(self.window - 1):].clone() if self.window > 1 else sequence[:0].clone()
-        count = sequence.shape[0] - self.window + 1
         rows = [None] * len(features["cnn"])
-        if count <= 0:
-            return rows
-        stacked = sequence.unfold(0, self.window, 1).permute(0, 2, 1).contiguous()
-        vectors = self.recurrence.recur(stacked)
-        confidences = self.verbs.ranked(vectors, self.ranking)
-        values, ids = torch.topk(confidences, min(self.top_k, len(self.verbs.words)), dim=1)
-        first = len(rows) - count
-        for j, (i, v) in enumerate(zip(ids.tolist(), values.tolist())):
-            rows[first + j] = (i, [self.verbs.words[k] for k in i], v)
+        vectors = self.recurrence.recur_windows(sequence, self.window)
+        if len(vectors):
+            rows[len(rows) - len(vectors):] = top_candidates(self.verbs, vectors, self.top_k, self.ranking)
         return rows

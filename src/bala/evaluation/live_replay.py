@@ -23,8 +23,9 @@ import torch
 
 from bala.demo.tracking import NewSceneFlags, RunTracker
 from bala.evaluation.learner import BalaLearner
+from bala.evaluation.protocol import teacher_question
 from bala.perception.streams import NounStream, VerbStream
-from bala.teachers.answers import ANSWER_NAMES, Question
+from bala.teachers.answers import ANSWER_NAMES
 from bala.teachers.simulated import TRANSITION_PHASE, GroundTruthHistory, SimulatedCooperator
 
 ANSWER_DELAY_S = 0.5   # the cooperator's response time in the recorded runs
@@ -76,7 +77,7 @@ def replay(data, graph_db, workdir, q_settings, verbose=False):
     truth = data["truth"]
     ti = 0
     pending = []            # (due, question dict, truth at its stamp)
-    questions = []          # (stamp, truth scene, phase, kind, answer)
+    questions = []          # (question stamp, truth scene, truth phase, proposed scene or "?", answer, named scene)
     flags = NewSceneFlags(NOVELTY_FLAG)
     first_seen = {}         # scene -> stamp of its first non-walk truth
     try:
@@ -93,8 +94,7 @@ def replay(data, graph_db, workdir, q_settings, verbose=False):
                 if due > stamp:
                     keep.append((due, q, at))
                     continue
-                reply = cooperator.answer(Question(q["id"], q["stamp"], q["text"], q["proposed_scene"],
-                                                   tuple(q["candidates"])), at)
+                reply = cooperator.answer(teacher_question(q), at)
                 learner.answer(q, reply, due)
                 questions.append((q["stamp"], at[0] if at else None, at[2] if at else None,
                                   q["proposed_scene"] or "?", ANSWER_NAMES[reply.answer], reply.scene_name))

@@ -60,6 +60,11 @@ class RunResult:
     final_decisions: list          # (truth, decision) of the last test pass
 
 
+def teacher_question(q):
+    """A learner's question (the dict bala._q_core returns) as the teachers' Question."""
+    return Question(q["id"], q["stamp"], q["text"], q["proposed_scene"], tuple(q["candidates"]))
+
+
 class StreamPlayer:
     """Plays clips into a learner and answers its questions with a cooperator."""
 
@@ -107,8 +112,7 @@ class StreamPlayer:
         keep = []
         for due, q, truth in self.pending:
             if flush or due <= self.t:
-                question = Question(q["id"], q["stamp"], q["text"], q["proposed_scene"], tuple(q["candidates"]))
-                reply = self.cooperator.answer(question, (truth, "", "act"))
+                reply = self.cooperator.answer(teacher_question(q), (truth, "", "act"))
                 if learning:
                     self.learner.answer(q, reply, max(self.t, due))
             else:

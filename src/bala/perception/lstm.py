@@ -219,6 +219,22 @@ class VerbRecurrence:
         """Projections of frames and of their running baseline -> the projections of x_t - b_t."""
         return projections - baseline + self.b_proj
 
+    def continue_baseline(self, projections, baseline):
+        """[T, 4H (8H)] projections of consecutive frames and the stream's running baseline so far
+        (None at its start) -> (those of the frames minus their running baseline, the baseline after
+        them). Unchanged without a baseline. The streaming form of baselined(), for a stream fed in
+        pieces (VerbWindow frame by frame, the offline evaluation's continuous stream clip by clip)."""
+        if not self.baseline_frames:
+            return projections, baseline
+        relative = torch.empty_like(projections)
+        for t in range(projections.shape[0]):
+            if baseline is None:
+                baseline = projections[t].clone()
+            else:
+                advance_baseline(baseline, projections[t], self.baseline_frames)
+            relative[t] = self.relative(projections[t], baseline)
+        return relative, baseline
+
     def _steps(self, projections):
         """[B, T, 4H or 8H] projections of a window -> [B, T, 4H] the steps' inputs."""
         if not self.motion:
@@ -240,6 +256,12 @@ class VerbRecurrence:
             projections = self.baselined(self.project(torch.cat([run_in, noun_vectors])))[len(run_in):]
         else:
             projections = self.baselined(self.project(noun_vectors))
+        return self.recur_windows(projections, window)
+
+    @torch.no_grad()
+    def recur_windows(self, projections, window):
+        """[T, 4H (8H)] (baselined) projections of consecutive frames -> [T - W + 1, H] the verb
+        vectors of every full window (batched)."""
         count = projections.shape[0] - window + 1
         if count <= 0:
             return torch.zeros(0, self.hidden)
@@ -268,15 +290,9 @@ class VerbWindow:
         self.baseline = None
 
     def push(self, noun_vector):
-        projection = self.recurrence.project(noun_vector.reshape(1, -1))[0]
-        frames = self.recurrence.baseline_frames
-        if frames:
-            if self.baseline is None:
-                self.baseline = projection.clone()
-            else:
-                advance_baseline(self.baseline, projection, frames)
-            projection = self.recurrence.relative(projection, self.baseline)
-        self.projections.append(projection)
+        projection, self.baseline = self.recurrence.continue_baseline(
+            self.recurrence.project(noun_vector.reshape(1, -1)), self.baseline)
+        self.projections.append(projection[0])
         if len(self.projections) < self.window:
             return None
         return self.recurrence.recur(torch.stack(tuple(self.projections)).unsqueeze(0))[0].cpu()
