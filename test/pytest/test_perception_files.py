@@ -177,3 +177,29 @@ def test_corrupt_manifest(model_set, tmp_path):
         stream.write("{not json")
     with pytest.raises(ModelFileError, match=r"manifest\.json: corrupt: not readable JSON"):
         ModelSet(folder)
+
+
+def test_vocabulary_with_fitted_directions(model_set, tmp_path):
+    """A vocabulary file with fitted directions round-trips; directions of the wrong shape are
+    refused with the file named (a file without them scores by its prototypes, as before)."""
+    from bala.perception.vocabulary import Vocabulary
+    plain = model_files.load_vocabulary_file(os.path.join(model_set, "verbs.pt"), "verb", 80)
+    directions = torch.nn.functional.normalize(torch.randn(len(plain.words), 2, 80,
+                                                           generator=torch.Generator().manual_seed(0)), dim=-1)
+    fitted = Vocabulary("verb", plain.words, plain.prototypes, plain.center, plain.calibration,
+                        plain.clip_counts, directions)
+    path = str(tmp_path / "verbs.pt")
+    model_files.save_vocabulary(path, fitted)
+    loaded = model_files.load_vocabulary_file(path, "verb", 80)
+    probe = torch.randn(5, 80, generator=torch.Generator().manual_seed(1))
+    assert loaded.directions_per_word == 2 and torch.allclose(loaded.confidences(probe), fitted.confidences(probe))
+    data = fitted.to_dict()
+    data["directions"] = directions[:, :, :40]
+    torch.save(data, path)
+    with pytest.raises(ModelFileError, match=r"verbs\.pt: mismatched: directions has shape \(4, 2, 40\), expected \(4, 2, 80\)"):
+        model_files.load_vocabulary_file(path, "verb", 80)
+    data["directions"] = directions.clone()
+    data["directions"][0, 0, 0] = float("nan")
+    torch.save(data, path)
+    with pytest.raises(ModelFileError, match="corrupt: directions holds NaN"):
+        model_files.load_vocabulary_file(path, "verb", 80)

@@ -93,3 +93,35 @@ def test_evidence_ranking_does_not_put_the_common_word_first():
     assert words == ["cloth", "door"] and 0.5 < confidences[0] <= 1.0
     with pytest.raises(ValueError):
         vocabulary.ranked(frame[None], "loudest")
+
+
+def test_fitted_directions_cover_a_word_of_two_scenes():
+    """"take" describes two scenes (clusters) far apart, "wipe" a third between them, "stand" a
+    fourth: the mean prototype of "take" points between its scenes, towards "wipe"'s, and wins on
+    "wipe"'s samples (measured: right on half the samples); two fitted directions per word cover
+    both of "take"'s scenes and leave "wipe"'s to "wipe"."""
+    axes = torch.eye(16)
+    vectors, truth = clustered(60, [axes[0], axes[1], (axes[0] + axes[1]) / 2 ** 0.5, axes[2]], seed=3)
+    positives = torch.stack([(truth == 0) | (truth == 1), truth == 2, truth == 3], 1)
+    words = ["take", "wipe", "stand"]
+    means = build_vocabulary("verb", words, vectors, positives)
+    fitted = build_vocabulary("verb", words, vectors, positives, directions_per_word=2)
+    assert means.directions_per_word == 1 and fitted.directions_per_word == 2
+
+    def top1(vocabulary):
+        best = vocabulary.confidences(vectors).argmax(1)
+        return positives[torch.arange(len(truth)), best].float().mean().item()
+    assert top1(fitted) > 0.95 and top1(fitted) > top1(means) + 0.1
+    # deterministic under the seed, and the directions survive the file format
+    again = build_vocabulary("verb", words, vectors, positives, directions_per_word=2)
+    assert torch.equal(again.confidences(vectors), fitted.confidences(vectors))
+    restored = Vocabulary.from_dict(fitted.to_dict())
+    assert torch.allclose(restored.confidences(vectors), fitted.confidences(vectors))
+    assert "directions" not in means.to_dict()  # mean prototypes: the file is as before
+
+
+def test_directions_must_match_the_words():
+    import pytest
+    with pytest.raises(ValueError, match="directions"):
+        Vocabulary("verb", ["wipe", "take"], torch.rand(2, 8), torch.zeros(8), torch.zeros(2, 2),
+                   directions=torch.rand(3, 2, 8))

@@ -184,9 +184,15 @@ def load_vocabulary_file(path, kind, dim):
     if len(set(words)) != len(words):
         raise ModelFileError(path, "corrupt: a word appears twice")
     expected = {"prototypes": (len(words), dim), "center": (dim,), "calibration": (len(words), 2)}
+    directions = data.get("directions")  # fitted directions (optional: files before them score by prototypes)
+    if directions is not None:
+        per_word = directions.shape[1] if isinstance(directions, torch.Tensor) and directions.ndim == 3 else 0
+        if per_word < 1:
+            raise ModelFileError(path, "mismatched: directions must be a [words, M, %d] tensor with M >= 1" % dim)
+        expected["directions"] = (len(words), per_word, dim)
     tensors = _check_state(path, {k: data.get(k) for k in expected}, expected)
     return Vocabulary(kind, words, tensors["prototypes"], tensors["center"], tensors["calibration"],
-                      data.get("clip_counts"))
+                      data.get("clip_counts"), tensors.get("directions"))
 
 
 # ------------------------------------------------------------------ manifest

@@ -106,6 +106,11 @@ class PretrainConfig:
     # frames, scored 0.679 that way but 0.298 after another clip; with stream starts and 30
     # frames 0.681 and 0.531).
     lstm_stream_starts: bool = True
+    # Directions per word fitted to tell its samples from the others (bala.perception.vocabulary);
+    # 0 = score by the word's mean prototype. Measured on 2026-12-18 with the shipped CNN and LSTM
+    # (held-out verb top-1 per window): means 0.681, one fitted direction 0.73, two 0.74.
+    verb_directions: int = 2
+    noun_directions: int = 0
     min_word_clips: int = 2  # a caption word needs this many clips to become a class / vocabulary word
     vocab_frame_stride: int = 2  # noun prototypes from every n-th frame
     store_dtype: str = "float32"
@@ -570,7 +575,8 @@ class Pretrainer:
         cfg = self.config
         started = time.time()
         vectors, positives = self._noun_samples(self.train_labels, features["train"], cfg.vocab_frame_stride)
-        nouns = build_vocabulary("noun", self.noun_words, vectors, positives, self.noun_counts, seed=cfg.seed)
+        nouns = build_vocabulary("noun", self.noun_words, vectors, positives, self.noun_counts, seed=cfg.seed,
+                                 directions_per_word=cfg.noun_directions)
         recurrence = lstm_module.VerbRecurrence(lstm)
         verb_vectors, verb_positive, _ = self._verb_samples(self.train_labels, features["train"], recurrence)
         if recurrence.baseline_frames and cfg.lstm_stream_starts:  # prototypes of both starts, as in training
@@ -578,7 +584,8 @@ class Pretrainer:
                                                                 after_other=25)
             verb_vectors = torch.cat([verb_vectors, more_vectors])
             verb_positive = torch.cat([verb_positive, more_positive])
-        verbs = build_vocabulary("verb", self.verb_words, verb_vectors, verb_positive, self.verb_counts, seed=cfg.seed)
+        verbs = build_vocabulary("verb", self.verb_words, verb_vectors, verb_positive, self.verb_counts, seed=cfg.seed,
+                                 directions_per_word=cfg.verb_directions)
         majority = {"noun": nouns.words[int(torch.argmax(positives[:, [self.noun_words.index(w) for w in nouns.words]]
                                                          .sum(0)))],
                     "verb": verbs.words[int(torch.argmax(verb_positive[:, [self.verb_words.index(w) for w in verbs.words]]
@@ -774,6 +781,11 @@ def parse_args(argv=None):
     parser.add_argument("--no-lstm-stream-starts", action="store_true",
                         help="train the LSTM on running baselines from each clip's own first frame only "
                              "(default: also after the end of another clip, as in a stream)")
+    parser.add_argument("--verb-directions", type=int, default=defaults.verb_directions,
+                        help="directions per verb fitted to tell its windows from the others (0: the mean "
+                             "prototype; default %(default)s)")
+    parser.add_argument("--noun-directions", type=int, default=defaults.noun_directions,
+                        help="the same for nouns (default %(default)s)")
     parser.add_argument("--min-word-clips", type=int, default=defaults.min_word_clips)
     parser.add_argument("--store-dtype", default=defaults.store_dtype, choices=["float32", "float16"])
     parser.add_argument("--record-command", action="append", default=[],
@@ -792,6 +804,7 @@ def parse_args(argv=None):
                           lstm_lr=args.lstm_lr, lstm_motion=args.lstm_motion,
                           lstm_baseline_frames=args.lstm_baseline_frames,
                           lstm_stream_starts=not args.no_lstm_stream_starts,
+                          verb_directions=args.verb_directions, noun_directions=args.noun_directions,
                           lstm_input_dropout=args.lstm_input_dropout, min_word_clips=args.min_word_clips,
                           store_dtype=args.store_dtype,
                           commands=tuple(args.record_command))

@@ -6,10 +6,17 @@ unit-normalised vectors of the samples it describes (frames for nouns, windows f
 clips whose captions contain it; see bala.perception.pretrain for which samples exactly).
 
 Scoring a vector v (unit-normalised, like the prototypes), with c the mean of all samples:
-    s_w(v) = cos(v - c, p_w - c)
-p_w - c points from the average scene towards the scenes the word describes (it is proportional
-to the difference of the word's positive and negative means), so words that are in every scene do
-not win by default. The confidence is a per-word logistic calibration of that score,
+    s_w(v) = max_m cos(v - c, d_wm)
+over the word's M directions d_wm. By default M = 1 and d_w = p_w - c, which points from the
+average scene towards the scenes the word describes (it is proportional to the difference of the
+word's positive and negative means), so words that are in every scene do not win by default.
+A mean is a blur of every scene a word describes ("take": take_phone, pick_up_book, eat_apple,
+...), so the directions can instead be *fitted* (fit_directions, build_vocabulary's
+`directions_per_word`): M directions per word, starting at p_w - c, trained to tell the word's
+samples from the others (a per-word logistic loss on the score above, the max letting each
+direction cover some of the word's scenes). Measured on the stand-in's held-out clips with the
+model set of 2026-12-18: verb top-1 per window 0.681 with the means, 0.74 with two fitted
+directions per verb (README "The shipped model set"). The confidence is a per-word logistic calibration of that score,
     conf_w(v) = sigmoid(a_w * s_w(v) + b_w),
 fitted on the pretraining samples: it estimates the probability that the word applies, so it is
 comparable across words and frames (several nouns can apply to one frame at once).
@@ -36,7 +43,7 @@ def unit(vectors):
 
 
 class Vocabulary:
-    def __init__(self, kind, words, prototypes, center, calibration, clip_counts=None):
+    def __init__(self, kind, words, prototypes, center, calibration, clip_counts=None, directions=None):
         if kind not in KINDS:
             raise ValueError("vocabulary kind must be one of %s, got %r" % (KINDS, kind))
         prototypes = torch.as_tensor(prototypes, dtype=torch.float32)
@@ -54,7 +61,16 @@ class Vocabulary:
         self.center = center
         self.calibration = calibration
         self.clip_counts = list(clip_counts) if clip_counts is not None else [0] * len(self.words)
-        self._directions = unit(prototypes - center)
+        # [V, M, D] unit directions; None = the prototypes' own (M = 1, not stored in the file)
+        self.fitted_directions = None
+        if directions is not None:
+            directions = torch.as_tensor(directions, dtype=torch.float32)
+            if directions.ndim != 3 or directions.shape[0] != len(words) or directions.shape[2] != prototypes.shape[1] \
+                    or directions.shape[1] < 1:
+                raise ValueError("directions %s do not match %d words of dimension %d" % (
+                    tuple(directions.shape), len(words), prototypes.shape[1]))
+            self.fitted_directions = unit(directions)
+        self._directions = self.fitted_directions if directions is not None else unit(prototypes - center)[:, None]
 
     @property
     def dim(self):
@@ -63,10 +79,14 @@ class Vocabulary:
     def __len__(self):
         return len(self.words)
 
+    @property
+    def directions_per_word(self):
+        return self._directions.shape[1]
+
     def scores(self, vectors):
         """[N, D] -> [N, V] cosine scores s_w(v)."""
         vectors = torch.as_tensor(vectors, dtype=torch.float32)
-        return unit(unit(vectors) - self.center) @ self._directions.t()
+        return direction_scores(unit(unit(vectors) - self.center), self._directions)
 
     def confidences(self, vectors):
         """[N, D] -> [N, V] calibrated confidences in [0, 1]."""
@@ -92,14 +112,52 @@ class Vocabulary:
         return ids, [self.words[i] for i in ids], values.tolist()
 
     def to_dict(self, dtype=torch.float32):
-        return {"format": FORMAT, "kind": self.kind, "words": self.words, "dim": self.dim,
+        data = {"format": FORMAT, "kind": self.kind, "words": self.words, "dim": self.dim,
                 "prototypes": self.prototypes.to(dtype), "center": self.center.to(dtype),
                 "calibration": self.calibration, "clip_counts": [int(c) for c in self.clip_counts]}
+        if self.fitted_directions is not None:
+            data["directions"] = self.fitted_directions.to(dtype)
+        return data
 
     @classmethod
     def from_dict(cls, data):
+        directions = data.get("directions")
         return cls(data["kind"], data["words"], data["prototypes"].float(), data["center"].float(),
-                   data["calibration"].float(), data.get("clip_counts"))
+                   data["calibration"].float(), data.get("clip_counts"),
+                   directions.float() if directions is not None else None)
+
+
+def direction_scores(centred, directions):
+    """centred [N, D] (unit(unit(v) - c)), directions [V, M, D] unit -> [N, V]: the best direction's cosine."""
+    words, per_word, dim = directions.shape
+    return (centred @ directions.reshape(words * per_word, dim).t()).reshape(-1, words, per_word).max(-1).values
+
+
+def fit_directions(centred, positives, initial, per_word, steps=400, learning_rate=0.01, seed=0):
+    """`per_word` unit directions per word [V, M, D], fitted so that the score max_m cos(x, d_wm)
+    tells each word's samples from the others: Adam on a per-word logistic loss
+    sigmoid(a_w * score + b_w) against positives [N, V], full batch, deterministic under `seed`.
+    Returns (directions, calibration [V, 2] = the fitted (a_w, b_w)): fitted with the directions,
+    the calibration needs no ridge (fit_calibration's shrinks the large a_w that fitted directions
+    reach, and lost 0.05 of held-out verb top-1).
+
+    centred: [N, D] unit(unit(v) - c); initial: [V, D] the prototypes' directions (each of the M
+    starts there, with a small seeded perturbation so that they can part)."""
+    generator = torch.Generator().manual_seed(seed)
+    labels = torch.as_tensor(positives, dtype=torch.float32)
+    start = unit(initial)[:, None].expand(-1, per_word, -1)
+    noise = torch.randn(start.shape, generator=generator) * 0.1 if per_word > 1 else torch.zeros(start.shape)
+    directions = torch.nn.Parameter((start + noise).clone())
+    scale = torch.nn.Parameter(torch.full((labels.shape[1],), 8.0))
+    offset = torch.nn.Parameter(torch.zeros(labels.shape[1]))
+    optimizer = torch.optim.Adam([directions, scale, offset], lr=learning_rate)
+    for _ in range(steps):
+        logits = direction_scores(centred, unit(directions)) * scale + offset
+        loss = torch.nn.functional.binary_cross_entropy_with_logits(logits, labels)
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+    return unit(directions.detach()), torch.stack([scale.detach(), offset.detach()], 1)
 
 
 def fit_calibration(scores, labels, iterations=60, ridge=1e-3):
@@ -133,11 +191,14 @@ def fit_calibration(scores, labels, iterations=60, ridge=1e-3):
     return params.float()
 
 
-def build_vocabulary(kind, words, vectors, positives, clip_counts=None, calibration_samples=20000, seed=0):
+def build_vocabulary(kind, words, vectors, positives, clip_counts=None, calibration_samples=20000, seed=0,
+                     directions_per_word=0):
     """words: V lemmas; vectors: [N, D]; positives: [N, V] bool, which words describe each sample.
 
-    Words with no positive sample are dropped (they have no prototype). The calibration is fitted
-    on at most `calibration_samples` samples (a seeded random subset), which bounds its memory."""
+    Words with no positive sample are dropped (they have no prototype). directions_per_word 0
+    scores by the prototypes; M >= 1 fits M directions per word (fit_directions, on at most
+    `calibration_samples` samples). The calibration is fitted on at most `calibration_samples`
+    samples (a seeded random subset), which bounds its memory."""
     vectors = unit(torch.as_tensor(vectors, dtype=torch.float32))
     positives = torch.as_tensor(positives, dtype=torch.bool)
     keep = positives.any(0)
@@ -148,9 +209,13 @@ def build_vocabulary(kind, words, vectors, positives, clip_counts=None, calibrat
     center = vectors.mean(0)
     weights = positives.float()
     prototypes = (weights.t() @ vectors) / weights.sum(0)[:, None]
-    draft = Vocabulary(kind, words, prototypes, center, torch.zeros(len(words), 2), counts)
     if vectors.shape[0] > calibration_samples:
         subset = torch.randperm(vectors.shape[0], generator=torch.Generator().manual_seed(seed))[:calibration_samples]
         vectors, weights = vectors[subset], weights[subset]
+    if directions_per_word:
+        directions, calibration = fit_directions(unit(vectors - center), weights, prototypes - center,
+                                                 int(directions_per_word), seed=seed)
+        return Vocabulary(kind, words, prototypes, center, calibration, counts, directions)
+    draft = Vocabulary(kind, words, prototypes, center, torch.zeros(len(words), 2), counts)
     calibration = fit_calibration(draft.scores(vectors), weights)
     return Vocabulary(kind, words, prototypes, center, calibration, counts)
