@@ -39,9 +39,9 @@ def test_shipped_models_load_and_fit_the_budget(models):
 
 
 # Known gap, kept visible rather than hidden: the shipped set (make pretrain, 2026-12-18) records
-# verb_top1 0.6812 against the 0.85 target (issue 5 is open; README "Perception"). strict: once a
+# verb_top1 0.7288 against the 0.85 target (issue 5 is open; README "Perception"). strict: once a
 # retrained model set meets the targets this XPASSes and fails, so the marker must be removed.
-MISSED_TARGETS = pytest.mark.xfail(strict=True, reason="shipped models: held-out verb top-1 0.6812 < 0.85 (issue 5)")
+MISSED_TARGETS = pytest.mark.xfail(strict=True, reason="shipped models: held-out verb top-1 0.7288 < 0.85 (issue 5)")
 
 
 @needs_models
@@ -110,8 +110,9 @@ def test_still_above_the_floor_on_a_small_heldout_set(small_heldout_metrics):
 def test_small_heldout_set_reproduces_the_recorded_metrics(models, small_heldout_metrics):
     """A regression guard that can fail today: the shipped models, run through today's inference
     code on fresh held-out clips, stay within REGRESSION_MARGIN of the metrics recorded when they
-    were trained (measured 2026-12-18 with one clip per scene: verb top-1 0.7557 against 0.6812
-    recorded, noun top-1 1.00 against 1.00)."""
+    were trained (measured 2026-12-18 with one clip per scene: verb top-1 0.7407 against 0.7288
+    recorded, noun top-1 1.00 against 1.00; with the mean verb prototypes before it 0.7557
+    against 0.6812)."""
     nouns, verbs = small_heldout_metrics
     recorded = models.manifest["metrics"]
     for key, measured in (("noun_top1", nouns["noun_top1"]), ("verb_top1", verbs["verb_top1"])):

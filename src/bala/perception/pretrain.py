@@ -108,7 +108,7 @@ class PretrainConfig:
     lstm_stream_starts: bool = True
     # Directions per word fitted to tell its samples from the others (bala.perception.vocabulary);
     # 0 = score by the word's mean prototype. Measured on 2026-12-18 with the shipped CNN and LSTM
-    # (held-out verb top-1 per window): means 0.681, one fitted direction 0.73, two 0.74.
+    # (held-out verb top-1 per window): means 0.681; one, two, four fitted directions 0.740, 0.729, 0.748.
     verb_directions: int = 2
     noun_directions: int = 0
     min_word_clips: int = 2  # a caption word needs this many clips to become a class / vocabulary word

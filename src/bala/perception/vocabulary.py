@@ -15,7 +15,7 @@ A mean is a blur of every scene a word describes ("take": take_phone, pick_up_bo
 `directions_per_word`): M directions per word, starting at p_w - c, trained to tell the word's
 samples from the others (a per-word logistic loss on the score above, the max letting each
 direction cover some of the word's scenes). Measured on the stand-in's held-out clips with the
-model set of 2026-12-18: verb top-1 per window 0.681 with the means, 0.74 with two fitted
+model set of 2026-12-18: verb top-1 per window 0.681 with the means, 0.729 with two fitted
 directions per verb (README "The shipped model set"). The confidence is a per-word logistic calibration of that score,
     conf_w(v) = sigmoid(a_w * s_w(v) + b_w),
 fitted on the pretraining samples: it estimates the probability that the word applies, so it is
