@@ -23,6 +23,22 @@ def test_bad_q_settings_are_refused_with_a_reason(item, message):
         cli.parse_q_settings([item])
 
 
+def test_words_settings_parse_to_scene_words_params():
+    from bala.knowledge.scene_words import SceneWordsParams
+    settings = cli.parse_words_settings(["window=5", "max_verbs = 12", "min_score=0.1"])
+    assert settings == {"window": 5.0, "max_verbs": 12, "min_score": 0.1}
+    params = SceneWordsParams(**settings)
+    assert (params.window, params.max_verbs, params.min_score) == (5.0, 12, 0.1)
+
+
+@pytest.mark.parametrize("item, message", [("window", "NAME=VALUE"), ("learning_rate=0.3", "NAME=VALUE"),
+                                           ("window=long", "not a number"), ("window=-1", "positive"),
+                                           ("max_verbs=nan", "positive"), ("min_score=2", r"in \[0, 1\]")])
+def test_bad_words_settings_are_refused_with_a_reason(item, message):
+    with pytest.raises(SystemExit, match=message):
+        cli.parse_words_settings([item])
+
+
 def corpus_of(seeds):
     """What check_seeds reads of a Corpus: its root and its clips' seeds."""
     return SimpleNamespace(root="corpus", clips=[SimpleNamespace(seed=s) for s in seeds])

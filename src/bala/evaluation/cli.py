@@ -4,6 +4,7 @@
              --test data/corpus/test --scenes paper4 --orders 5 --out results
 """
 import argparse
+import math
 import os
 import shutil
 import sys
@@ -38,6 +39,11 @@ def parse_args(argv):
                         "for choosing parameters without the test clips")
     p.add_argument("--q-setting", action="append", default=[], metavar="NAME=VALUE",
                    help="a q_learner setting for BALA (config/q_learner.yaml; true/false for on/off), repeatable")
+    p.add_argument("--top-k", type=int, default=5,
+                   help="noun and verb candidates per frame, as cnn_node's and lstm_node's ~top_k (default 5)")
+    p.add_argument("--words-setting", action="append", default=[], metavar="NAME=VALUE",
+                   help="a knowledge_node bag-of-words setting for BALA (config/knowledge_node.yaml: window, "
+                        "min_confidence, min_score, max_nouns, max_verbs, max_associated), repeatable")
     p.add_argument("--stream", choices=("clips", "continuous"), default="clips",
                    help="BALA's LSTM stream: restarted at each clip, or one stream over the clips as played, as "
                         "lstm_node sees the live stand-in (default clips)")
@@ -77,12 +83,35 @@ def parse_q_settings(items):
     return settings
 
 
+WORDS_SETTINGS = ("window", "min_confidence", "min_score", "max_nouns", "max_verbs", "max_associated")
+
+
+def parse_words_settings(items):
+    """["name=value", ...] -> SceneWordsParams keyword arguments; unknown names and bad values refused."""
+    settings = {}
+    for item in items:
+        name, sep, value = (part.strip() for part in item.partition("="))
+        if not sep or name not in WORDS_SETTINGS:
+            raise SystemExit("evaluate: --words-setting wants NAME=VALUE with NAME one of %s, got %r"
+                             % (", ".join(WORDS_SETTINGS), item))
+        try:
+            number = float(value)
+        except ValueError:
+            raise SystemExit("evaluate: --words-setting %s: %r is not a number" % (name, value))
+        fraction = name.startswith("min_")
+        if not (0.0 <= number <= 1.0 if fraction else 0.0 < number < math.inf):
+            raise SystemExit("evaluate: --words-setting %s: %r must be %s" % (name, value, "in [0, 1]" if fraction else "positive"))
+        settings[name] = int(number) if name.startswith("max_") else number
+    return settings
+
+
 def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
     from tqdm import tqdm
 
     from bala.evaluation.features import ContinuousVerbs, FeatureExtractor
     from bala.evaluation.learner import BalaLearner
+    from bala.knowledge.scene_words import SceneWordsParams
     from bala.perception.corpus import Corpus
     from bala.perception.model_files import ModelSet
     from bala.perception.runtime import set_threads
@@ -93,6 +122,9 @@ def main(argv=None):
     if not os.path.exists(graph):
         raise SystemExit("evaluate: no knowledge graph %s (make pretrain builds models/knowledge.db)" % graph)
     q_settings = parse_q_settings(args.q_setting)
+    words_settings = parse_words_settings(args.words_setting)
+    if args.top_k < 1:
+        raise SystemExit("evaluate: --top-k must be at least 1, got %d" % args.top_k)
     corpora = {"interactive": Corpus(args.interactive), "test": Corpus(args.test)}
     seed_ranges = {name: check_seeds("interactive" if name == "test" and args.tuning else name, corpus)
                    for name, corpus in corpora.items()}
@@ -112,7 +144,7 @@ def main(argv=None):
     if missing:
         raise SystemExit("evaluate: scenes %s have no clips in both corpora" % ", ".join(missing))
 
-    extractor = FeatureExtractor(models, cache_dir=args.cache)
+    extractor = FeatureExtractor(models, top_k=args.top_k, cache_dir=args.cache)
     clips = {}
     for name, corpus in corpora.items():
         limit = args.interactive_clips if name == "interactive" else args.test_clips
@@ -131,7 +163,7 @@ def main(argv=None):
     noise = tuple(float(v) for v in args.noise.split(",") if v.strip())
     bar = tqdm(desc="evaluation", bar_format="{desc}: {elapsed}")
     started = time.time()
-    results = evaluate(clips["interactive"], clips["test"], lambda: BalaLearner(graph, workdir, q_settings), scenes,
+    results = evaluate(clips["interactive"], clips["test"], lambda: BalaLearner(graph, workdir, q_settings, SceneWordsParams(**words_settings)), scenes,
                        orders=args.orders, methods=[m for m in args.methods.split(",") if m], noise=noise,
                        params=params, seed=args.seed, progress=lambda m: bar.set_description_str(m),
                        make_verbs=lambda: ContinuousVerbs(models, extractor.top_k, extractor.ranking))
@@ -142,6 +174,7 @@ def main(argv=None):
              "corpora": {name: c.root for name, c in corpora.items()},
              "command": "evaluate " + " ".join(sys.argv[1:] if argv is None else argv),
              "test_role": "tuning" if args.tuning else "test", "q_settings": q_settings,
+             "words_settings": words_settings, "top_k": args.top_k,
              "wall_seconds_total": time.time() - started}
     write_outputs(results, args.out, extra)
     with open(os.path.join(args.out, "table.md")) as f:
