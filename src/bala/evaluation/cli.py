@@ -100,7 +100,8 @@ def parse_words_settings(items):
             raise SystemExit("evaluate: --words-setting %s: %r is not a number" % (name, value))
         fraction = name.startswith("min_")
         if not (0.0 <= number <= 1.0 if fraction else 0.0 < number < math.inf):
-            raise SystemExit("evaluate: --words-setting %s: %r must be %s" % (name, value, "in [0, 1]" if fraction else "positive"))
+            raise SystemExit("evaluate: --words-setting %s: %r must be %s"
+                             % (name, value, "in [0, 1]" if fraction else "positive"))
         settings[name] = int(number) if name.startswith("max_") else number
     return settings
 
@@ -163,7 +164,11 @@ def main(argv=None):
     noise = tuple(float(v) for v in args.noise.split(",") if v.strip())
     bar = tqdm(desc="evaluation", bar_format="{desc}: {elapsed}")
     started = time.time()
-    results = evaluate(clips["interactive"], clips["test"], lambda: BalaLearner(graph, workdir, q_settings, SceneWordsParams(**words_settings)), scenes,
+
+    def make_learner():
+        return BalaLearner(graph, workdir, q_settings, SceneWordsParams(**words_settings))
+
+    results = evaluate(clips["interactive"], clips["test"], make_learner, scenes,
                        orders=args.orders, methods=[m for m in args.methods.split(",") if m], noise=noise,
                        params=params, seed=args.seed, progress=lambda m: bar.set_description_str(m),
                        make_verbs=lambda: ContinuousVerbs(models, extractor.top_k, extractor.ranking))
