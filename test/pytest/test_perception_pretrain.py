@@ -56,6 +56,11 @@ def test_end_to_end_trains_and_measures_heldout(trained):
     # It learned something: well above always saying the most frequent word (4 verbs: chance 0.25).
     assert metrics["verb_top1"] >= metrics["verb_top1_majority_baseline"] + 0.25
     assert metrics["noun_top1"] >= metrics["noun_top1_majority_baseline"] + 0.2
+    # The per-scene breakdown covers every held-out window once and agrees with the total.
+    by_scene = metrics["verb_top1_by_scene"]
+    assert sum(row["samples"] for row in by_scene.values()) == metrics["verb_samples"]
+    weighted = sum(row["top1"] * row["samples"] for row in by_scene.values()) / metrics["verb_samples"]
+    assert weighted == pytest.approx(metrics["verb_top1"], abs=1e-3)
     models = model_files.ModelSet(os.path.dirname(path))
     assert models.window == 4 and set(models.verbs.words) == {"bounce", "drop", "roll", "slide"}
     assert {"ball", "box", "table"} <= set(models.nouns.words)
@@ -187,3 +192,14 @@ def test_stream_starts(corpora, trained, tmp_path):
                                                    lstm_stream_starts=True))[1]
     assert without["files"]["cnn"]["sha256"] == with_starts["files"]["cnn"]["sha256"]
     assert without["files"]["lstm"]["sha256"] != with_starts["files"]["lstm"]["sha256"]
+
+
+def test_top1_by_scene_counts_each_scene_and_its_most_named_word():
+    words = ["cut", "pour", "wipe"]
+    confidences = torch.tensor([[0.9, 0.1, 0.0], [0.8, 0.2, 0.0], [0.1, 0.9, 0.0],  # scene a: cut, cut, pour
+                                [0.0, 0.1, 0.9], [0.0, 0.2, 0.8],                    # scene b: wipe, wipe
+                                [0.5, 0.4, 0.1]])                                    # scene c: no label
+    positives = torch.tensor([[1, 0, 0], [1, 0, 0], [1, 0, 0], [0, 1, 0], [0, 1, 0], [0, 0, 0]], dtype=torch.bool)
+    result = pretrain.top1_by_scene(confidences, positives, ["a", "a", "a", "b", "b", "c"], words)
+    assert result == {"a": {"top1": pytest.approx(2 / 3, abs=1e-4), "samples": 3, "most_named": "cut"},
+                      "b": {"top1": 0.0, "samples": 2, "most_named": "wipe"}}

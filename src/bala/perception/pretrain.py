@@ -606,11 +606,14 @@ class Pretrainer:
         if recurrence.baseline_frames:  # each held-out clip after another one, as in a live stream
             variants.append(("_stream", False, 24))
         for suffix, last_only, after_other in variants:
-            verb_vectors, verb_positive, _ = self._verb_samples(self.heldout_labels, features["heldout"], recurrence,
-                                                                last_only, after_other)
+            verb_vectors, verb_positive, clip_of = self._verb_samples(self.heldout_labels, features["heldout"],
+                                                                      recurrence, last_only, after_other)
             verb_positive = verb_positive[:, [self.verb_words.index(w) for w in verbs.words]]
-            result = top1_metrics("verb", verbs.confidences(verb_vectors), verb_positive,
-                                  verbs.words.index(majority["verb"]))
+            confidences = verbs.confidences(verb_vectors)
+            result = top1_metrics("verb", confidences, verb_positive, verbs.words.index(majority["verb"]))
+            if not suffix:
+                metrics["verb_top1_by_scene"] = top1_by_scene(
+                    confidences, verb_positive, [self.heldout.clips[c].scene for c in clip_of], verbs.words)
             metrics.update({k.replace("verb_", "verb%s_" % suffix, 1) if suffix else k: v for k, v in result.items()})
         metrics["noun_majority_word"] = majority["noun"]
         metrics["verb_majority_word"] = majority["verb"]
@@ -722,6 +725,23 @@ def r_precision(confidences, positives):
     return float(((ranked * within).sum(1) / counts.clamp(min=1)).mean())
 
 
+def top1_by_scene(confidences, positives, scenes, words):
+    """Per scene of the samples: top-1 (as in top1_metrics, unlabelled samples left out) and the word
+    named most often, {scene: {"top1": float, "samples": int, "most_named": word}}, scenes sorted.
+    Where a scene's verbs fail, and which word takes over (a diagnostic; not a target)."""
+    top = torch.argmax(confidences, 1)
+    result = {}
+    for scene in sorted(set(scenes)):
+        rows = torch.tensor([s == scene and bool(positives[i].any()) for i, s in enumerate(scenes)])
+        if not rows.any():
+            continue
+        named = top[rows]
+        hits = positives[rows][torch.arange(len(named)), named].float().mean().item()
+        most = int(torch.bincount(named, minlength=len(words)).argmax())  # ties: the lower index
+        result[scene] = {"top1": round(hits, 4), "samples": int(rows.sum()), "most_named": words[most]}
+    return result
+
+
 def top1_metrics(kind, confidences, positives, majority_index):
     """Top-1 accuracy (the most confident word describes the sample) with the constant-word baseline
     (always the word with the most pretraining samples), and two ranking metrics a constant word
@@ -829,6 +849,9 @@ def main(argv=None):
               metrics["noun_top1"], metrics["noun_top1_majority_baseline"], metrics["noun_map"],
               metrics["noun_samples"], metrics["verb_top1"], metrics["verb_top1_majority_baseline"],
               metrics["verb_clip_end_top1"], metrics["verb_samples"]))
+    for scene, row in metrics.get("verb_top1_by_scene", {}).items():
+        print("  %-16s verb top-1 %.3f over %4d windows, most named: %s" % (scene, row["top1"], row["samples"],
+                                                                          row["most_named"]))
     print("wrote %s (%d files, %.1f MB) in %.0f s" % (path, len(manifest["files"]), manifest["total_bytes"] / 1e6,
                                                      manifest["timing"]["total_s"]))
     return 0
