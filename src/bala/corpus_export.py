@@ -25,13 +25,20 @@ class ExportError(RuntimeError):
     """Bad arguments or an output folder that must not be overwritten."""
 
 
-def plan_clips(scenes, clips_per_scene, first_seed):
-    """[(scene, seed)]: clip k of scene i gets seed first_seed + i * clips_per_scene + k, so
-    that every clip of the corpus has its own seed in [first_seed, first_seed + N - 1]."""
+def plan_clips(scenes, clips_per_scene, first_seed, shared_appearance=False):
+    """[(scene, seed, appearance seed)]: clip k of scene i gets seed first_seed + i * clips_per_scene + k,
+    so that every clip of the corpus has its own seed in [first_seed, first_seed + N - 1].
+
+    Its appearance (person, room, lighting, camera, object colours, image noise) comes from its
+    own seed, or with shared_appearance from first_seed + k: clip k of every scene is the same
+    person in the same room, as in an action dataset where each subject performs every action.
+    Why: with a look of its own per clip, a look names its scene in the training clips, and a
+    network trained on them can learn who and where instead of what is done."""
     plan = []
     for i, scene in enumerate(scenes):
         for k in range(clips_per_scene):
-            plan.append((scene, first_seed + i * clips_per_scene + k))
+            seed = first_seed + i * clips_per_scene + k
+            plan.append((scene, seed, first_seed + k if shared_appearance else seed))
     return plan
 
 
@@ -48,9 +55,9 @@ def _init_worker(settings):
 
 
 def _render_one(job):
-    scene, seed = job
+    scene, seed, appearance_seed = job
     s = _settings
-    result = _source.render(scene, seed, s["rate_hz"], s["width"], s["height"])
+    result = _source.render(scene, seed, s["rate_hz"], s["width"], s["height"], appearance_seed)
     meta = result["meta"]
     clip_dir = os.path.join(s["out"], "clips", meta["id"])
     os.makedirs(clip_dir, exist_ok=True)
@@ -61,14 +68,15 @@ def _render_one(job):
     meta["script_errors"] = list(result["errors"])
     with open(os.path.join(clip_dir, "meta.json"), "w") as f:
         json.dump(meta, f)
-    return {"id": meta["id"], "scene": scene, "seed": seed, "path": "clips/" + meta["id"],
+    return {"id": meta["id"], "scene": scene, "seed": seed, "appearance_seed": appearance_seed,
+            "path": "clips/" + meta["id"],
             "frames": int(frames.shape[0]), "captions": meta["captions"],
             "errors": len(result["errors"])}
 
 
 def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.0, size=227,
                   variations=VARIATIONS_FILE, jobs=2, overwrite=False, progress=True,
-                  world=WORLD_FILE, urdf=URDF_FILE, scenes_file=SCENES_FILE):
+                  world=WORLD_FILE, urdf=URDF_FILE, scenes_file=SCENES_FILE, shared_appearance=False):
     """Renders the corpus into `out`; returns the index (also written to out/index.json)."""
     if clips_per_scene < 1 or size < 16 or not rate_hz > 0 or jobs < 1:
         raise ExportError("clips-per-scene >= 1, size >= 16, rate > 0 and jobs >= 1 are required")
@@ -87,7 +95,7 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
     settings = {"world": os.path.abspath(world), "urdf": os.path.abspath(urdf),
                 "scenes_file": os.path.abspath(scenes_file), "variations": os.path.abspath(variations),
                 "rate_hz": float(rate_hz), "width": int(size), "height": int(size), "out": os.path.abspath(out)}
-    plan = plan_clips(scenes, clips_per_scene, first_seed)
+    plan = plan_clips(scenes, clips_per_scene, first_seed, shared_appearance)
     start = time.time()
     clips = []
     bar = None
@@ -121,7 +129,9 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
         "height": int(size), "variations": os.path.relpath(variations, PACKAGE_ROOT)
         if os.path.abspath(variations).startswith(PACKAGE_ROOT + os.sep) else os.path.abspath(variations),
         "seed_range": [first_seed, first_seed + len(plan) - 1], "scenes": scenes,
-        "clips": [{k: c[k] for k in ("id", "scene", "seed", "path", "frames", "captions")} for c in clips],
+        "appearance": "shared" if shared_appearance else "per clip",
+        "clips": [{k: c[k] for k in ("id", "scene", "seed", "appearance_seed", "path", "frames", "captions")}
+                  for c in clips],
         "export": {"seconds": round(elapsed, 2), "frames": frames, "jobs": jobs,
                    "frames_per_second": round(frames / elapsed, 1) if elapsed > 0 else None,
                    "clips_with_script_errors": sum(1 for c in clips if c["errors"])},

@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -36,7 +37,14 @@ class ClipSource {
 
   // Renders one clip: {"frames": uint8 [T, H, W, 3] RGB, "meta": per-clip metadata with
   // per-frame ground truth (doc/corpus_format.md), "errors": script errors}.
-  py::dict render(const std::string& scene, std::uint32_t seed, double rate_hz, int width, int height) {
+  // appearance_seed < 0: the clip's look (person, room, lighting, camera, objects, image noise)
+  // is drawn from `seed` like its performance; >= 0: from appearance_seed, so that clips of
+  // different scenes can share one person in one room (bala.corpus_export, shared appearance).
+  py::dict render(const std::string& scene, std::uint32_t seed, double rate_hz, int width, int height,
+                  std::int64_t appearance_seed) {
+    if (appearance_seed > static_cast<std::int64_t>(UINT32_MAX))
+      throw std::invalid_argument("appearance_seed must be < 2^32 (or negative: the clip's seed)");
+    const std::uint32_t look_seed = appearance_seed < 0 ? seed : static_cast<std::uint32_t>(appearance_seed);
     const person::SceneSpec* found = library_.find(scene);
     if (!found) {
       std::string known;
@@ -56,7 +64,7 @@ class ClipSource {
     person::BodyParams body;
     {
       py::gil_scoped_release release;
-      const person::ClipVariation variation = person::sampleClipVariation(ranges_, seed);
+      const person::ClipVariation variation = person::sampleClipVariation(ranges_, look_seed);
       standin::ClipRenderer clip(settings_, robot_, library_, scene, seed, variation, options);
       standin::ClipFrame g;
       while (clip.next(&frame, &g)) {
@@ -76,6 +84,7 @@ class ClipSource {
     meta["id"] = person::clipId(scene, seed);
     meta["scene"] = scene;
     meta["seed"] = seed;
+    meta["appearance_seed"] = look_seed;
     meta["rate_hz"] = rate_hz;
     meta["variant"] = variant;
     meta["captions"] = captions_.captions(spec, variant, body, seed);
@@ -116,5 +125,5 @@ PYBIND11_MODULE(_standin, m) {
            py::arg("world_file"), py::arg("urdf_file"), py::arg("scenes_file"), py::arg("variations_file"))
       .def("scenes", &ClipSource::scenes)
       .def("render", &ClipSource::render, py::arg("scene"), py::arg("seed"), py::arg("rate_hz") = 10.0,
-           py::arg("width") = 227, py::arg("height") = 227);
+           py::arg("width") = 227, py::arg("height") = 227, py::arg("appearance_seed") = -1);
 }

@@ -52,3 +52,28 @@ def test_same_seed_same_frames_and_refuses_a_non_empty_folder(tmp_path):
     with pytest.raises(corpus_export.ExportError, match="not empty"):
         corpus_export.export_corpus(str(tmp_path), ["wipe_table"], progress=False, jobs=1)
     assert os.listdir(str(tmp_path)) == ["keep.txt"]
+
+
+def test_shared_appearance_gives_clip_k_of_every_scene_one_look(tmp_path):
+    assert corpus_export.plan_clips(["a", "b"], 2, 10, shared_appearance=True) == [
+        ("a", 10, 10), ("a", 11, 11), ("b", 12, 10), ("b", 13, 11)]
+    assert corpus_export.plan_clips(["a", "b"], 2, 10) == [("a", 10, 10), ("a", 11, 11), ("b", 12, 12), ("b", 13, 13)]
+    looks = {}
+    for shared in (True, False):
+        out = str(tmp_path / ("shared" if shared else "own"))
+        index = corpus_export.export_corpus(out, ["take_phone", "open_door"], clips_per_scene=2, first_seed=300600,
+                                            rate_hz=2.0, size=48, jobs=1, progress=False, shared_appearance=shared)
+        assert index["appearance"] == ("shared" if shared else "per clip")
+        clips = index["clips"]
+        assert [c["seed"] for c in clips] == [300600, 300601, 300602, 300603]
+        assert [c["appearance_seed"] for c in clips] == ([300600, 300601] * 2 if shared else [c["seed"] for c in clips])
+        for clip in clips:
+            with open(os.path.join(out, clip["path"], "meta.json")) as f:
+                assert json.load(f)["appearance_seed"] == clip["appearance_seed"]
+        # The top band of the first frame is wall and ceiling: the room, light, camera and sensor noise.
+        looks[shared] = [np.load(os.path.join(out, c["path"], "frames.npz"))["frames"][0, :8] for c in clips]
+    shared, own = looks[True], looks[False]
+    assert np.array_equal(shared[0], shared[2]) and np.array_equal(shared[1], shared[3])  # clip k of both scenes
+    assert not np.array_equal(shared[0], shared[1])  # two clips of one scene: two looks
+    assert not np.array_equal(own[0], own[2])
+    assert np.array_equal(own[0], shared[0])  # the first scene's clips are unchanged by the option
