@@ -71,10 +71,13 @@ clean:
 # `make pretrain-train CORPUS=DIR HELDOUT=DIR` trains on any existing corpora (stand-in or
 # imported with scripts/import_msvd). Extra options: PRETRAIN_ARGS="--window 50 ...".
 #
-# EXPORT_CMD: the stand-in's offline exporter, called as $(call EXPORT_CMD,FIRST_SEED,LAST_SEED,OUT_DIR):
+# EXPORT_CMD: the stand-in's offline exporter, called as $(call EXPORT_CMD,FIRST_SEED,LAST_SEED,OUT_DIR[,OPTIONS]):
 # it renders every scene's clips for seeds FIRST_SEED..LAST_SEED into OUT_DIR (doc/corpus_format.md).
+# PRETRAIN_EXPORT_ARGS: extra exporter options for the pretraining corpus only, e.g.
+# --shared-appearance (clip k of every scene one person in one room; README "Shared appearance").
 EXPORT_CMD ?= source $(DEVEL_SETUP) && rosrun bala export_corpus --first-seed $(1) --clips-per-scene $$(( $(2) - $(1) + 1 )) \
-  --out $(3) --jobs 2 $(if $(VARIATIONS),--variations $(VARIATIONS))
+  --out $(3) --jobs 2 $(if $(VARIATIONS),--variations $(VARIATIONS)) $(4)
+PRETRAIN_EXPORT_ARGS ?=
 # Seed ranges (doc/corpus_format.md): pretraining within 0-99,999, held-out within 100,000-199,999.
 # 20 pretraining + 3 held-out clips per scene fit the 45-minute budget on the 2-core machine.
 PRETRAIN_SEEDS ?= 0 19
@@ -92,7 +95,7 @@ PRETRAIN_PY = PYTHONPATH=$(CURDIR)/src $(PYTHON) scripts/pretrain --corpus $(1) 
 .PHONY: pretrain pretrain-train
 pretrain: build $(PRETRAIN_CORPUS)/index.json $(HELDOUT_CORPUS)/index.json $(MODELS)/knowledge.db
 	$(call PRETRAIN_PY,$(PRETRAIN_CORPUS),$(HELDOUT_CORPUS)) --record-command "make pretrain" \
-	  --record-command '$(call EXPORT_CMD,$(word 1,$(PRETRAIN_SEEDS)),$(word 2,$(PRETRAIN_SEEDS)),$(PRETRAIN_CORPUS))' \
+	  --record-command '$(call EXPORT_CMD,$(word 1,$(PRETRAIN_SEEDS)),$(word 2,$(PRETRAIN_SEEDS)),$(PRETRAIN_CORPUS),$(PRETRAIN_EXPORT_ARGS))' \
 	  --record-command '$(call EXPORT_CMD,$(word 1,$(HELDOUT_SEEDS)),$(word 2,$(HELDOUT_SEEDS)),$(HELDOUT_CORPUS))'
 
 # The knowledge graph shipped with the models: co-occurrence of the pretraining captions'
@@ -102,7 +105,7 @@ $(MODELS)/knowledge.db: $(PRETRAIN_CORPUS)/index.json
 	source $(DEVEL_SETUP) && rosrun bala build_knowledge_graph $(PRETRAIN_CORPUS) --database $@
 
 $(PRETRAIN_CORPUS)/index.json: | build
-	$(call EXPORT_CMD,$(word 1,$(PRETRAIN_SEEDS)),$(word 2,$(PRETRAIN_SEEDS)),$(PRETRAIN_CORPUS))
+	$(call EXPORT_CMD,$(word 1,$(PRETRAIN_SEEDS)),$(word 2,$(PRETRAIN_SEEDS)),$(PRETRAIN_CORPUS),$(PRETRAIN_EXPORT_ARGS))
 
 $(HELDOUT_CORPUS)/index.json: | build
 	$(call EXPORT_CMD,$(word 1,$(HELDOUT_SEEDS)),$(word 2,$(HELDOUT_SEEDS)),$(HELDOUT_CORPUS))

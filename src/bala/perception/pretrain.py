@@ -699,7 +699,7 @@ def _corpus_record(corpus):
     return {"path": os.path.relpath(corpus.root), "index_sha256": corpus.sha256(), "source": corpus.source,
             "seed_range": corpus.seed_range, "clips": len(corpus.clips), "frames": sum(c.frames for c in corpus.clips),
             "scenes": sorted({c.scene for c in corpus.clips if c.scene}),
-            "variations": corpus.index.get("variations")}
+            "variations": corpus.index.get("variations"), "appearance": corpus.index.get("appearance")}
 
 
 def average_precision(scores, positives):
