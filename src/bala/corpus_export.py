@@ -76,12 +76,17 @@ def _render_one(job):
 
 def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.0, size=227,
                   variations=VARIATIONS_FILE, jobs=2, overwrite=False, progress=True,
-                  world=WORLD_FILE, urdf=URDF_FILE, scenes_file=SCENES_FILE, shared_appearance=False):
-    """Renders the corpus into `out`; returns the index (also written to out/index.json)."""
+                  world=WORLD_FILE, urdf=URDF_FILE, scenes_file=SCENES_FILE, shared_appearance=False, append=False):
+    """Renders the corpus into `out`; returns the index (also written to out/index.json).
+
+    append: add the clips to the stand-in corpus already in `out` (same frame size, rate,
+    variations file and appearance mode; seeds that no clip there has). Its index then lists
+    both, with the hull of both seed ranges (what the disjointness checks compare: never less)."""
     if clips_per_scene < 1 or size < 16 or not rate_hz > 0 or jobs < 1:
         raise ExportError("clips-per-scene >= 1, size >= 16, rate > 0 and jobs >= 1 are required")
-    if os.path.isdir(out) and os.listdir(out) and not overwrite:
-        raise ExportError("%s is not empty; choose an empty folder or pass --overwrite" % out)
+    earlier = _corpus_to_extend(out, rate_hz, size, variations, shared_appearance) if append else None
+    if not append and os.path.isdir(out) and os.listdir(out) and not overwrite:
+        raise ExportError("%s is not empty; choose an empty folder or pass --overwrite (or --append)" % out)
     for path in (world, urdf, scenes_file, variations):
         if not os.path.isfile(path):
             raise ExportError("no such file: %s" % path)
@@ -96,6 +101,11 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
                 "scenes_file": os.path.abspath(scenes_file), "variations": os.path.abspath(variations),
                 "rate_hz": float(rate_hz), "width": int(size), "height": int(size), "out": os.path.abspath(out)}
     plan = plan_clips(scenes, clips_per_scene, first_seed, shared_appearance)
+    if earlier is not None:
+        low, high = earlier["seed_range"]
+        if first_seed <= high and first_seed + len(plan) - 1 >= low:
+            raise ExportError("%s holds seeds %d-%d; the new clips' %d-%d overlap them (choose another --first-seed)"
+                              % (out, low, high, first_seed, first_seed + len(plan) - 1))
     start = time.time()
     clips = []
     bar = None
@@ -136,6 +146,36 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
                    "frames_per_second": round(frames / elapsed, 1) if elapsed > 0 else None,
                    "clips_with_script_errors": sum(1 for c in clips if c["errors"])},
     }
-    with open(os.path.join(out, "index.json"), "w") as f:
+    if earlier is not None:
+        index["clips"] = earlier["clips"] + index["clips"]
+        index["scenes"] = list(earlier["scenes"]) + [s for s in scenes if s not in earlier["scenes"]]
+        index["seed_range"] = [min(earlier["seed_range"][0], first_seed),
+                               max(earlier["seed_range"][1], first_seed + len(plan) - 1)]
+        index["earlier_exports"] = earlier.get("earlier_exports", []) + [
+            dict(earlier.get("export", {}), seed_range=earlier["seed_range"])]
+    # Written whole, then renamed: an interrupted export never leaves half an index behind.
+    path = os.path.join(out, "index.json")
+    with open(path + ".tmp", "w") as f:
         json.dump(index, f, indent=1)
+    os.replace(path + ".tmp", path)
+    return index
+
+
+def _corpus_to_extend(out, rate_hz, size, variations, shared_appearance):
+    """The index of the stand-in corpus in `out` that an --append export may extend, or ExportError."""
+    path = os.path.join(out, "index.json")
+    try:
+        with open(path) as f:
+            index = json.load(f)
+    except (OSError, ValueError) as error:
+        raise ExportError("--append: no readable corpus index at %s (%s)" % (path, error)) from None
+    expected = {"format": FORMAT, "source": "standin", "rate_hz": float(rate_hz), "width": int(size),
+                "height": int(size), "appearance": "shared" if shared_appearance else "per clip"}
+    for key, value in expected.items():
+        if index.get(key, "per clip" if key == "appearance" else None) != value:
+            raise ExportError("--append: %s has %s %r, this export %r" % (path, key, index.get(key), value))
+    mine = os.path.abspath(variations)
+    theirs = index.get("variations") or ""
+    if os.path.abspath(os.path.join(PACKAGE_ROOT, theirs)) != mine:
+        raise ExportError("--append: %s was rendered with variations %s, this export with %s" % (path, theirs, mine))
     return index

@@ -77,3 +77,32 @@ def test_shared_appearance_gives_clip_k_of_every_scene_one_look(tmp_path):
     assert not np.array_equal(shared[0], shared[1])  # two clips of one scene: two looks
     assert not np.array_equal(own[0], own[2])
     assert np.array_equal(own[0], shared[0])  # the first scene's clips are unchanged by the option
+
+
+def test_append_adds_clips_with_new_seeds_and_refuses_a_mismatch(tmp_path):
+    out = str(tmp_path / "corpus")
+    first = corpus_export.export_corpus(out, ["take_phone", "open_door"], clips_per_scene=1, first_seed=300700,
+                                        rate_hz=2.0, size=40, jobs=1, progress=False)
+    both = corpus_export.export_corpus(out, ["take_phone", "wave_hand"], clips_per_scene=1, first_seed=300702,
+                                       rate_hz=2.0, size=40, jobs=1, progress=False, append=True)
+    with open(os.path.join(out, "index.json")) as f:
+        on_disk = json.load(f)
+    assert on_disk == both
+    assert [c["seed"] for c in on_disk["clips"]] == [300700, 300701, 300702, 300703]
+    assert on_disk["seed_range"] == [300700, 300703]
+    assert on_disk["scenes"] == ["take_phone", "open_door", "wave_hand"]
+    assert on_disk["earlier_exports"][0]["seed_range"] == first["seed_range"]
+    for clip in on_disk["clips"]:
+        assert os.path.exists(os.path.join(out, clip["path"], "frames.npz"))
+    refusals = [(dict(first_seed=300701), "overlap"), (dict(first_seed=300710, size=48), "width"),
+                (dict(first_seed=300710, shared_appearance=True), "appearance"),
+                (dict(first_seed=300710, rate_hz=4.0), "rate_hz")]
+    for changes, reason in refusals:
+        args = dict(clips_per_scene=1, first_seed=300710, rate_hz=2.0, size=40, jobs=1, progress=False, append=True)
+        args.update(changes)
+        with pytest.raises(corpus_export.ExportError, match=reason):
+            corpus_export.export_corpus(out, ["wave_hand"], **args)
+        with open(os.path.join(out, "index.json")) as f:
+            assert json.load(f) == both  # nothing changed
+    with pytest.raises(corpus_export.ExportError, match="no readable corpus index"):
+        corpus_export.export_corpus(str(tmp_path / "empty"), ["wave_hand"], progress=False, jobs=1, append=True)
