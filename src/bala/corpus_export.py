@@ -29,7 +29,7 @@ def plan_clips(scenes, clips_per_scene, first_seed, shared_appearance=False):
     """[(scene, seed, appearance seed)]: clip k of scene i gets seed first_seed + i * clips_per_scene + k,
     so that every clip of the corpus has its own seed in [first_seed, first_seed + N - 1].
 
-    Its appearance (person, room, lighting, camera, object colours, image noise) comes from its
+    Its appearance (person, lighting, camera, object colours and placement, image noise) comes from its
     own seed, or with shared_appearance from first_seed + k: clip k of every scene is the same
     person in the same room, as in an action dataset where each subject performs every action.
     Why: with a look of its own per clip, a look names its scene in the training clips, and a

@@ -37,7 +37,7 @@ class ClipSource {
 
   // Renders one clip: {"frames": uint8 [T, H, W, 3] RGB, "meta": per-clip metadata with
   // per-frame ground truth (doc/corpus_format.md), "errors": script errors}.
-  // appearance_seed < 0: the clip's look (person, room, lighting, camera, objects, image noise)
+  // appearance_seed < 0: the clip's look (person, lighting, camera, objects, image noise)
   // is drawn from `seed` like its performance; >= 0: from appearance_seed, so that clips of
   // different scenes can share one person in one room (bala.corpus_export, shared appearance).
   py::dict render(const std::string& scene, std::uint32_t seed, double rate_hz, int width, int height,
