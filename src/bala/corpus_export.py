@@ -101,11 +101,12 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
                 "scenes_file": os.path.abspath(scenes_file), "variations": os.path.abspath(variations),
                 "rate_hz": float(rate_hz), "width": int(size), "height": int(size), "out": os.path.abspath(out)}
     plan = plan_clips(scenes, clips_per_scene, first_seed, shared_appearance)
+    last_seed = first_seed + len(plan) - 1
     if earlier is not None:
         low, high = earlier["seed_range"]
-        if first_seed <= high and first_seed + len(plan) - 1 >= low:
+        if first_seed <= high and last_seed >= low:
             raise ExportError("%s holds seeds %d-%d; the new clips' %d-%d overlap them (choose another --first-seed)"
-                              % (out, low, high, first_seed, first_seed + len(plan) - 1))
+                              % (out, low, high, first_seed, last_seed))
     start = time.time()
     clips = []
     bar = None
@@ -136,9 +137,8 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
     frames = sum(c["frames"] for c in clips)
     index = {
         "format": FORMAT, "source": "standin", "rate_hz": float(rate_hz), "width": int(size),
-        "height": int(size), "variations": os.path.relpath(variations, PACKAGE_ROOT)
-        if os.path.abspath(variations).startswith(PACKAGE_ROOT + os.sep) else os.path.abspath(variations),
-        "seed_range": [first_seed, first_seed + len(plan) - 1], "scenes": scenes,
+        "height": int(size), "variations": _variations_record(variations),
+        "seed_range": [first_seed, last_seed], "scenes": scenes,
         "appearance": "shared" if shared_appearance else "per clip",
         "clips": [{k: c[k] for k in ("id", "scene", "seed", "appearance_seed", "path", "frames", "captions")}
                   for c in clips],
@@ -149,8 +149,7 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
     if earlier is not None:
         index["clips"] = earlier["clips"] + index["clips"]
         index["scenes"] = list(earlier["scenes"]) + [s for s in scenes if s not in earlier["scenes"]]
-        index["seed_range"] = [min(earlier["seed_range"][0], first_seed),
-                               max(earlier["seed_range"][1], first_seed + len(plan) - 1)]
+        index["seed_range"] = [min(earlier["seed_range"][0], first_seed), max(earlier["seed_range"][1], last_seed)]
         index["earlier_exports"] = earlier.get("earlier_exports", []) + [
             dict(earlier.get("export", {}), seed_range=earlier["seed_range"])]
     # Written whole, then renamed: an interrupted export never leaves half an index behind.
@@ -174,8 +173,13 @@ def _corpus_to_extend(out, rate_hz, size, variations, shared_appearance):
     for key, value in expected.items():
         if index.get(key, "per clip" if key == "appearance" else None) != value:
             raise ExportError("--append: %s has %s %r, this export %r" % (path, key, index.get(key), value))
-    mine = os.path.abspath(variations)
-    theirs = index.get("variations") or ""
-    if os.path.abspath(os.path.join(PACKAGE_ROOT, theirs)) != mine:
-        raise ExportError("--append: %s was rendered with variations %s, this export with %s" % (path, theirs, mine))
+    if index.get("variations") != _variations_record(variations):
+        raise ExportError("--append: %s was rendered with variations %s, this export with %s"
+                          % (path, index.get("variations"), _variations_record(variations)))
     return index
+
+
+def _variations_record(variations):
+    """The variations file as an index names it: relative to the package when inside it, else absolute."""
+    variations = os.path.abspath(variations)
+    return os.path.relpath(variations, PACKAGE_ROOT) if variations.startswith(PACKAGE_ROOT + os.sep) else variations

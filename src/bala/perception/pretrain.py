@@ -730,9 +730,10 @@ def top1_by_scene(confidences, positives, scenes, words):
     named most often, {scene: {"top1": float, "samples": int, "most_named": word}}, scenes sorted.
     Where a scene's verbs fail, and which word takes over (a diagnostic; not a target)."""
     top = torch.argmax(confidences, 1)
+    labelled = positives.any(1)
     result = {}
     for scene in sorted(set(scenes)):
-        rows = torch.tensor([s == scene and bool(positives[i].any()) for i, s in enumerate(scenes)])
+        rows = torch.tensor([s == scene for s in scenes]) & labelled
         if not rows.any():
             continue
         named = top[rows]
