@@ -21,8 +21,12 @@ wordnet_senses: 3
 wordnet_max_group: 40
 
 # --- bag of words (paper Eq. 1): score(w) = sum of w's confidences over the window's frames / frames
-# Window length, seconds of frame stamps (the paper: about 10 s per scene, one frame per 0.1 s). Default: 3.0.
-window: 3.0
+# Window length, seconds of frame stamps. The LSTM already sees about 10 s per verb vector (the
+# paper's scene window); 0.1 s is one frame at 10 Hz, so each SceneWords message carries that
+# frame's words unblurred and q_learner averages scene scores over score_frames instead (README
+# "Per-frame words, averaged scores"; 3 s blurred the patterns: 0.75 vs 0.81 Acc22 on the tuning
+# clips). Default: 0.1.
+window: 0.1
 # Candidates with a lower confidence are not counted, [0, 1]. Default: 0.1.
 min_confidence: 0.1
 # Words with a lower window score are left out, [0, 1]. Default: 0.15.

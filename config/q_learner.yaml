@@ -23,6 +23,11 @@ verb_factor: 1.0
 associated_factor: 0.0
 # Windows (frames) averaged into the evidence that an answer or a label rewards. Default: 5.
 evidence_frames: 5
+# Frames whose scene scores are averaged into the scores that are published, decide, ask and
+# feed the novelty score (cleared when the Q matrix changes); 1 = this frame's only. With
+# knowledge_node's one-frame window this is where evidence is integrated over time
+# (README "Per-frame words, averaged scores"), frames. Default: 20.
+score_frames: 20
 
 # --- scores and update rule (include/bala/q_learner/q_learner_core.h, README "q_learner")
 # true: a scene's score is the cosine between the window's activations and its Q column, and a
@@ -100,8 +105,10 @@ repeat_cooldown: 10.0
 stable_after_yes: 2
 # A YES counts toward stability only when the scene scored at least this when asked, in [0, 1]. Default: 0.6.
 stable_confidence: 0.6
-# The bag-of-words window (window_end - window_start) must span at least this before asking, s. Default: 0.3.
-min_window: 0.3
+# The bag-of-words window (window_end - window_start) must span at least this before asking, s.
+# 0: any window with activation (knowledge_node's window is one frame; no verbs arrive before the
+# LSTM's window is full, so a filling window has no activation anyway). Default: 0.0.
+min_window: 0.0
 # Seconds the human has to answer (sent as AskHuman.timeout), s. Default: 10.0.
 question_timeout: 10.0
 # Extra seconds q_learner waits for the transport before the question expires (changing nothing), s. Default: 2.0.

@@ -10,8 +10,12 @@ interactive clips, scored on the probe clips. Part 2: the states the learner see
 windows through SceneWordsCore, kind factors applied), with a Q column per scene trained on every
 interactive window (supervised, no questions): the weighted-mean rule with its reward update, and
 cosine prototypes (the mean window per scene). The decision per probe clip is the best mean score
-over its windows after 3 s, as in the evaluation. Use the tuning corpus, never the test clips,
-when the answer chooses settings (README "Cosine scores")."""
+over its windows after 3 s, as in the evaluation. Part 3: the verb candidates averaged over a
+sliding window of k frames (a bag of words without thresholds), cosine prototypes of every
+interactive window, and the probe clip's decision by the mean cosine over its windows after 3 s
+(as the evaluation decides) — how long a bag-of-words window should be (README "Per-frame words,
+averaged scores"). Use the tuning corpus, never the test clips, when the answer chooses
+settings (README "Cosine scores")."""
 import argparse
 
 import numpy as np
@@ -146,6 +150,33 @@ def part2(learner, train, probe, factors, label):
           % (label, len(ids), best, cosine))
 
 
+def frame_verbs(f, size):
+    """[frames, size]: each frame's verb candidates (confidence at the vocabulary index; 0 elsewhere)."""
+    out = np.zeros((f["frames"], size))
+    for i, c in enumerate(f["verbs"]):
+        if c is not None:
+            out[i, list(c[0])] = c[2]
+    return out
+
+
+def sliding_mean(a, frames):
+    sums = np.cumsum(np.vstack([np.zeros(a.shape[1]), a]), 0)
+    return np.array([(sums[i + 1] - sums[max(0, i + 1 - frames)]) / min(i + 1, frames) for i in range(len(a))])
+
+
+def part3(train, probe, size):
+    print("verb candidates over a sliding window of k frames, cosine prototypes, clip decision by the mean cosine")
+    classes = sorted({f["scene"] for f in train})
+    unit = lambda x: x / (np.linalg.norm(x, axis=-1, keepdims=True) + 1e-9)
+    for frames in (1, 2, 4, 10, 30, 100):
+        tr = [(f["scene"], sliding_mean(frame_verbs(f, size), frames)[SKIP:]) for f in train]
+        pr = [(f["scene"], sliding_mean(frame_verbs(f, size), frames)[SKIP:]) for f in probe]
+        p = unit(np.stack([np.concatenate([a for s, a in tr if s == k]).mean(0) for k in classes]))
+        clip = np.mean([classes[int(np.argmax((unit(a) @ p.T).mean(0)))] == s for s, a in pr])
+        window = np.mean(np.concatenate([np.argmax(unit(a) @ p.T, 1) == classes.index(s) for s, a in pr]))
+        print("  k = %3d frames  per clip %.3f  per window %.3f" % (frames, clip, window))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--models", default="models")
@@ -162,6 +193,7 @@ def main():
         return [extractor.clip(corpus, c) for c in sorted(corpus.clips, key=lambda c: c.seed)]
     train, probe = load(args.interactive), load(args.probe)
     part1(train, probe, {"nouns": len(models.nouns.words), "verbs": len(models.verbs.words)})
+    part3(train, probe, len(models.verbs.words))
     print("scene from the learner's states, a Q column per scene trained on every interactive window")
     for factors, label in (((1.0, 1.0, 0.5), "nouns 1, verbs 1, associated 0.5"),
                            ((0.0, 1.0, 0.0), "verbs only")):

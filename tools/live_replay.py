@@ -25,7 +25,8 @@ import os
 
 import torch
 
-from bala.evaluation.cli import parse_q_settings
+from bala.evaluation.cli import parse_q_settings, parse_words_settings
+from bala.knowledge.scene_words import SceneWordsParams
 from bala.evaluation.live_replay import extract, replay, story_checks
 from bala.perception.model_files import ModelSet
 
@@ -36,16 +37,19 @@ def main(argv=None):
     p.add_argument("--models", default="models")
     p.add_argument("--cache", default="build/live_replay")
     p.add_argument("--q-setting", action="append", default=[], metavar="NAME=VALUE")
+    p.add_argument("--words-setting", action="append", default=[], metavar="NAME=VALUE",
+                   help="a knowledge_node parameter (window, min_score, ...), as scripts/evaluate's")
     p.add_argument("--verbose", action="store_true", help="print every question")
     args = p.parse_args(argv)
     torch.set_num_threads(1)
     q_settings = parse_q_settings(args.q_setting)
+    words_params = SceneWordsParams(**parse_words_settings(args.words_setting))
     models = ModelSet(args.models)
     runs = []
     for bag in args.bags:
         data = extract(bag, models, args.cache)
         run = replay(data, os.path.join(args.models, "knowledge.db"), os.path.join(args.cache, "work"), q_settings,
-                     args.verbose)
+                     args.verbose, words_params)
         checks = story_checks(run)
         runs.append((run, checks))
         print("%s: %d questions (%d during walks, %d unanswered); per scene %s" % (

@@ -37,7 +37,7 @@ class KnowledgeNode:
             fanout=int(_param("fanout", 32)), hop2_sources=int(_param("hop2_sources", 16)),
             min_weight=float(_param("min_association", 0.05)), max_results=int(_param("max_associated", 10)))
         params = SceneWordsParams(
-            window=float(_param("window", 3.0)), min_confidence=float(_param("min_confidence", 0.1)),
+            window=float(_param("window", 0.1)), min_confidence=float(_param("min_confidence", 0.1)),
             min_score=float(_param("min_score", 0.15)), max_nouns=int(_param("max_nouns", 10)),
             max_verbs=int(_param("max_verbs", 10)), max_associated=int(_param("max_associated", 10)),
             require_verbs=bool(_param("require_verbs", True)),

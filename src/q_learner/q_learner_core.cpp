@@ -181,7 +181,7 @@ bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string
   pending_.reset();
   demonstration_.reset();
   recent_.clear();
-  novelty_.clearHistory();
+  clearScoreHistory();
   policy_.scenesChanged();
   path_ = path;
   store_.reset();
@@ -264,7 +264,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   tick(now_s);
   std::vector<ActiveState> window = buildWindow(frame);
   for (const ActiveState& s : window) q_.ensureRow(s.id);  // rows are allocated the first time an id is seen
-  const std::vector<float> scores = q_.scores(window, settings_.cosine_scores);
+  const std::vector<float> scores = smoothScores(q_.scores(window, settings_.cosine_scores));
   const NoveltyParts novelty = novelty_.update(q_, window, scores);
   const std::vector<std::size_t> order = ranking(scores);
 
@@ -322,6 +322,23 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   }
   out->interactions = counters_.interactions;
   return true;
+}
+
+std::vector<float> QLearnerCore::smoothScores(const std::vector<float>& raw) {
+  if (!score_history_.empty() && score_history_.back().size() != raw.size()) score_history_.clear();
+  score_history_.push_back(raw);
+  while (static_cast<int>(score_history_.size()) > std::max(1, settings_.score_frames)) score_history_.pop_front();
+  if (score_history_.size() == 1) return raw;
+  std::vector<float> mean(raw.size(), 0.0f);
+  for (const std::vector<float>& frame : score_history_)
+    for (std::size_t c = 0; c < raw.size(); ++c) mean[c] += frame[c];
+  for (float& value : mean) value /= static_cast<float>(score_history_.size());
+  return mean;
+}
+
+void QLearnerCore::clearScoreHistory() {
+  score_history_.clear();
+  novelty_.clearHistory();
 }
 
 Question QLearnerCore::makeQuestion(QuestionKind kind, int top, const std::vector<float>& scores, double) {
@@ -485,7 +502,7 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
   if (!commit(change.build(), &error)) return refuse("answer not applied: the memory could not be saved: " + error);
   change.applyTo(this);
   resolveQuestion(now_s);
-  novelty_.clearHistory();
+  clearScoreHistory();
   if (answer.will_demonstrate && !positive_scene.empty()) {
     demonstration_ = Demonstration{positive_scene, now_s + settings_.demonstration_s, {}, 0};
     message << "; watching the demonstration of '" << positive_scene << "' for " << settings_.demonstration_s << " s";
@@ -514,7 +531,7 @@ Outcome QLearnerCore::label(const std::string& name, const TransferPriors& prior
   std::string error;
   if (!commit(change.build(), &error)) return refuse("label not applied: the memory could not be saved: " + error);
   change.applyTo(this);
-  novelty_.clearHistory();
+  clearScoreHistory();
   policy_.scenesChanged();
   (void)now_s;
   return done(known ? "reinforced '" + name + "' on the current window"
@@ -535,7 +552,7 @@ void QLearnerCore::finishDemonstration(double now_s) {
   std::string error;
   if (commit(change.build(), &error)) {
     change.applyTo(this);
-    novelty_.clearHistory();
+    clearScoreHistory();
   }
 }
 
@@ -558,7 +575,7 @@ Outcome QLearnerCore::forget(const std::string& name, double now_s) {
     resolveQuestion(now_s);
   }
   if (demonstration_ && demonstration_->scene == name) demonstration_.reset();
-  novelty_.clearHistory();
+  clearScoreHistory();
   policy_.scenesChanged();
   events_.push_back(SceneChange{SceneChange::kForgotten, name, {}});
   return done("forgot '" + name + "'" + note);
@@ -582,7 +599,7 @@ Outcome QLearnerCore::reset(const std::string& confirm, double now_s) {
   counters_ = counters;
   if (pending_) resolveQuestion(now_s);
   demonstration_.reset();
-  novelty_.clearHistory();
+  clearScoreHistory();
   policy_.scenesChanged();
   events_.push_back(SceneChange{SceneChange::kReset, "", {}});
   return done("erased " + std::to_string(erased) + " scenes" +

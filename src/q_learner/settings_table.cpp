@@ -34,6 +34,7 @@ const std::map<std::string, Entry>& table() {
       {"verb_factor", field(&QLearnerSettings::verb_factor, 0.0)},
       {"associated_factor", field(&QLearnerSettings::associated_factor, 0.0)},
       {"evidence_frames", field(&QLearnerSettings::evidence_frames, 1.0)},
+      {"score_frames", field(&QLearnerSettings::score_frames, 1.0)},
       {"learning_rate", field(&QLearnerSettings::learning_rate, 0.0)},
       {"negative_learning_rate", field(&QLearnerSettings::negative_learning_rate, 0.0)},
       {"new_scene_learning_rate", field(&QLearnerSettings::new_scene_learning_rate, 0.0)},

@@ -138,6 +138,7 @@ QLearnerSettings testSettings() {
   QLearnerSettings s;
   s.asking.ask_after_frames = 3;
   s.asking.cooldown_s = 1.0;
+  s.score_frames = 1;  // the rules below are stated on one frame's scores (smoothing: its own test)
   return s;
 }
 
@@ -520,6 +521,34 @@ TEST_F(CosineRule, TransferPriorsSurviveTheFirstStep) {
   EXPECT_NEAR(q(core, 10, "clean_floor"), settings.transfer_prior_scale * 0.8f, 1e-6);
   EXPECT_NEAR(q(core, 41, "clean_floor"), 1.0f, 1e-6);  // a prior never lowers a seen state
   EXPECT_GT(core.matrix().scores({{10, 1.0f}}, true)[core.column("clean_floor")], 0.0f);
+}
+
+TEST_F(CosineRule, ScoresAreAveragedOverScoreFramesAndStartAfreshAfterAnUpdate) {
+  const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
+  const WordsFrame b = frameOf({{3, kKindNoun, 1.0f}, {2, kKindNoun, 0.5f}});
+  show(a);
+  ASSERT_TRUE(core.label("scene_a", {}, now).ok);
+  show(b);
+  ASSERT_TRUE(core.label("scene_b", {}, now).ok);
+  settings.score_frames = 3;
+  core.configure(settings);
+  const std::vector<float> raw_a = core.matrix().scores({{1, 1.0f}, {2, 1.0f}}, true);
+  const std::vector<float> raw_b = core.matrix().scores({{3, 1.0f}, {2, 0.5f}}, true);
+  ASSERT_GT(raw_a[core.column("scene_a")], raw_b[core.column("scene_a")]);
+  FrameDecision d = feed(&core, a, 1, &now);  // the label cleared the history: this frame only
+  for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(d.confidences[c], raw_a[c], 1e-6);
+  d = feed(&core, b, 1, &now);
+  for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(d.confidences[c], (raw_a[c] + raw_b[c]) / 2.0f, 1e-6);
+  d = feed(&core, b, 1, &now);
+  for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(d.confidences[c], (raw_a[c] + 2.0f * raw_b[c]) / 3.0f, 1e-6);
+  d = feed(&core, b, 1, &now);  // a's frame left the three-frame history
+  for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(d.confidences[c], raw_b[c], 1e-6);
+  EXPECT_EQ(d.decision, "scene_b");
+  feed(&core, a, 1, &now);
+  ASSERT_TRUE(core.label("scene_a", {}, now).ok);  // an update: old scores no longer compare
+  const std::vector<float> after = core.matrix().scores({{3, 1.0f}, {2, 0.5f}}, true);
+  d = feed(&core, b, 1, &now);
+  for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(d.confidences[c], after[c], 1e-6);
 }
 
 TEST_F(UpdateRule, KindFactorsWeakenAssociatedStates) {
@@ -923,7 +952,7 @@ TEST(Session, LearnsTwoScenesInFewInteractionsThenStopsAskingAndFlagsANewOne) {
   FrameDecision d;
   std::string reason;
   float max_novelty = 0.0f;
-  for (int i = 0; i < 40; ++i) {
+  for (int i = 0; i < 60; ++i) {  // 6 s: the 2-s score average moves over, then the 2.5-s streak
     ASSERT_TRUE(core.observe(stream.next("take_phone"), now += 0.1, &d, &reason));
     if (i >= 10) max_novelty = std::max(max_novelty, d.novelty.score);
     if (d.question) {

@@ -61,10 +61,12 @@ def test_learns_two_scenes_from_answers_and_stops_asking():
                 assert ok
     assert asked <= 10
     assert {s["name"] for s in learner.scenes()} == {"wipe_table", "do_nothing"}
-    for scene in words:
-        belief = frame(learner, words[scene], t + 1.0)
-        assert belief["decision"] == scene and belief["question"] is None
-        t += 1.0
+    for scene in words:  # 2.5 s of each: the decision is on the scores of the last score_frames frames
+        for _ in range(25):
+            t += 0.1
+            belief = frame(learner, words[scene], t)
+            assert belief["question"] is None
+        assert belief["decision"] == scene
     kinds = [e["kind"] for e in learner.take_events()]
     assert kinds.count("learned") == 2
 

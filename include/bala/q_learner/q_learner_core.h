@@ -9,6 +9,11 @@
 // the column's: with many scenes sharing words (take, pick, ...) the mean rule lets a column
 // that is high on the shared words score high on every such window; the cosine does not
 // (README "Cosine scores", measured on the tuning clips).
+// The scores a frame reports, decides, asks and judges novelty by are the mean of the last
+// score_frames frames' scores (cleared whenever the Q matrix changes): with one frame of words per
+// window (knowledge_node's default), the mean of the frames' cosines keeps each frame's sharp
+// pattern and still decides on seconds of evidence, which beat the cosine of one blurred 3-s
+// window on the tuning clips (README "Per-frame words, averaged scores").
 // The decision is the best scene when its score >= decision_threshold, it leads the second by
 // >= decision_margin and the novelty is below novelty_threshold; otherwise none ("").
 //
@@ -59,6 +64,7 @@ struct QLearnerSettings {
   float verb_factor = 1.0f;
   float associated_factor = 0.0f;  // reached through the knowledge graph, not seen (README)
   int evidence_frames = 5;         // windows averaged into the evidence an answer or label rewards
+  int score_frames = 20;           // frames whose scene scores are averaged (decision, questions, novelty)
   // Update rule.
   float learning_rate = 0.3f;             // share of the error (or the step to the pattern) a YES corrects
   float negative_learning_rate = 0.2f;    // share a NO (or a competitor push-down) corrects
@@ -189,6 +195,10 @@ class QLearnerCore {
   void pushCompetitors(ChangeBuilder* change, const std::vector<ActiveState>& window,
                        const std::vector<std::size_t>& exclude);
   void resolveQuestion(double now_s, bool answered = true);
+  // The mean of the last score_frames frames' scores, raw appended (history cleared when the columns changed).
+  std::vector<float> smoothScores(const std::vector<float>& raw);
+  // After the Q matrix changed: old scores no longer compare.
+  void clearScoreHistory();
   void finishDemonstration(double now_s);
   Question makeQuestion(QuestionKind kind, int top, const std::vector<float>& scores, double now_s);
   std::string sceneList() const;
@@ -205,6 +215,7 @@ class QLearnerCore {
   std::optional<Pending> pending_;
   std::optional<Demonstration> demonstration_;
   std::deque<std::vector<ActiveState>> recent_;  // the last evidence_frames windows
+  std::deque<std::vector<float>> score_history_;  // the last score_frames frames' raw scores
   std::string last_decision_;
   std::vector<SceneChange> events_;
 };

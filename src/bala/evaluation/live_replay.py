@@ -68,9 +68,10 @@ def extract(bag_path, models, cache_dir):
     return json.loads(json.dumps(data))  # as a cached extract reads (lists, not tuples)
 
 
-def replay(data, graph_db, workdir, q_settings, verbose=False):
-    """Plays one extracted stream into a fresh learner; returns the run's figures."""
-    learner = BalaLearner(graph_db, workdir, q_settings)
+def replay(data, graph_db, workdir, q_settings, verbose=False, words_params=None):
+    """Plays one extracted stream into a fresh learner; returns the run's figures.
+    words_params: knowledge_node's SceneWordsParams (None: its defaults)."""
+    learner = BalaLearner(graph_db, workdir, q_settings, words_params)
     cooperator = SimulatedCooperator()
     history = GroundTruthHistory(horizon_s=1e6)
     tracker = RunTracker()

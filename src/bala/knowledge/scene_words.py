@@ -36,7 +36,7 @@ class BadInput(ValueError):
 
 
 class SceneWordsParams:
-    def __init__(self, window=3.0, min_confidence=0.1, min_score=0.15, max_nouns=10, max_verbs=10,
+    def __init__(self, window=0.1, min_confidence=0.1, min_score=0.15, max_nouns=10, max_verbs=10,
                  max_associated=10, require_verbs=True, add_unknown_words=True,
                  label_word_weight=1.0, relearn_rate=0.5, association=None):
         self.window = float(window)
