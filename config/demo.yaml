@@ -23,8 +23,8 @@ phases:
     sequence: [do_nothing, wipe_table, open_door, take_phone]   # shown once each, in this order
     final: true                        # accuracy of the summary is measured on these clips
 
-# Seconds after a clip starts before its frames count for its decision (the bag-of-words
-# window filling). Default: 3.0.
+# Seconds after a clip starts before its frames count for its decision (q_learner's 2-s score
+# average moving onto the clip). Default: 3.0.
 skip_seconds: 3.0
 # A novelty score above this during an unlearned scene counts as "flagged as new", as does a
 # question proposing no scene. Default: 0.5.
