@@ -6,6 +6,7 @@ import pytest
 from bala.evaluation.learner import BalaLearner
 from bala.evaluation.metrics import auroc, forgetting, accuracy_matrix
 from bala.evaluation.protocol import ProtocolParams, run_order
+from bala.knowledge.scene_words import SceneWordsParams
 
 SCENE_WORDS = {
     "wipe_table": (["table", "cloth", "person"], ["wipe", "clean"]),
@@ -14,6 +15,11 @@ SCENE_WORDS = {
     "do_nothing": (["room", "floor", "wall"], ["stand"]),
 }
 DISTRACTORS = (["chair", "lamp", "window"], ["walk", "look"])
+# This synthetic perception drops every verb of do_nothing in a fifth of the frames (the stand-in's
+# LSTM names its verbs in every frame). With knowledge_node's shipped one-frame window each such
+# frame is an empty window, which breaks the 2.5-s streak a question needs, and do_nothing is never
+# asked about (README "Per-frame words, averaged scores"); a window of a few frames bridges the gaps.
+SYNTHETIC_WORDS = SceneWordsParams(window=0.5)
 
 
 def synthetic_clip(scene, seed, frames=60, window=5):
@@ -41,7 +47,7 @@ def run(tmp_path_factory):
     interactive = {s: [synthetic_clip(s, 200000 + i) for i in range(6)] for s in order}
     test = {s: [synthetic_clip(s, 300000 + i) for i in range(3)] for s in order}
     workdir = str(tmp_path_factory.mktemp("bala"))
-    return run_order(lambda: BalaLearner(None, workdir, {"cooldown": 1.0}), order, interactive, test,
+    return run_order(lambda: BalaLearner(None, workdir, {"cooldown": 1.0}, SYNTHETIC_WORDS), order, interactive, test,
                      ProtocolParams(seed=1))
 
 

@@ -8,7 +8,7 @@ import pytest
 from bala.evaluation.learner import BalaLearner
 from bala.evaluation.protocol import ProtocolParams
 from bala.evaluation.runner import evaluate, markdown_table, write_outputs
-from test_evaluation_protocol import synthetic_clip
+from test_evaluation_protocol import SYNTHETIC_WORDS, synthetic_clip
 
 SCENES = ["do_nothing", "wipe_table", "open_door", "take_phone"]
 
@@ -29,7 +29,7 @@ def results(tmp_path_factory):
     interactive = {s: [with_vectors(synthetic_clip(s, 200000 + i), k) for i in range(5)] for k, s in enumerate(SCENES)}
     test = {s: [with_vectors(synthetic_clip(s, 300000 + i), k) for i in range(3)] for k, s in enumerate(SCENES)}
     workdir = str(tmp_path_factory.mktemp("eval"))
-    return evaluate(interactive, test, lambda: BalaLearner(None, workdir, {"cooldown": 1.0}), SCENES, orders=2,
+    return evaluate(interactive, test, lambda: BalaLearner(None, workdir, {"cooldown": 1.0}, SYNTHETIC_WORDS), SCENES, orders=2,
                     noise=(0.1,), params=ProtocolParams(), progress=lambda m: None)
 
 
