@@ -54,17 +54,22 @@ def nearest_centroid(x, y, classes, test_x):
     return [classes[i] for i in np.argmax(t @ c.T, 1)]
 
 
+def frame_candidates(f, key, size):
+    """[frames, size]: each frame's candidates of `key` ("nouns" or "verbs"): confidence at the
+    vocabulary index, 0 elsewhere and in frames without candidates."""
+    out = np.zeros((f["frames"], size))
+    for i, c in enumerate(f[key]):
+        if c is not None:
+            out[i, list(c[0])] = c[2]
+    return out
+
+
 def clip_vector(f, which, sizes):
     parts = []
     for kind, key in (("n", "nouns"), ("v", "verbs")):
         if kind in which:
-            v, n = np.zeros(sizes[key]), 0
-            for c in f[key][SKIP:]:
-                if c is None:
-                    continue
-                v[c[0]] += c[2]
-                n += 1
-            parts.append(v / max(1, n))
+            reported = sum(c is not None for c in f[key][SKIP:])
+            parts.append(frame_candidates(f, key, sizes[key])[SKIP:].sum(0) / max(1, reported))
     if "l" in which:
         x = f["lstm"][SKIP:]
         parts.append(x[np.isfinite(x).all(1)].mean(0))
@@ -150,15 +155,6 @@ def part2(learner, train, probe, factors, label):
           % (label, len(ids), best, cosine))
 
 
-def frame_verbs(f, size):
-    """[frames, size]: each frame's verb candidates (confidence at the vocabulary index; 0 elsewhere)."""
-    out = np.zeros((f["frames"], size))
-    for i, c in enumerate(f["verbs"]):
-        if c is not None:
-            out[i, list(c[0])] = c[2]
-    return out
-
-
 def sliding_mean(a, frames):
     sums = np.cumsum(np.vstack([np.zeros(a.shape[1]), a]), 0)
     return np.array([(sums[i + 1] - sums[max(0, i + 1 - frames)]) / min(i + 1, frames) for i in range(len(a))])
@@ -169,8 +165,8 @@ def part3(train, probe, size):
     classes = sorted({f["scene"] for f in train})
     unit = lambda x: x / (np.linalg.norm(x, axis=-1, keepdims=True) + 1e-9)
     for frames in (1, 2, 4, 10, 30, 100):
-        tr = [(f["scene"], sliding_mean(frame_verbs(f, size), frames)[SKIP:]) for f in train]
-        pr = [(f["scene"], sliding_mean(frame_verbs(f, size), frames)[SKIP:]) for f in probe]
+        tr = [(f["scene"], sliding_mean(frame_candidates(f, "verbs", size), frames)[SKIP:]) for f in train]
+        pr = [(f["scene"], sliding_mean(frame_candidates(f, "verbs", size), frames)[SKIP:]) for f in probe]
         p = unit(np.stack([np.concatenate([a for s, a in tr if s == k]).mean(0) for k in classes]))
         clip = np.mean([classes[int(np.argmax((unit(a) @ p.T).mean(0)))] == s for s, a in pr])
         window = np.mean(np.concatenate([np.argmax(unit(a) @ p.T, 1) == classes.index(s) for s, a in pr]))

@@ -36,14 +36,18 @@ class KnowledgeNode:
             hops=int(_param("hops", 2)), decay=float(_param("hop_decay", 0.8)),
             fanout=int(_param("fanout", 32)), hop2_sources=int(_param("hop2_sources", 16)),
             min_weight=float(_param("min_association", 0.05)), max_results=int(_param("max_associated", 10)))
+        defaults = SceneWordsParams()  # one place for the defaults (= config/knowledge_node.yaml)
         params = SceneWordsParams(
-            window=float(_param("window", 0.1)), min_confidence=float(_param("min_confidence", 0.1)),
-            min_score=float(_param("min_score", 0.15)), max_nouns=int(_param("max_nouns", 10)),
-            max_verbs=int(_param("max_verbs", 10)), max_associated=int(_param("max_associated", 10)),
-            require_verbs=bool(_param("require_verbs", True)),
-            add_unknown_words=bool(_param("add_unknown_words", True)),
-            label_word_weight=float(_param("label_word_weight", 1.0)),
-            relearn_rate=float(_param("relearn_rate", 0.5)), association=association)
+            window=float(_param("window", defaults.window)),
+            min_confidence=float(_param("min_confidence", defaults.min_confidence)),
+            min_score=float(_param("min_score", defaults.min_score)),
+            max_nouns=int(_param("max_nouns", defaults.max_nouns)),
+            max_verbs=int(_param("max_verbs", defaults.max_verbs)),
+            max_associated=int(_param("max_associated", defaults.max_associated)),
+            require_verbs=bool(_param("require_verbs", defaults.require_verbs)),
+            add_unknown_words=bool(_param("add_unknown_words", defaults.add_unknown_words)),
+            label_word_weight=float(_param("label_word_weight", defaults.label_word_weight)),
+            relearn_rate=float(_param("relearn_rate", defaults.relearn_rate)), association=association)
         build_params = build.BuildParams(senses=int(_param("wordnet_senses", 3)),
                                          max_group=int(_param("wordnet_max_group", 40)))
         path = _param("database", "") or default_database_path()
