@@ -115,6 +115,12 @@ question_timeout: 10.0
 answer_grace: 2.0
 # Seconds of frames learned as the scene after an answer with will_demonstrate, s. Default: 5.0.
 demonstration_duration: 5.0
+# After a YES, an answer naming the scene, or a label: the frames that follow, while that scene
+# stays the best of the scores since the answer and no frame looks new (novelty below
+# novelty_threshold), are learned as the scene too, as one prototype step at learning_rate when
+# they end (an empty window, another best scene, a novel frame, or this long), s. The human said
+# the scene is going on now; the seconds after the answer are more of it. 0: off. Default: 5.0.
+follow_through: 5.0
 # ask_human calls that may be in flight at once (a teacher that never answers holds one), calls. Default: 2.
 max_pending_calls: 2
 

@@ -14,7 +14,9 @@ over its windows after 3 s, as in the evaluation. Part 3: the verb candidates av
 sliding window of k frames (a bag of words without thresholds), cosine prototypes of every
 interactive window, and the probe clip's decision by the mean cosine over its windows after 3 s
 (as the evaluation decides) — how long a bag-of-words window should be (README "Per-frame words,
-averaged scores"). Use the tuning corpus, never the test clips, when the answer chooses
+averaged scores"). Part 4: cosine prototypes built as the learner builds them from a few
+answers, each rewarding a run of consecutive frames — how many frames an answer should teach
+(README "Follow-through"). Use the tuning corpus, never the test clips, when the answer chooses
 settings (README "Cosine scores")."""
 import argparse
 
@@ -173,6 +175,36 @@ def part3(train, probe, size):
         print("  k = %3d frames  per clip %.3f  per window %.3f" % (frames, clip, window))
 
 
+def part4(train, probe, size, seed=0, repeats=20):
+    """Prototypes from a few answers: each answer rewards the mean of `frames` consecutive frames
+    of a random interactive clip of the scene (after SKIP), the column a running average at the
+    shipped learning rate 0.3 (the first answer sets it); decision as in part 3 (one frame of words)."""
+    print("cosine prototypes from n answers, each rewarding `frames` consecutive frames (running average at 0.3)")
+    classes = sorted({f["scene"] for f in train})
+    unit = lambda x: x / (np.linalg.norm(x, axis=-1, keepdims=True) + 1e-9)
+    clips = {k: [frame_candidates(f, "verbs", size) for f in train if f["scene"] == k] for k in classes}
+    pr = [(f["scene"], frame_candidates(f, "verbs", size)[SKIP:]) for f in probe]
+    rng = np.random.default_rng(seed)
+    for frames in (5, 20, 35):
+        for answers in (1, 2, 4, 8):
+            accuracies = []
+            for _ in range(repeats):
+                columns = []
+                for k in classes:
+                    column = None
+                    for _ in range(answers):
+                        a = clips[k][rng.integers(len(clips[k]))]
+                        start = rng.integers(SKIP, max(SKIP + 1, len(a) - frames))
+                        e = a[start:start + frames].mean(0)
+                        e = e / (e.max() + 1e-9)
+                        column = e if column is None else column + 0.3 * (e - column)
+                    columns.append(column)
+                p = unit(np.stack(columns))
+                accuracies.append(np.mean([classes[int(np.argmax((unit(a) @ p.T).mean(0)))] == s for s, a in pr]))
+            print("  %2d frames x %d answers  per clip %.3f +- %.3f" % (frames, answers, np.mean(accuracies),
+                                                                     np.std(accuracies)))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--models", default="models")
@@ -190,6 +222,7 @@ def main():
     train, probe = load(args.interactive), load(args.probe)
     part1(train, probe, {"nouns": len(models.nouns.words), "verbs": len(models.verbs.words)})
     part3(train, probe, len(models.verbs.words))
+    part4(train, probe, len(models.verbs.words))
     print("scene from the learner's states, a Q column per scene trained on every interactive window")
     for factors, label in (((1.0, 1.0, 0.5), "nouns 1, verbs 1, associated 0.5"),
                            ((0.0, 1.0, 0.0), "verbs only")):

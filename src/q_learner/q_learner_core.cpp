@@ -180,6 +180,7 @@ bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string
   counters_ = MemoryCounters();
   pending_.reset();
   demonstration_.reset();
+  follow_.reset();
   recent_.clear();
   clearScoreHistory();
   policy_.scenesChanged();
@@ -293,6 +294,19 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
     ++demonstration_->frames;
     if (now_s >= demonstration_->until_s) finishDemonstration(now_s);
   }
+  if (follow_) {
+    // The confirmed scene goes on while it stays the best of the scores since the answer and the
+    // frame does not look new; an empty window (a gap in the stream), another best scene or a
+    // novel frame ends it.
+    const auto it = column_of_.find(follow_->scene);
+    if (it != column_of_.end() && !window.empty() && top == static_cast<int>(it->second) &&
+        novelty.score < ask.novelty_threshold && now_s < follow_->until_s) {
+      for (const ActiveState& s : window) follow_->activation_sum[s.id] += s.activation;
+      ++follow_->frames;
+    } else {
+      finishFollowThrough();
+    }
+  }
 
   double mass = 0.0;
   for (const ActiveState& s : window) mass += s.activation;
@@ -370,6 +384,7 @@ Question QLearnerCore::makeQuestion(QuestionKind kind, int top, const std::vecto
 
 bool QLearnerCore::tick(double now_s) {
   if (demonstration_ && now_s >= demonstration_->until_s) finishDemonstration(now_s);
+  if (follow_ && now_s >= follow_->until_s) finishFollowThrough();
   if (pending_ && now_s >= pending_->deadline_s) {
     resolveQuestion(now_s, false);
     return true;
@@ -461,6 +476,7 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
       return refuse("answer refused: NO rejects '" + proposed + "' but names it as the right scene");
   }
 
+  if (follow_) finishFollowThrough();  // what it gathered came before this answer
   ChangeBuilder change(*this);
   std::ostringstream message;
   std::string positive_scene;  // the scene this window is now known to be (for a demonstration)
@@ -506,6 +522,8 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
   if (answer.will_demonstrate && !positive_scene.empty()) {
     demonstration_ = Demonstration{positive_scene, now_s + settings_.demonstration_s, {}, 0};
     message << "; watching the demonstration of '" << positive_scene << "' for " << settings_.demonstration_s << " s";
+  } else if (!positive_scene.empty() && settings_.follow_through_s > 0.0) {
+    follow_ = Demonstration{positive_scene, now_s + settings_.follow_through_s, {}, 0};
   }
   return done(message.str());
 }
@@ -522,8 +540,9 @@ Outcome QLearnerCore::label(const std::string& name, const TransferPriors& prior
   if (!validateSceneName(name, &why)) return refuse("label refused: " + why);
   if (!validatePriors(priors, &why)) return refuse("label refused: " + why);
   if (recent_.empty()) return refuse("label refused: no words received yet, so there is no window to label");
+  if (evidence().empty()) return refuse("label refused: the current window has no active states");
+  if (follow_) finishFollowThrough();  // what it gathered came before this label
   const std::vector<ActiveState> window = evidence();
-  if (window.empty()) return refuse("label refused: the current window has no active states");
   ChangeBuilder change(*this);
   const bool known = change.has(name);
   learnNamed(&change, name, window, priors, known && last_decision_ != name, nullptr);
@@ -533,7 +552,7 @@ Outcome QLearnerCore::label(const std::string& name, const TransferPriors& prior
   change.applyTo(this);
   clearScoreHistory();
   policy_.scenesChanged();
-  (void)now_s;
+  if (settings_.follow_through_s > 0.0) follow_ = Demonstration{name, now_s + settings_.follow_through_s, {}, 0};
   return done(known ? "reinforced '" + name + "' on the current window"
                     : "learned new scene '" + name + "' (column " + std::to_string(scenes_.size() - 1) + ")");
 }
@@ -549,6 +568,26 @@ void QLearnerCore::finishDemonstration(double now_s) {
   std::sort(window.begin(), window.end(), [](const ActiveState& a, const ActiveState& b) { return a.id < b.id; });
   ChangeBuilder change(*this);
   learnNamed(&change, demo.scene, window, {}, false, nullptr);
+  std::string error;
+  if (commit(change.build(), &error)) {
+    change.applyTo(this);
+    clearScoreHistory();
+  }
+}
+
+void QLearnerCore::finishFollowThrough() {
+  Demonstration follow = std::move(*follow_);
+  follow_.reset();
+  const auto it = column_of_.find(follow.scene);
+  if (follow.frames == 0 || it == column_of_.end()) return;
+  std::vector<ActiveState> window;
+  for (const auto& entry : follow.activation_sum)
+    window.push_back(ActiveState{entry.first, static_cast<float>(entry.second / follow.frames)});
+  std::sort(window.begin(), window.end(), [](const ActiveState& a, const ActiveState& b) { return a.id < b.id; });
+  ChangeBuilder change(*this);
+  change.reward(window, it->second, 1.0f, settings_.learning_rate);
+  pushCompetitors(&change, window, {it->second});
+  change.event(SceneChange::kReinforced, follow.scene, window);
   std::string error;
   if (commit(change.build(), &error)) {
     change.applyTo(this);
@@ -575,6 +614,7 @@ Outcome QLearnerCore::forget(const std::string& name, double now_s) {
     resolveQuestion(now_s);
   }
   if (demonstration_ && demonstration_->scene == name) demonstration_.reset();
+  if (follow_ && follow_->scene == name) follow_.reset();
   clearScoreHistory();
   policy_.scenesChanged();
   events_.push_back(SceneChange{SceneChange::kForgotten, name, {}});
@@ -599,6 +639,7 @@ Outcome QLearnerCore::reset(const std::string& confirm, double now_s) {
   counters_ = counters;
   if (pending_) resolveQuestion(now_s);
   demonstration_.reset();
+  follow_.reset();
   clearScoreHistory();
   policy_.scenesChanged();
   events_.push_back(SceneChange{SceneChange::kReset, "", {}});

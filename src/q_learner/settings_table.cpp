@@ -44,6 +44,7 @@ const std::map<std::string, Entry>& table() {
       {"question_timeout", field(&QLearnerSettings::question_timeout_s, 0.0)},
       {"answer_grace", field(&QLearnerSettings::answer_grace_s, 0.0)},
       {"demonstration_duration", field(&QLearnerSettings::demonstration_s, 0.0)},
+      {"follow_through", field(&QLearnerSettings::follow_through_s, 0.0)},
       {"max_states", field(&QLearnerSettings::max_states, 1.0)},
       {"familiar_level", nested(&QLearnerSettings::novelty, &NoveltySettings::familiar_level, 0.0)},
       {"history_frames", nested(&QLearnerSettings::novelty, &NoveltySettings::history_frames, 1.0)},

@@ -139,6 +139,7 @@ QLearnerSettings testSettings() {
   s.asking.ask_after_frames = 3;
   s.asking.cooldown_s = 1.0;
   s.score_frames = 1;  // the rules below are stated on one frame's scores (smoothing: its own test)
+  s.follow_through_s = 0.0;  // an update is the answer's or the label's only (follow-through: its own test)
   return s;
 }
 
@@ -357,6 +358,10 @@ class UpdateRule : public ::testing::Test {
     EXPECT_TRUE(d.question.has_value());
     return d.question ? *d.question : Question();
   }
+  // Feeds `frames` copies of a window, one per 100 ms, whatever questions they raise.
+  void stream(const WordsFrame& window, int frames) {
+    for (int i = 0; i < frames; ++i) feed(&core, window, 1, &now);
+  }
   virtual QLearnerSettings rule() const { return meanRuleSettings(); }
   QLearnerSettings settings;
   QLearnerCore core;
@@ -549,6 +554,64 @@ TEST_F(CosineRule, ScoresAreAveragedOverScoreFramesAndStartAfreshAfterAnUpdate) 
   const std::vector<float> after = core.matrix().scores({{3, 1.0f}, {2, 0.5f}}, true);
   d = feed(&core, b, 1, &now);
   for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(d.confidences[c], after[c], 1e-6);
+}
+
+TEST_F(CosineRule, FollowThroughLearnsTheFramesAfterALabelWhileTheSceneStaysBest) {
+  const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
+  const WordsFrame b = frameOf({{3, kKindNoun, 1.0f}, {4, kKindNoun, 1.0f}});
+  const WordsFrame a_later = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}, {5, kKindNoun, 0.5f}});
+  settings.follow_through_s = 5.0;
+  core.configure(settings);
+  show(b);
+  ASSERT_TRUE(core.label("scene_b", {}, now).ok);
+  show(a);
+  ASSERT_TRUE(core.label("scene_a", {}, now).ok);
+  EXPECT_FLOAT_EQ(q(core, 5, "scene_a"), 0.0f);
+  stream(a_later, 5);  // scene_a goes on, with a word its column lacks
+  EXPECT_FLOAT_EQ(q(core, 5, "scene_a"), 0.0f) << "learned when the follow-through ends, not frame by frame";
+  stream(b, 1);  // another best scene ends it
+  const float rate = settings.learning_rate;
+  EXPECT_NEAR(q(core, 5, "scene_a"), rate * (0.5f / 1.0f), 1e-6) << "one prototype step toward the frames' mean";
+  EXPECT_NEAR(q(core, 1, "scene_a"), 1.0f, 1e-6);
+  EXPECT_FLOAT_EQ(q(core, 3, "scene_a"), 0.0f) << "the frame that ended it is not learned";
+  EXPECT_EQ(core.scenes()[core.column("scene_a")].positives, 1u) << "not a human's answer";
+  stream(a_later, 5);
+  EXPECT_NEAR(q(core, 5, "scene_a"), rate * 0.5f, 1e-6) << "only the frames right after a label are followed";
+}
+
+TEST_F(CosineRule, FollowThroughEndsAtAGapANovelFrameOrItsDuration) {
+  const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
+  const WordsFrame a_later = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}, {5, kKindNoun, 0.5f}});
+  const WordsFrame unknown = frameOf({{1, kKindNoun, 0.1f}, {30, kKindNoun, 1.0f}, {31, kKindNoun, 1.0f}});
+  const WordsFrame empty = frameOf({});
+  settings.follow_through_s = 1.0;
+  core.configure(settings);
+  show(a);
+  ASSERT_TRUE(core.label("scene_a", {}, now).ok);  // one scene: it is the best on every frame
+  stream(unknown, 1);
+  stream(a_later, 3);
+  stream(empty, 1);  // would end a follow-through still going
+  EXPECT_FLOAT_EQ(q(core, 30, "scene_a"), 0.0f) << "a frame that looks new is not the scene going on";
+  EXPECT_FLOAT_EQ(q(core, 5, "scene_a"), 0.0f) << "the novel frame ended the follow-through";
+
+  show(a);
+  ASSERT_TRUE(core.label("scene_a", {}, now).ok);
+  stream(a_later, 3);
+  const float before = q(core, 5, "scene_a");
+  stream(empty, 1);  // a gap in the words
+  const float after_gap = q(core, 5, "scene_a");
+  EXPECT_GT(after_gap, before);
+  stream(a_later, 3);
+  EXPECT_FLOAT_EQ(q(core, 5, "scene_a"), after_gap) << "the gap ended it";
+
+  show(a);
+  ASSERT_TRUE(core.label("scene_a", {}, now).ok);
+  const float start = q(core, 5, "scene_a");
+  stream(a_later, 30);  // 3 s of the scene, follow_through 1 s
+  const float followed = q(core, 5, "scene_a");
+  EXPECT_GT(followed, start);
+  stream(a_later, 10);
+  EXPECT_FLOAT_EQ(q(core, 5, "scene_a"), followed) << "one step per follow-through, at most follow_through_s long";
 }
 
 TEST_F(UpdateRule, KindFactorsWeakenAssociatedStates) {

@@ -40,6 +40,12 @@
 //                   prior raises its state to transfer_prior_scale * w if it is lower).
 // The rewarded evidence is the mean activation over the last evidence_frames windows (for an
 // answer: those before the question was asked), which removes per-frame word flicker.
+// Follow-through: after a YES, an answer naming a scene, or a label, the frames that follow are
+// gathered while that scene stays the best of the scores (averaged since the answer) and the
+// novelty stays below novelty_threshold; when they end (an empty window, another best scene, a
+// novel frame, or follow_through_s), their mean gets one r = 1 step at learning_rate. The human
+// said the scene is going on now, and its next seconds are more of it: prototypes from a few
+// answers' 5-frame evidence alone are short of examples (README "Follow-through").
 #pragma once
 
 #include <cstdint>
@@ -76,6 +82,7 @@ struct QLearnerSettings {
   double question_timeout_s = 10.0;  // time the human has (sent with the question)
   double answer_grace_s = 2.0;       // extra wait for the transport before the question expires
   double demonstration_s = 5.0;      // frames gathered after "I will demonstrate"
+  double follow_through_s = 5.0;     // after a confirmed scene, its following frames are learned while it stays best, at most this long (0: off)
   std::size_t max_states = 1000000;  // rows of the Q matrix at most (memory bound)
   NoveltySettings novelty;
   AskingSettings asking;
@@ -200,6 +207,8 @@ class QLearnerCore {
   // After the Q matrix changed: old scores no longer compare.
   void clearScoreHistory();
   void finishDemonstration(double now_s);
+  // Learns the frames gathered since the answer as the confirmed scene (prototype step at learning_rate).
+  void finishFollowThrough();
   Question makeQuestion(QuestionKind kind, int top, const std::vector<float>& scores, double now_s);
   std::string sceneList() const;
 
@@ -214,6 +223,7 @@ class QLearnerCore {
   AskingPolicy policy_;
   std::optional<Pending> pending_;
   std::optional<Demonstration> demonstration_;
+  std::optional<Demonstration> follow_;  // frames after a YES or a named answer, gathered while the scene stays best
   std::deque<std::vector<ActiveState>> recent_;  // the last evidence_frames windows
   std::deque<std::vector<float>> score_history_;  // the last score_frames frames' raw scores
   std::string last_decision_;
