@@ -30,6 +30,20 @@ window: 0
 # A stamp older than the previous one (a looped bag) also clears it. Default: 1.0.
 max_gap: 1.0
 
+# Settle restart of the running baseline (README "lstm_node"): the LSTM learned its verbs with
+# the baseline started at a clip's first frame; on a stream the baseline lags behind a change of
+# scene, and a still scene after a walk reads as the lag. When the view has changed by at least
+# settle_motion over settle_lag frames and then by less than settle_still for settle_frames
+# frames in a row, the baseline starts again at that frame (once per motion).
+# Relative change ||x_t - x_(t-lag)|| / ||x_t|| of the noun vectors; 0 = never restart. Default: 0.03.
+settle_still: 0.03
+# Frames in a row below settle_still, frames. Default: 10.
+settle_frames: 10
+# Change that counts as motion (arms the next restart), relative. Default: 0.10.
+settle_motion: 0.10
+# Frames over which the change is measured, frames. Default: 5.
+settle_lag: 5
+
 # Drop noun vectors whose `model` field names a CNN other than the one the LSTM was trained on.
 # Default: true.
 check_feature_model: true

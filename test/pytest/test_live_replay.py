@@ -70,11 +70,20 @@ def test_replay_answers_from_ground_truth_and_nothing_during_walks(models, bag, 
     assert run["per_scene"] == {"do_nothing": len(scene)}
 
 
-def test_the_continuous_stream_equals_lstm_nodes_streaming_window(models):
+@pytest.mark.parametrize("settle", [False, True])
+def test_the_continuous_stream_equals_lstm_nodes_streaming_window(models, settle):
+    """Also with the settle restart: clips that each hold one view still after a cut restart
+    the baseline in both, at the same frames."""
     from bala.evaluation.features import ContinuousVerbs
+    from bala.perception.lstm import SettleRestart
     rng = np.random.default_rng(1)
-    clips = [{"cnn": (rng.standard_normal((n, 4096)) * 0.5 + 0.3).astype(np.float16)} for n in (25, 60, 33)]
-    continuous, streaming, t = ContinuousVerbs(models), VerbStream(models, max_gap=1e9), 0.0
+    if settle:
+        clips = [{"cnn": (np.abs(rng.standard_normal(4096)) + 0.01 * rng.standard_normal((n, 4096))).astype(np.float16)}
+                 for n in (25, 60, 33)]
+    else:
+        clips = [{"cnn": (rng.standard_normal((n, 4096)) * 0.5 + 0.3).astype(np.float16)} for n in (25, 60, 33)]
+    continuous = ContinuousVerbs(models, settle=SettleRestart() if settle else None)
+    streaming, t = VerbStream(models, max_gap=1e9, settle=SettleRestart() if settle else None), 0.0
     for clip in clips:
         rows = continuous.clip(clip)
         for i, vector in enumerate(clip["cnn"]):
@@ -86,6 +95,8 @@ def test_the_continuous_stream_equals_lstm_nodes_streaming_window(models):
                 assert set(mine) == set(expected[1]), i
                 assert all(abs(mine[k] - c) < 1e-4 for k, c in zip(expected[1], expected[3])), i
     assert rows[0] is not None, "a later clip has verbs from its first frame: the window carries over"
+    if settle:
+        assert continuous.settle.restarts == streaming.window.settle.restarts == 2, "after each cut"
 
 
 def test_the_continuous_stream_needs_its_lstm():

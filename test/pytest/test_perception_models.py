@@ -187,6 +187,53 @@ def test_run_in_frames_feed_the_baseline_only():
     assert torch.equal(plain.windows(sequence, 4, run_in=before), plain.windows(sequence, 4))
 
 
+def test_settle_restart_fires_once_when_the_view_settles_after_motion():
+    """SettleRestart: no restart on a view that was always still, one when a change of at least
+    `motion` over `lag` frames is followed by `frames` frames changing less than `still`, and not
+    again until the next motion; still 0 never restarts; bad settings are refused."""
+    torch.manual_seed(5)
+    here, there = torch.rand(4096) + 1.0, torch.rand(4096) + 1.0
+    walk = [here + (there - here) * (i / 10.0) for i in range(11)]  # the person moves over 1 s
+    settle = lstm_module.SettleRestart(still=0.03, frames=10, motion=0.10, lag=5)
+    assert not any(settle.update(here) for _ in range(30)), "never moved: nothing to restart"
+    fired = [settle.update(v) for v in walk] + [settle.update(there) for _ in range(30)]
+    assert sum(fired) == 1 and settle.restarts == 1
+    # the change falls below `still` within `lag` frames of the walk's end, then 10 still frames
+    assert len(walk) + 10 - 1 <= fired.index(True) <= len(walk) + 5 + 10 - 1
+    assert not any(settle.update(there) for _ in range(30)), "once per motion"
+    never = lstm_module.SettleRestart(still=0.0)
+    assert not any(never.update(v) for v in walk + [there] * 30)
+    with pytest.raises(ValueError):
+        lstm_module.SettleRestart(still=0.2, motion=0.1)
+    with pytest.raises(ValueError):
+        lstm_module.SettleRestart(frames=0)
+
+
+def test_settle_restart_starts_the_windows_baseline_again():
+    """A VerbWindow with a settle restart: up to the restart it equals one without; from the
+    restart frame on, its baseline is that of a stream that started at that frame."""
+    torch.manual_seed(6)
+    model = lstm_module.VerbLSTM(baseline_frames=6).eval()
+    model.set_standardisation(torch.rand(4096), torch.rand(4096) + 0.5)
+    recurrence = lstm_module.VerbRecurrence(model)
+    here, there = torch.rand(4096) + 1.0, torch.rand(4096) + 1.0
+    sequence = [here] * 8 + [here + (there - here) * (i / 10.0) for i in range(11)] + [there] * 20
+    sequence = [v + 0.001 * torch.rand(4096) for v in sequence]
+    plain = lstm_module.VerbWindow(recurrence, 4)
+    settled = lstm_module.VerbWindow(recurrence, 4, lstm_module.SettleRestart(still=0.03, frames=5, lag=5))
+    restart = None
+    for t, v in enumerate(sequence):
+        a, b = plain.push(v), settled.push(v)
+        if restart is None and settled.settle.restarts:
+            restart = t
+        if restart is None and a is not None:
+            assert torch.allclose(a, b, atol=1e-6)
+    assert restart is not None
+    fresh = recurrence.windows(torch.stack(sequence[restart:]), 4)  # a stream from the restart frame
+    assert torch.allclose(b, fresh[-1], atol=1e-5)
+    assert not torch.allclose(a, b, atol=1e-3), "without the restart the lagging baseline shows"
+
+
 def test_running_baseline():
     """b_0 = x_0, b_t = (1 - 1/tau) b_{t-1} + x_t / tau; a still view gives zero input; tau = 1
     keeps nothing; 0 means no baseline."""

@@ -44,6 +44,9 @@ def parse_args(argv):
     p.add_argument("--words-setting", action="append", default=[], metavar="NAME=VALUE",
                    help="a knowledge_node bag-of-words setting for BALA (config/knowledge_node.yaml: window, "
                         "min_confidence, min_score, max_nouns, max_verbs, max_associated), repeatable")
+    p.add_argument("--settle-still", type=float, default=None,
+                   help="with --stream continuous: lstm_node's settle_still (the running baseline starts again "
+                        "when the view settles after motion; 0: never); default: lstm_node's default")
     p.add_argument("--stream", choices=("clips", "continuous"), default="clips",
                    help="BALA's LSTM stream: restarted at each clip, or one stream over the clips as played, as "
                         "lstm_node sees the live stand-in (default clips)")
@@ -111,6 +114,7 @@ def main(argv=None):
     from tqdm import tqdm
 
     from bala.evaluation.features import ContinuousVerbs, FeatureExtractor
+    from bala.perception.lstm import SettleRestart
     from bala.evaluation.learner import BalaLearner
     from bala.knowledge.scene_words import SceneWordsParams
     from bala.perception.corpus import Corpus
@@ -165,13 +169,17 @@ def main(argv=None):
     bar = tqdm(desc="evaluation", bar_format="{desc}: {elapsed}")
     started = time.time()
 
+    def settle():
+        return SettleRestart() if args.settle_still is None else SettleRestart(still=args.settle_still)
+
     def make_learner():
         return BalaLearner(graph, workdir, q_settings, SceneWordsParams(**words_settings))
 
     results = evaluate(clips["interactive"], clips["test"], make_learner, scenes,
                        orders=args.orders, methods=[m for m in args.methods.split(",") if m], noise=noise,
                        params=params, seed=args.seed, progress=lambda m: bar.set_description_str(m),
-                       make_verbs=lambda: ContinuousVerbs(models, extractor.top_k, extractor.ranking))
+                       make_verbs=lambda: ContinuousVerbs(models, extractor.top_k, extractor.ranking,
+                                                          settle()))
     bar.close()
     shutil.rmtree(workdir, ignore_errors=True)
     extra = {"seed_ranges": seed_ranges, "variations": args.variations or corpora["test"].index.get("variations"),

@@ -96,12 +96,14 @@ class ContinuousVerbs:
     VerbWindow, batched per clip; equal to it up to the cache's float16 noun vectors). A clip
     gets verb candidates from its first frame once the stream has seen a window of frames."""
 
-    def __init__(self, models, top_k=5, ranking="evidence"):
+    def __init__(self, models, top_k=5, ranking="evidence", settle=None):
+        """settle: a lstm.SettleRestart, as lstm_node's (None: the baseline never starts again)."""
         self.recurrence = lstm_module.VerbRecurrence(models.lstm)
         self.window = models.window
         self.verbs = models.verbs
         self.top_k = top_k
         self.ranking = ranking
+        self.settle = settle
         self.baseline = None   # running mean of the projections so far
         self.tail = None       # the last window - 1 (baselined) projections
 
@@ -109,8 +111,18 @@ class ContinuousVerbs:
     def clip(self, features):
         """One clip's features (FeatureExtractor.clip) -> its per-frame verb candidates (None while
         the stream holds less than a window), advancing the stream past the clip."""
-        projections, self.baseline = self.recurrence.continue_baseline(
-            self.recurrence.project(torch.from_numpy(np.asarray(features["cnn"], np.float32))), self.baseline)
+        nouns = torch.from_numpy(np.asarray(features["cnn"], np.float32))
+        raw = self.recurrence.project(nouns)
+        starts = [t for t in range(len(nouns)) if self.settle is not None and self.settle.update(nouns[t])]
+        pieces, begin = [], 0
+        for t in starts + [len(nouns)]:  # the baseline starts again at each restart frame
+            if t > begin:
+                piece, self.baseline = self.recurrence.continue_baseline(raw[begin:t], self.baseline)
+                pieces.append(piece)
+            if t < len(nouns):
+                self.baseline = None
+            begin = t
+        projections = torch.cat(pieces) if pieces else raw[:0]
         sequence = projections if self.tail is None else torch.cat([self.tail, projections])
         self.tail = sequence[-(self.window - 1):].clone() if self.window > 1 else sequence[:0].clone()
         rows = [None] * len(features["cnn"])

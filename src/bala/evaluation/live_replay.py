@@ -24,6 +24,7 @@ import torch
 from bala.demo.tracking import NewSceneFlags, RunTracker
 from bala.evaluation.learner import BalaLearner
 from bala.evaluation.protocol import teacher_question
+from bala.perception.lstm import SETTLE_DEFAULTS, SettleRestart
 from bala.perception.streams import NounStream, VerbStream
 from bala.teachers.answers import ANSWER_NAMES
 from bala.teachers.simulated import TRANSITION_PHASE, GroundTruthHistory, SimulatedCooperator
@@ -36,13 +37,14 @@ def extract(bag_path, models, cache_dir):
     """The bag's frames through cnn_node's and lstm_node's stream code -> a list of
     (stamp, noun candidates, verb candidates or None) and the ground truth, cached."""
     key = hashlib.sha256("|".join([os.path.abspath(bag_path), str(os.path.getsize(bag_path)), models.id("cnn"),
-                                   models.id("lstm"), models.id("nouns"), models.id("verbs")]).encode()).hexdigest()[:16]
+                                   models.id("lstm"), models.id("nouns"), models.id("verbs"),
+                                   "settle %r" % sorted(SETTLE_DEFAULTS.items())]).encode()).hexdigest()[:16]
     path = os.path.join(cache_dir, "%s-%s.json" % (os.path.basename(bag_path), key))
     if os.path.exists(path):
         with open(path) as f:
             return json.load(f)
     import rosbag  # ROS only for reading the bag
-    nouns, verbs = NounStream(models), VerbStream(models)
+    nouns, verbs = NounStream(models), VerbStream(models, settle=SettleRestart())  # lstm_node's defaults
     frames, truth = [], []
     with rosbag.Bag(bag_path) as bag:
         for topic, msg, _ in bag.read_messages(topics=["/bala/frame", "/standin/scene"]):

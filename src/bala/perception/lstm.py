@@ -269,18 +269,70 @@ class VerbRecurrence:
         return self.recur(stacked.contiguous()).cpu()
 
 
+SETTLE_DEFAULTS = {"still": 0.03, "frames": 10, "motion": 0.10, "lag": 5}  # lstm_node's (config/lstm_node.yaml)
+
+
+class SettleRestart:
+    """When to start a stream's running baseline again: when the view settles after motion.
+
+    The LSTM learned its verbs with the baseline started at each clip's first frame. On a stream
+    the baseline lags behind a change of scene by its time constant, and a still scene after a
+    walk (do_nothing) reads as whatever the lag holds: in the stand-in's e2e bags 0.33-0.38 of
+    do_nothing's frames had a do_nothing verb on top, 0.79-0.93 with the baseline started again
+    when the performance began (README "Online"). The learner sees no such boundary, but a walk
+    ending is visible: the view changes by `motion` or more over `lag` frames (relative norm of
+    the noun vectors' difference), then by less than `still` for `frames` frames in a row; there
+    the baseline starts again (once per motion). still 0: never."""
+
+    def __init__(self, still=SETTLE_DEFAULTS["still"], frames=SETTLE_DEFAULTS["frames"],
+                 motion=SETTLE_DEFAULTS["motion"], lag=SETTLE_DEFAULTS["lag"]):
+        if still < 0 or motion < still or int(frames) < 1 or int(lag) < 1:
+            raise ValueError("settle restart needs 0 <= still <= motion and frames, lag >= 1 (got still %r, "
+                             "motion %r, frames %r, lag %r)" % (still, motion, frames, lag))
+        self.still, self.motion, self.frames, self.lag = float(still), float(motion), int(frames), int(lag)
+        self.recent = collections.deque(maxlen=self.lag + 1)
+        self.armed = False
+        self.run = 0
+        self.restarts = 0
+
+    def reset(self):
+        self.recent.clear()
+        self.armed = False
+        self.run = 0
+
+    def update(self, noun_vector):
+        """One frame's noun vector (1-d tensor) -> True when the baseline should start at this frame."""
+        if self.still <= 0:
+            return False
+        x = noun_vector.reshape(-1).float()
+        self.recent.append(x)
+        if len(self.recent) <= self.lag:
+            return False
+        change = float((x - self.recent[0]).norm() / (x.norm() + 1e-9))
+        if change >= self.motion:
+            self.armed = True
+        self.run = self.run + 1 if change < self.still else 0
+        if self.armed and self.run >= self.frames:
+            self.armed = False
+            self.restarts += 1
+            return True
+        return False
+
+
 class VerbWindow:
     """Streaming state of the sliding-window policy: push one noun vector, get the verb vector
     once W frames are in the window (None before). The running baseline (if the model has one)
-    goes on over the whole stream until reset()."""
+    goes on over the whole stream until reset(), or until `settle` (a SettleRestart, optional)
+    says the view settled after motion."""
 
-    def __init__(self, recurrence, window):
+    def __init__(self, recurrence, window, settle=None):
         if window < 1:
             raise ValueError("window must be >= 1 frame, got %d" % window)
         self.recurrence = recurrence
         self.window = int(window)
         self.projections = collections.deque(maxlen=self.window)
         self.baseline = None  # running mean of the projections (models with a baseline)
+        self.settle = settle
 
     def __len__(self):
         return len(self.projections)
@@ -288,8 +340,12 @@ class VerbWindow:
     def reset(self):
         self.projections.clear()
         self.baseline = None
+        if self.settle is not None:
+            self.settle.reset()
 
     def push(self, noun_vector):
+        if self.settle is not None and self.settle.update(noun_vector):
+            self.baseline = None  # starts again at this frame, as at a clip's first frame
         projection, self.baseline = self.recurrence.continue_baseline(
             self.recurrence.project(noun_vector.reshape(1, -1)), self.baseline)
         self.projections.append(projection[0])

@@ -13,6 +13,7 @@ from bala.msg import FeatureVector, WordCandidates
 from bala.perception.cnn_node import default_model_dir
 from bala.perception.model_files import ModelSet
 from bala.perception.runtime import select_device, set_threads
+from bala.perception.lstm import SETTLE_DEFAULTS, SettleRestart
 from bala.perception.streams import VerbStream
 
 
@@ -25,8 +26,12 @@ class LstmNode:
         self.check_feature_model = bool(rospy.get_param("~check_feature_model", True))
         rospy.loginfo("lstm_node: %s; device %s", set_threads(threads), device)
         models = ModelSet(model_dir, ("lstm", "verbs"))  # raises ModelFileError naming the file
+        settle = SettleRestart(float(rospy.get_param("~settle_still", SETTLE_DEFAULTS["still"])),
+                               int(rospy.get_param("~settle_frames", SETTLE_DEFAULTS["frames"])),
+                               float(rospy.get_param("~settle_motion", SETTLE_DEFAULTS["motion"])),
+                               int(rospy.get_param("~settle_lag", SETTLE_DEFAULTS["lag"])))
         self.stream = VerbStream(models, device, rospy.get_param("~window", 0), rospy.get_param("~max_gap", 1.0),
-                                 rospy.get_param("~top_k", 5), rospy.get_param("~ranking", "evidence"))
+                                 rospy.get_param("~top_k", 5), rospy.get_param("~ranking", "evidence"), settle)
         if not self.check_feature_model:
             self.stream.feature_sha = ""
         rospy.loginfo("lstm_node: model %s, window %d frames, %d verbs, from %s", self.stream.model_id,

@@ -54,9 +54,11 @@ class NounStream:
 
 
 class VerbStream:
-    def __init__(self, models, device=torch.device("cpu"), window=0, max_gap=1.0, top_k=5, ranking="evidence"):
+    def __init__(self, models, device=torch.device("cpu"), window=0, max_gap=1.0, top_k=5, ranking="evidence",
+                 settle=None):
+        """settle: a lstm.SettleRestart (when the running baseline starts again), None: never."""
         self.recurrence = lstm_module.VerbRecurrence(models.lstm, device)
-        self.window = lstm_module.VerbWindow(self.recurrence, int(window) or models.window)
+        self.window = lstm_module.VerbWindow(self.recurrence, int(window) or models.window, settle)
         self.verbs = models.verbs
         self.top_k = int(top_k)
         self.verbs.ranked(torch.zeros(1, self.verbs.dim), ranking)  # refuses an unknown ranking now
