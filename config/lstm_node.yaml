@@ -30,7 +30,7 @@ window: 0
 # A stamp older than the previous one (a looped bag) also clears it. Default: 1.0.
 max_gap: 1.0
 
-# Settle restart of the running baseline (README "lstm_node"): the LSTM learned its verbs with
+# Settle restart of the running baseline (README, lstm_node): the LSTM learned its verbs with
 # the baseline started at a clip's first frame; on a stream the baseline lags behind a change of
 # scene, and a still scene after a walk reads as the lag. When the view has changed by at least
 # settle_motion over settle_lag frames and then by less than settle_still for settle_frames

@@ -9,10 +9,12 @@ stream of the offline evaluation (features.ContinuousVerbs: one sliding window a
 baseline over the clips as played), and the share of its frames after the window is full whose
 top verb is a do_nothing verb (happen, stay, stand, wait, idle) is printed, for the stream
 without restarts, with lstm_node's settle restart (lstm.SettleRestart), with the baseline started
-again at the clip's first frame (what no stream can see), and with the window started again there. Part 2: the learner probe's part 3 (cosine prototypes of one-frame verb candidates trained
+again at the clip's first frame (what no stream can see), and with the window started again
+there. Part 2: the learner probe's part 3 (cosine prototypes of one-frame verb candidates trained
 on every interactive frame, the probe clip decided by its mean cosine after 3 s) with the shipped
 baseline (from the clip's first frame) and with a baseline started at each window's first frame,
-which would make every window independent of what came before (README "Online").
+which would make every window independent of what came before (README "Settle restart of the
+running baseline").
 """
 import argparse
 import os

@@ -82,7 +82,7 @@ struct QLearnerSettings {
   double question_timeout_s = 10.0;  // time the human has (sent with the question)
   double answer_grace_s = 2.0;       // extra wait for the transport before the question expires
   double demonstration_s = 5.0;      // frames gathered after "I will demonstrate"
-  double follow_through_s = 5.0;     // after a confirmed scene, its following frames are learned while it stays best, at most this long (0: off)
+  double follow_through_s = 5.0;     // after a confirmed scene: its next frames, while it stays best, at most this long (0: off)
   std::size_t max_states = 1000000;  // rows of the Q matrix at most (memory bound)
   NoveltySettings novelty;
   AskingSettings asking;

@@ -279,10 +279,11 @@ class SettleRestart:
     the baseline lags behind a change of scene by its time constant, and a still scene after a
     walk (do_nothing) reads as whatever the lag holds: in the stand-in's e2e bags 0.33-0.38 of
     do_nothing's frames had a do_nothing verb on top, 0.79-0.93 with the baseline started again
-    when the performance began (README "Online"). The learner sees no such boundary, but a walk
-    ending is visible: the view changes by `motion` or more over `lag` frames (relative norm of
-    the noun vectors' difference), then by less than `still` for `frames` frames in a row; there
-    the baseline starts again (once per motion). still 0: never."""
+    when the performance began (README "Settle restart of the running baseline"). The learner
+    sees no such boundary, but a walk ending is visible: the view changes by `motion` or more
+    over `lag` frames (relative norm of the noun vectors' difference), then by less than `still`
+    for `frames` frames in a row; there the baseline starts again (once per motion). still 0:
+    never."""
 
     def __init__(self, still=SETTLE_DEFAULTS["still"], frames=SETTLE_DEFAULTS["frames"],
                  motion=SETTLE_DEFAULTS["motion"], lag=SETTLE_DEFAULTS["lag"]):
