@@ -157,6 +157,17 @@ def part2(learner, train, probe, factors, label):
           % (label, len(ids), best, cosine))
 
 
+def unit(x):
+    return x / (np.linalg.norm(x, axis=-1, keepdims=True) + 1e-9)
+
+
+def clip_accuracy(prototypes, probe, classes):
+    """Share of probe clips ((scene, [frames, size]) after SKIP) whose mean cosine to the
+    prototypes ([classes, size]) is highest for their own scene, as the evaluation decides."""
+    p = unit(prototypes)
+    return np.mean([classes[int(np.argmax((unit(a) @ p.T).mean(0)))] == s for s, a in probe])
+
+
 def sliding_mean(a, frames):
     sums = np.cumsum(np.vstack([np.zeros(a.shape[1]), a]), 0)
     return np.array([(sums[i + 1] - sums[max(0, i + 1 - frames)]) / min(i + 1, frames) for i in range(len(a))])
@@ -165,12 +176,12 @@ def sliding_mean(a, frames):
 def part3(train, probe, size):
     print("verb candidates over a sliding window of k frames, cosine prototypes, clip decision by the mean cosine")
     classes = sorted({f["scene"] for f in train})
-    unit = lambda x: x / (np.linalg.norm(x, axis=-1, keepdims=True) + 1e-9)
     for frames in (1, 2, 4, 10, 30, 100):
         tr = [(f["scene"], sliding_mean(frame_candidates(f, "verbs", size), frames)[SKIP:]) for f in train]
         pr = [(f["scene"], sliding_mean(frame_candidates(f, "verbs", size), frames)[SKIP:]) for f in probe]
-        p = unit(np.stack([np.concatenate([a for s, a in tr if s == k]).mean(0) for k in classes]))
-        clip = np.mean([classes[int(np.argmax((unit(a) @ p.T).mean(0)))] == s for s, a in pr])
+        prototypes = np.stack([np.concatenate([a for s, a in tr if s == k]).mean(0) for k in classes])
+        clip = clip_accuracy(prototypes, pr, classes)
+        p = unit(prototypes)
         window = np.mean(np.concatenate([np.argmax(unit(a) @ p.T, 1) == classes.index(s) for s, a in pr]))
         print("  k = %3d frames  per clip %.3f  per window %.3f" % (frames, clip, window))
 
@@ -181,7 +192,6 @@ def part4(train, probe, size, seed=0, repeats=20):
     shipped learning rate 0.3 (the first answer sets it); decision as in part 3 (one frame of words)."""
     print("cosine prototypes from n answers, each rewarding `frames` consecutive frames (running average at 0.3)")
     classes = sorted({f["scene"] for f in train})
-    unit = lambda x: x / (np.linalg.norm(x, axis=-1, keepdims=True) + 1e-9)
     clips = {k: [frame_candidates(f, "verbs", size) for f in train if f["scene"] == k] for k in classes}
     pr = [(f["scene"], frame_candidates(f, "verbs", size)[SKIP:]) for f in probe]
     rng = np.random.default_rng(seed)
@@ -199,8 +209,7 @@ def part4(train, probe, size, seed=0, repeats=20):
                         e = e / (e.max() + 1e-9)
                         column = e if column is None else column + 0.3 * (e - column)
                     columns.append(column)
-                p = unit(np.stack(columns))
-                accuracies.append(np.mean([classes[int(np.argmax((unit(a) @ p.T).mean(0)))] == s for s, a in pr]))
+                accuracies.append(clip_accuracy(np.stack(columns), pr, classes))
             print("  %2d frames x %d answers  per clip %.3f +- %.3f" % (frames, answers, np.mean(accuracies),
                                                                      np.std(accuracies)))
 

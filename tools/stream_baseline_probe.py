@@ -25,7 +25,7 @@ import numpy as np
 import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from learner_probe import SKIP, frame_candidates  # noqa: E402
+from learner_probe import SKIP, clip_accuracy, frame_candidates  # noqa: E402
 
 from bala.evaluation.features import ContinuousVerbs, FeatureExtractor, top_candidates  # noqa: E402
 from bala.perception import lstm as lstm_module  # noqa: E402
@@ -78,13 +78,11 @@ def window_baseline_verbs(models, extractor, recurrence, f):
 def part2(models, extractor, train, probe):
     size = len(models.verbs.words)
     classes = sorted({f["scene"] for f in train})
-    unit = lambda x: x / (np.linalg.norm(x, axis=-1, keepdims=True) + 1e-9)
 
     def accuracy(tr, pr):
-        p = unit(np.stack([np.concatenate([frame_candidates(f, "verbs", size)[SKIP:] for f in tr if f["scene"] == k])
-                           .mean(0) for k in classes]))
-        return np.mean([classes[int(np.argmax((unit(frame_candidates(f, "verbs", size)[SKIP:]) @ p.T).mean(0)))]
-                        == f["scene"] for f in pr])
+        rows = lambda clips: [(f["scene"], frame_candidates(f, "verbs", size)[SKIP:]) for f in clips]
+        prototypes = np.stack([np.concatenate([a for s, a in rows(tr) if s == k]).mean(0) for k in classes])
+        return clip_accuracy(prototypes, rows(pr), classes)
     recurrence = lstm_module.VerbRecurrence(models.lstm)
     print("one-frame verb prototypes (learner probe part 3, k = 1), per probe clip:")
     print("  baseline from the clip's first frame (shipped)   %.3f" % accuracy(train, probe))

@@ -290,8 +290,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   while (static_cast<int>(recent_.size()) > std::max(1, settings_.evidence_frames)) recent_.pop_front();
 
   if (demonstration_) {
-    for (const ActiveState& s : window) demonstration_->activation_sum[s.id] += s.activation;
-    ++demonstration_->frames;
+    demonstration_->add(window);
     if (now_s >= demonstration_->until_s) finishDemonstration(now_s);
   }
   if (follow_) {
@@ -301,8 +300,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
     const auto it = column_of_.find(follow_->scene);
     if (it != column_of_.end() && !window.empty() && top == static_cast<int>(it->second) &&
         novelty.score < ask.novelty_threshold && now_s < follow_->until_s) {
-      for (const ActiveState& s : window) follow_->activation_sum[s.id] += s.activation;
-      ++follow_->frames;
+      follow_->add(window);
     } else {
       finishFollowThrough();
     }
@@ -520,10 +518,10 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
   resolveQuestion(now_s);
   clearScoreHistory();
   if (answer.will_demonstrate && !positive_scene.empty()) {
-    demonstration_ = Demonstration{positive_scene, now_s + settings_.demonstration_s, {}, 0};
+    demonstration_ = GatheredFrames{positive_scene, now_s + settings_.demonstration_s, {}, 0};
     message << "; watching the demonstration of '" << positive_scene << "' for " << settings_.demonstration_s << " s";
   } else if (!positive_scene.empty() && settings_.follow_through_s > 0.0) {
-    follow_ = Demonstration{positive_scene, now_s + settings_.follow_through_s, {}, 0};
+    follow_ = GatheredFrames{positive_scene, now_s + settings_.follow_through_s, {}, 0};
   }
   return done(message.str());
 }
@@ -540,9 +538,9 @@ Outcome QLearnerCore::label(const std::string& name, const TransferPriors& prior
   if (!validateSceneName(name, &why)) return refuse("label refused: " + why);
   if (!validatePriors(priors, &why)) return refuse("label refused: " + why);
   if (recent_.empty()) return refuse("label refused: no words received yet, so there is no window to label");
-  if (evidence().empty()) return refuse("label refused: the current window has no active states");
-  if (follow_) finishFollowThrough();  // what it gathered came before this label
   const std::vector<ActiveState> window = evidence();
+  if (window.empty()) return refuse("label refused: the current window has no active states");
+  if (follow_) finishFollowThrough();  // what it gathered came before this label
   ChangeBuilder change(*this);
   const bool known = change.has(name);
   learnNamed(&change, name, window, priors, known && last_decision_ != name, nullptr);
@@ -552,22 +550,31 @@ Outcome QLearnerCore::label(const std::string& name, const TransferPriors& prior
   change.applyTo(this);
   clearScoreHistory();
   policy_.scenesChanged();
-  if (settings_.follow_through_s > 0.0) follow_ = Demonstration{name, now_s + settings_.follow_through_s, {}, 0};
+  if (settings_.follow_through_s > 0.0) follow_ = GatheredFrames{name, now_s + settings_.follow_through_s, {}, 0};
   return done(known ? "reinforced '" + name + "' on the current window"
                     : "learned new scene '" + name + "' (column " + std::to_string(scenes_.size() - 1) + ")");
 }
 
+void QLearnerCore::GatheredFrames::add(const std::vector<ActiveState>& window) {
+  for (const ActiveState& s : window) activation_sum[s.id] += s.activation;
+  ++frames;
+}
+
+std::vector<ActiveState> QLearnerCore::GatheredFrames::mean() const {
+  std::vector<ActiveState> window;
+  for (const auto& entry : activation_sum)
+    window.push_back(ActiveState{entry.first, static_cast<float>(entry.second / std::max(1, frames))});
+  std::sort(window.begin(), window.end(), [](const ActiveState& a, const ActiveState& b) { return a.id < b.id; });
+  return window;
+}
+
 void QLearnerCore::finishDemonstration(double now_s) {
-  Demonstration demo = std::move(*demonstration_);
+  GatheredFrames demo = std::move(*demonstration_);
   demonstration_.reset();
   policy_.questionResolved(now_s);
   if (demo.frames == 0 || !column_of_.count(demo.scene)) return;
-  std::vector<ActiveState> window;
-  for (const auto& entry : demo.activation_sum)
-    window.push_back(ActiveState{entry.first, static_cast<float>(entry.second / demo.frames)});
-  std::sort(window.begin(), window.end(), [](const ActiveState& a, const ActiveState& b) { return a.id < b.id; });
   ChangeBuilder change(*this);
-  learnNamed(&change, demo.scene, window, {}, false, nullptr);
+  learnNamed(&change, demo.scene, demo.mean(), {}, false, nullptr);
   std::string error;
   if (commit(change.build(), &error)) {
     change.applyTo(this);
@@ -576,14 +583,11 @@ void QLearnerCore::finishDemonstration(double now_s) {
 }
 
 void QLearnerCore::finishFollowThrough() {
-  Demonstration follow = std::move(*follow_);
+  GatheredFrames follow = std::move(*follow_);
   follow_.reset();
   const auto it = column_of_.find(follow.scene);
   if (follow.frames == 0 || it == column_of_.end()) return;
-  std::vector<ActiveState> window;
-  for (const auto& entry : follow.activation_sum)
-    window.push_back(ActiveState{entry.first, static_cast<float>(entry.second / follow.frames)});
-  std::sort(window.begin(), window.end(), [](const ActiveState& a, const ActiveState& b) { return a.id < b.id; });
+  const std::vector<ActiveState> window = follow.mean();
   ChangeBuilder change(*this);
   change.reward(window, it->second, 1.0f, settings_.learning_rate);
   pushCompetitors(&change, window, {it->second});

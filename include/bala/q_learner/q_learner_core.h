@@ -187,11 +187,13 @@ class QLearnerCore {
     std::vector<float> scores;
     double deadline_s = 0.0;
   };
-  struct Demonstration {
+  struct GatheredFrames {  // windows gathered as one scene (a demonstration, a follow-through)
     std::string scene;
     double until_s = 0.0;
     std::unordered_map<std::uint32_t, double> activation_sum;
     int frames = 0;
+    void add(const std::vector<ActiveState>& window);
+    std::vector<ActiveState> mean() const;  // the mean window, by state id
   };
   class ChangeBuilder;
 
@@ -222,8 +224,8 @@ class QLearnerCore {
   NoveltyMonitor novelty_;
   AskingPolicy policy_;
   std::optional<Pending> pending_;
-  std::optional<Demonstration> demonstration_;
-  std::optional<Demonstration> follow_;  // frames after a YES or a named answer, gathered while the scene stays best
+  std::optional<GatheredFrames> demonstration_;
+  std::optional<GatheredFrames> follow_;  // frames after a YES or a named answer, gathered while the scene stays best
   std::deque<std::vector<ActiveState>> recent_;  // the last evidence_frames windows
   std::deque<std::vector<float>> score_history_;  // the last score_frames frames' raw scores
   std::string last_decision_;

@@ -112,17 +112,9 @@ class ContinuousVerbs:
         """One clip's features (FeatureExtractor.clip) -> its per-frame verb candidates (None while
         the stream holds less than a window), advancing the stream past the clip."""
         nouns = torch.from_numpy(np.asarray(features["cnn"], np.float32))
-        raw = self.recurrence.project(nouns)
-        starts = [t for t in range(len(nouns)) if self.settle is not None and self.settle.update(nouns[t])]
-        pieces, begin = [], 0
-        for t in starts + [len(nouns)]:  # the baseline starts again at each restart frame
-            if t > begin:
-                piece, self.baseline = self.recurrence.continue_baseline(raw[begin:t], self.baseline)
-                pieces.append(piece)
-            if t < len(nouns):
-                self.baseline = None
-            begin = t
-        projections = torch.cat(pieces) if pieces else raw[:0]
+        restarts = {t for t in range(len(nouns)) if self.settle is not None and self.settle.update(nouns[t])}
+        projections, self.baseline = self.recurrence.continue_baseline(self.recurrence.project(nouns), self.baseline,
+                                                                       restarts)
         sequence = projections if self.tail is None else torch.cat([self.tail, projections])
         self.tail = sequence[-(self.window - 1):].clone() if self.window > 1 else sequence[:0].clone()
         rows = [None] * len(features["cnn"])

@@ -219,16 +219,17 @@ class VerbRecurrence:
         """Projections of frames and of their running baseline -> the projections of x_t - b_t."""
         return projections - baseline + self.b_proj
 
-    def continue_baseline(self, projections, baseline):
+    def continue_baseline(self, projections, baseline, restarts=()):
         """[T, 4H (8H)] projections of consecutive frames and the stream's running baseline so far
         (None at its start) -> (those of the frames minus their running baseline, the baseline after
         them). Unchanged without a baseline. The streaming form of baselined(), for a stream fed in
-        pieces (VerbWindow frame by frame, the offline evaluation's continuous stream clip by clip)."""
+        pieces (VerbWindow frame by frame, the offline evaluation's continuous stream clip by clip).
+        restarts: indices of frames where the baseline starts again (SettleRestart)."""
         if not self.baseline_frames:
             return projections, baseline
         relative = torch.empty_like(projections)
         for t in range(projections.shape[0]):
-            if baseline is None:
+            if baseline is None or t in restarts:
                 baseline = projections[t].clone()
             else:
                 advance_baseline(baseline, projections[t], self.baseline_frames)
@@ -345,10 +346,9 @@ class VerbWindow:
             self.settle.reset()
 
     def push(self, noun_vector):
-        if self.settle is not None and self.settle.update(noun_vector):
-            self.baseline = None  # starts again at this frame, as at a clip's first frame
+        restart = self.settle is not None and self.settle.update(noun_vector)  # as at a clip's first frame
         projection, self.baseline = self.recurrence.continue_baseline(
-            self.recurrence.project(noun_vector.reshape(1, -1)), self.baseline)
+            self.recurrence.project(noun_vector.reshape(1, -1)), self.baseline, (0,) if restart else ())
         self.projections.append(projection[0])
         if len(self.projections) < self.window:
             return None
