@@ -11,3 +11,17 @@ tolerance: 3.0
 # Seconds to wait for a recorded answer that the bag has not played yet (the human took a
 # moment to answer); capped below the question's timeout. Default: 2.0.
 wait: 2.0
+
+# A recorded label (a YES, or a NO naming the scene) that no replayed question came within
+# `tolerance` of is given to the learner's label service instead, label_after seconds after
+# the bag plays it: the replayed learner's questions can fall at other moments than the
+# recorded ones, and the recorded answers are still what the human said. false = answers only.
+# Default: true.
+label_unasked: true
+
+# Seconds to wait, after a recorded answer plays, for a replayed question about its moment
+# before labelling in its place (simulated time). Default: 1.0.
+label_after: 1.0
+
+# The learner's label service (bala/Label), relative. Default: label.
+label_service: label

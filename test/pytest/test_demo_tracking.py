@@ -33,7 +33,8 @@ def test_transitions_do_not_open_clips_and_interactions_are_attributed_by_stamp(
     tracker.on_interaction(1.0, SimpleNamespace())
     tracker.on_interaction(6.5, SimpleNamespace())
     tracker.on_interaction(6.6, SimpleNamespace())
-    assert tracker.interactions_per_scene() == {"a": 1, "b": 2}
+    tracker.on_interaction(5.5, SimpleNamespace())  # the walk between a and b: about no scene
+    assert tracker.interactions_per_scene() == {"a": 1, "b": 2, None: 1}
     assert [c.clip_id for c in tracker.clips] == ["a-1"]
 
 

@@ -131,3 +131,18 @@ def test_replay_teacher_answers_from_recorded_labels():
     assert labels.answer(Question(3, 30.2, "?", "do_nothing")).answer == NO
     assert labels.answer(Question(4, 30.2, "?", "wipe_table")).answer == UNKNOWN
     assert labels.answer(Question(5, 15.0, "?", "wipe_table")).answer == UNKNOWN  # nothing near
+
+
+def test_replay_teacher_knows_which_recorded_moments_went_unasked():
+    from bala.teachers.replay import RecordedLabels
+    labels = RecordedLabels(tolerance_s=2.0)
+    assert labels.recorded_label("wipe_table", YES, "") == ("wipe_table", None)
+    assert labels.recorded_label("", NO, "open_door") == ("open_door", None)
+    assert labels.recorded_label("do_nothing", NO, "") == (None, "do_nothing")
+    assert labels.recorded_label("x", UNKNOWN, "") is None
+    assert labels.unasked(10.0)
+    labels.note_question(11.5)
+    assert not labels.unasked(10.0) and not labels.unasked(13.5)  # within 2 s of the question
+    assert labels.unasked(9.4) and labels.unasked(13.6)
+    labels.note_question(5.0)
+    assert labels.unasked(8.0) and not labels.unasked(4.0)

@@ -93,8 +93,12 @@ class RunTracker:
         return scene in self.learned_stamp and self.learned_stamp[scene] <= stamp
 
     def on_interaction(self, question_stamp, record):
+        """Counts a question for the scene performed at its frame; one asked while the person
+        walks between two scenes (phase "transition", which the simulated cooperator cannot
+        answer either) is about no scene (None)."""
         truth = self.truth_at(question_stamp)
-        self.interactions.append((question_stamp, truth[1] if truth else None, record))
+        scene = truth[1] if truth and truth[3] != "transition" else None
+        self.interactions.append((question_stamp, scene, record))
 
     def interactions_per_scene(self):
         counts = {}

@@ -4,7 +4,11 @@ scene was, and new questions about the same frames are answered from it. ROS-fre
 
 A recorded YES to "is this X?" says the scene was X at the question's frame; a recorded NO
 with a name says it was that name; a NO without a name only says it was not X. A new
-question about stamp t is answered from the nearest recorded label within tolerance_s."""
+question about stamp t is answered from the nearest recorded label within tolerance_s.
+
+A replayed learner need not ask at the recorded moments (its frames arrive at other instants,
+so one different question makes every later one differ). A recorded label that no replayed
+question came near is not lost: `unasked` tells the node to give it as a label instead."""
 import bisect
 
 from bala.teachers.answers import NO, UNKNOWN, YES, Answer
@@ -16,16 +20,24 @@ class RecordedLabels:
         self._stamps = []
         self._labels = []   # scene name, or None
         self._not = []      # a scene it was not (from a NO without a name), or None
+        self._asked = []    # stamps of the replayed learner's questions, sorted
+
+    @staticmethod
+    def recorded_label(proposed_scene, answer, scene_name):
+        """(label, not_label) that a recorded answer says about its moment, or None (UNKNOWN)."""
+        if answer == YES and proposed_scene:
+            return proposed_scene, None
+        if answer == NO and scene_name:
+            return scene_name, None
+        if answer == NO and proposed_scene:
+            return None, proposed_scene
+        return None
 
     def add(self, question_stamp, proposed_scene, answer, scene_name):
-        if answer == YES and proposed_scene:
-            label, negative = proposed_scene, None
-        elif answer == NO and scene_name:
-            label, negative = scene_name, None
-        elif answer == NO and proposed_scene:
-            label, negative = None, proposed_scene
-        else:
+        found = self.recorded_label(proposed_scene, answer, scene_name)
+        if found is None:
             return False  # UNKNOWN says nothing
+        label, negative = found
         i = bisect.bisect_right(self._stamps, question_stamp)
         self._stamps.insert(i, question_stamp)
         self._labels.insert(i, label)
@@ -46,6 +58,15 @@ class RecordedLabels:
         if best is None:
             return None
         return self._labels[best[1]], self._not[best[1]]
+
+    def note_question(self, stamp):
+        """Records that the replayed learner asked about the frame at stamp."""
+        bisect.insort(self._asked, stamp)
+
+    def unasked(self, stamp):
+        """Whether no replayed question so far was about a frame within tolerance of stamp."""
+        i = bisect.bisect_left(self._asked, stamp - self.tolerance_s)
+        return i == len(self._asked) or self._asked[i] > stamp + self.tolerance_s
 
     def __len__(self):
         return len(self._stamps)
