@@ -77,7 +77,7 @@ def refuse_unknown_scene(test, truth, call):
     early in a performance (so that the schedule does not move on meanwhile), call(scene=...)
     with 'juggle' must fail with a message naming the known scenes, and the ground truth
     (truth: a StampedLog of /standin/scene) stamped after the answer keeps the performance and
-    its plan. Returns (the answer's time, the ground truth before the call)."""
+    its plan (clip id and duration; the start within 1 s, as a stall re-anchors the stamps). Returns (the answer's time, the ground truth before the call)."""
     before = truth.wait(lambda m: m.phase != "transition" and (m.end - m.header.stamp).to_sec() > 2.0, 20)
     test.assertIsNotNone(before, "no performance with 2 s left")
     result = call(scene="juggle", seed=7)
@@ -87,5 +87,15 @@ def refuse_unknown_scene(test, truth, call):
     test.assertIn("wave_hand", result.message)  # names the known scenes
     after = truth.wait(lambda m: m.header.stamp > answered, 2.0)
     test.assertIsNotNone(after, "no ground truth after the call")
-    test.assertEqual((after.clip_id, after.start, after.end), (before.clip_id, before.start, before.end))
+    assert_same_plan(test, after, before)
     return answered, before
+
+
+def assert_same_plan(test, truth, reference):
+    """Two ground-truth messages of the same performance with the same plan. Their planned
+    stamps may move together when the stand-in re-anchors its stream clock after falling more
+    than 0.1 s behind (baxter_standin.cpp; 0.11-0.13 s measured on 2026-12-21 on a fresh
+    machine), which changes no plan: the clip and its duration must stay exact."""
+    test.assertEqual(truth.clip_id, reference.clip_id)
+    test.assertAlmostEqual((truth.end - truth.start).to_sec(), (reference.end - reference.start).to_sec(), delta=1e-3)
+    test.assertLess(abs((truth.start - reference.start).to_sec()), 1.0, (truth.start, reference.start))

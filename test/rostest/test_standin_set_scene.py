@@ -9,7 +9,7 @@ import rostest
 from sensor_msgs.msg import Image
 
 from bala.msg import StandinScene
-from bala.rostest_support import StampedLog, refuse_unknown_scene, wait_for
+from bala.rostest_support import StampedLog, assert_same_plan, refuse_unknown_scene, wait_for
 from bala.srv import SetScene
 
 BUFF = 16 * 1024 * 1024
@@ -55,7 +55,7 @@ class SetSceneTest(unittest.TestCase):
     def test_1_unknown_scene_is_refused_and_changes_nothing(self):
         answered, before = refuse_unknown_scene(self, self.truth, self.set_scene)
         for _, truth in self.frames_after(answered, 10):  # every frame after it: the same performance and plan
-            self.assertEqual((truth.clip_id, truth.start, truth.end), (before.clip_id, before.start, before.end))
+            assert_same_plan(self, truth, before)
         self.assertNotIn("juggle", {m.scene for m in self.truth.messages()})
 
     def test_2_set_scene_switches_within_one_frame(self):
