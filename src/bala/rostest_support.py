@@ -77,7 +77,7 @@ def refuse_unknown_scene(test, truth, call):
     early in a performance (so that the schedule does not move on meanwhile), call(scene=...)
     with 'juggle' must fail with a message naming the known scenes, and the ground truth
     (truth: a StampedLog of /standin/scene) stamped after the answer keeps the performance and
-    its plan (clip id and duration; the start within 1 s, as a stall re-anchors the stamps). Returns (the answer's time, the ground truth before the call)."""
+    its plan (assert_same_plan). Returns (the answer's time, the ground truth before the call)."""
     before = truth.wait(lambda m: m.phase != "transition" and (m.end - m.header.stamp).to_sec() > 2.0, 20)
     test.assertIsNotNone(before, "no performance with 2 s left")
     result = call(scene="juggle", seed=7)

@@ -34,15 +34,16 @@ class RecordedLabels:
         return None
 
     def add(self, question_stamp, proposed_scene, answer, scene_name):
+        """Adds a recorded answer; returns its (label, not_label), or None (UNKNOWN says nothing)."""
         found = self.recorded_label(proposed_scene, answer, scene_name)
         if found is None:
-            return False  # UNKNOWN says nothing
+            return None
         label, negative = found
         i = bisect.bisect_right(self._stamps, question_stamp)
         self._stamps.insert(i, question_stamp)
         self._labels.insert(i, label)
         self._not.insert(i, negative)
-        return True
+        return found
 
     def nearest(self, stamp):
         """(label, not_label) recorded nearest to stamp within tolerance, or None."""

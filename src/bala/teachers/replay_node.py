@@ -29,10 +29,11 @@ class ReplayTeacherNode:
     def on_recorded(self, msg):
         stamp = msg.question_stamp.to_sec()
         with self.lock:
-            if not self.labels.add(stamp, msg.proposed_scene, msg.answer, msg.scene_name):
+            found = self.labels.add(stamp, msg.proposed_scene, msg.answer, msg.scene_name)
+            if found is None:
                 return
             self.lock.notify_all()
-        label = RecordedLabels.recorded_label(msg.proposed_scene, msg.answer, msg.scene_name)[0]
+        label = found[0]
         if self.label_unasked and label:
             # The replayed learner may ask about the same moment a few frames later than the
             # recorded one did: give it label_after seconds before labelling in its place.
@@ -43,7 +44,6 @@ class ReplayTeacherNode:
         with self.lock:
             if not self.labels.unasked(stamp):
                 return
-            self.labels.note_question(stamp)  # once per recorded moment
         try:
             self.label_service.wait_for_service(timeout=2.0)
             result = self.label_service(scene_name=label)
