@@ -62,3 +62,23 @@ def test_new_scene_flags_only_count_scenes_not_yet_learned():
     flags.on_question("wipe_table", "", False)
     flags.on_question("take_phone", "", False)  # the first way a scene was flagged is kept
     assert flags.flagged == {"take_phone": "novelty 0.61", "wipe_table": "asked 'what is it?'"}
+
+
+def test_a_walk_between_scenes_performs_no_scene_and_flags_none():
+    """While the person walks to the next scene (phase "transition") the truth already names it;
+    novelty or a "what is it?" then is about no scene, so neither flags the scene ahead."""
+    from bala.demo.tracking import NewSceneFlags, performed_scene
+    assert performed_scene("take_phone", "transition") is None
+    assert performed_scene("take_phone", "reach") == "take_phone"
+    assert performed_scene("", "reach") is None
+    tracker = RunTracker()
+    tracker.on_truth(0.0, "take_phone", "take_phone-1", "transition")
+    tracker.on_truth(2.0, "take_phone", "take_phone-1", "reach")
+    assert tracker.scene_at(1.0) is None and tracker.scene_at(2.5) == "take_phone"
+    assert tracker.scene_at(-1.0) is None  # before any truth
+    flags = NewSceneFlags(threshold=0.5)
+    flags.on_belief(performed_scene("take_phone", "transition"), {"do_nothing"}, 0.9)
+    flags.on_question(tracker.scene_at(1.0), "", False)
+    assert flags.flagged == {}
+    flags.on_belief(performed_scene("take_phone", "reach"), {"do_nothing"}, 0.7)
+    assert flags.flagged == {"take_phone": "novelty 0.70"}

@@ -11,7 +11,7 @@ import rospy
 import yaml
 
 from bala.demo.stage import LiveStage
-from bala.demo.tracking import NewSceneFlags
+from bala.demo.tracking import NewSceneFlags, performed_scene
 
 ANSWER = {0: "no answer", 1: "YES", 2: "NO"}
 
@@ -42,13 +42,13 @@ class DemoDirector:
                 % (scene, len(self.tracker.learned), msg.interactions))
         truth = self.stage.last_truth
         if truth is not None:
-            self.flags.on_belief(truth.scene, known_before, msg.novelty)
+            self.flags.on_belief(performed_scene(truth.scene, truth.phase), known_before, msg.novelty)
 
     def on_interaction(self, msg):
         stamp = msg.question_stamp.to_sec()
-        truth = self.tracker.truth_at(stamp)
-        if truth is not None:
-            self.flags.on_question(truth[1], msg.proposed_scene, self.tracker.learned_before(truth[1], stamp))
+        scene = self.tracker.scene_at(stamp)
+        if scene is not None:
+            self.flags.on_question(scene, msg.proposed_scene, self.tracker.learned_before(scene, stamp))
         answer = ANSWER.get(msg.answer, "?")
         if msg.scene_name:
             answer += ", it is %s" % msg.scene_name

@@ -6,6 +6,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from bala.evaluation.metrics import clip_decision
+from bala.teachers.simulated import TRANSITION_PHASE
+
+
+def performed_scene(scene, phase):
+    """The scene a ground-truth state shows, None while the person walks between two scenes
+    (phase "transition"): a walk performs no scene, so nothing said or flagged then is about one."""
+    return scene if scene and phase != TRANSITION_PHASE else None
 
 
 @dataclass
@@ -50,7 +57,7 @@ class RunTracker:
         self._truth.append((stamp, scene, clip_id, phase))
         if len(self._truth) > 20000:
             del self._truth[:10000]
-        if phase == "transition":
+        if performed_scene(scene, phase) is None:
             return None
         if self.current is None or clip_id != self.current.clip_id:
             closed = self._close(stamp)
@@ -86,6 +93,11 @@ class RunTracker:
                 break
         return best
 
+    def scene_at(self, stamp):
+        """The scene performed at stamp (performed_scene of the latest truth not after it), or None."""
+        truth = self.truth_at(stamp)
+        return performed_scene(truth[1], truth[3]) if truth else None
+
     def learned_before(self, scene, stamp):
         """Whether a belief up to `stamp` already knew `scene`. A question's answer can teach its
         scene before the Interaction message arrives, so "was it new when asked?" is decided by
@@ -96,9 +108,7 @@ class RunTracker:
         """Counts a question for the scene performed at its frame; one asked while the person
         walks between two scenes (phase "transition", which the simulated cooperator cannot
         answer either) is about no scene (None)."""
-        truth = self.truth_at(question_stamp)
-        scene = truth[1] if truth and truth[3] != "transition" else None
-        self.interactions.append((question_stamp, scene, record))
+        self.interactions.append((question_stamp, self.scene_at(question_stamp), record))
 
     def interactions_per_scene(self):
         counts = {}
@@ -123,7 +133,8 @@ class NewSceneFlags:
     """Which scenes were flagged as new before they were learned (the demo's summary and the e2e
     test's check; the paper's Fig. 9): a belief with novelty >= threshold while the true scene was
     not yet known, or a "what is it?" question (no proposed scene) about a scene not yet learned
-    at the question's stamp. flagged: {scene: how}, the first way each scene was flagged."""
+    at the question's stamp. Callers pass performed_scene (None during a walk between scenes, which
+    performs none). flagged: {scene: how}, the first way each scene was flagged."""
 
     def __init__(self, threshold=0.5):
         self.threshold = threshold

@@ -21,7 +21,7 @@ import sys
 import numpy as np
 import torch
 
-from bala.demo.tracking import NewSceneFlags, RunTracker
+from bala.demo.tracking import NewSceneFlags, RunTracker, performed_scene
 from bala.evaluation.learner import BalaLearner
 from bala.evaluation.protocol import teacher_question
 from bala.perception.lstm import SETTLE_DEFAULTS, SettleRestart
@@ -111,11 +111,11 @@ def replay(data, graph_db, workdir, q_settings, verbose=False, words_params=None
                 tracker.on_belief(stamp, belief["scenes"], belief["confidences"], belief["novelty"], belief["decision"])
                 now = history.at(stamp)
                 if now:
-                    flags.on_belief(now[0], known_before, belief["novelty"])
+                    flags.on_belief(performed_scene(now[0], now[2]), known_before, belief["novelty"])
                 q = belief["question"]
                 if q is not None:
                     at = history.at(q["stamp"])
-                    if at:
+                    if at and performed_scene(at[0], at[2]):
                         flags.on_question(at[0], q["proposed_scene"], tracker.learned_before(at[0], q["stamp"]))
                     pending.append((stamp + ANSWER_DELAY_S, q, at))
         tracker.finish(data["frames"][-1][0])
