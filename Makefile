@@ -77,10 +77,12 @@ clean:
 # --shared-appearance (clip k of every scene one person in one room; README "Shared appearance").
 EXPORT_CMD ?= source $(DEVEL_SETUP) && rosrun bala export_corpus --first-seed $(1) --clips-per-scene $$(( $(2) - $(1) + 1 )) \
   --out $(3) --jobs 2 $(if $(VARIATIONS),--variations $(VARIATIONS)) $(4)
-PRETRAIN_EXPORT_ARGS ?=
+# The shipped set: 30 looks (seeds 0-29), each performing all 22 scenes (README "Shared appearance").
+PRETRAIN_EXPORT_ARGS ?= --shared-appearance
 # Seed ranges (doc/corpus_format.md): pretraining within 0-99,999, held-out within 100,000-199,999.
-# 20 pretraining + 3 held-out clips per scene fit the 45-minute budget on the 2-core machine.
-PRETRAIN_SEEDS ?= 0 19
+# 30 pretraining (660 clips) + 3 held-out clips per scene fit the 45-minute budget on the 2-core
+# machine (44 min 48 s measured on 2026-12-21).
+PRETRAIN_SEEDS ?= 0 29
 HELDOUT_SEEDS ?= 100000 100002
 PRETRAIN_CORPUS ?= data/corpus/pretrain
 HELDOUT_CORPUS ?= data/corpus/heldout

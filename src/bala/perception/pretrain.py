@@ -75,7 +75,9 @@ class PretrainConfig:
     cnn_corpus: str = ""  # a corpus for the CNN's frames (default: the pretraining corpus)
     cnn_epochs: int = 4
     cnn_pool_per_clip: int = 24  # frames per clip kept for CNN training (spread over the clip)
-    cnn_frames_per_clip: int = 12  # of those, frames per clip per epoch
+    # of those, frames per clip per epoch: 8 with the 660-clip corpus gives the 5280 frames (165 steps)
+    # an epoch that 12 gave with 440 clips, so the CNN stage keeps its time in the 45-minute budget
+    cnn_frames_per_clip: int = 8
     cnn_batch: int = 32
     cnn_lr: float = 1e-3
     # Colour augmentation of the CNN's training frames (cnn.colour_jitter_matrices), 0 = none.
