@@ -67,7 +67,8 @@ def test_new_scene_flags_only_count_scenes_not_yet_learned():
 def test_a_walk_between_scenes_performs_no_scene_and_flags_none():
     """While the person walks to the next scene (phase "transition") the truth already names it;
     novelty or a "what is it?" then is about no scene, so neither flags the scene ahead."""
-    from bala.demo.tracking import NewSceneFlags, performed_scene
+    from bala.demo.tracking import NewSceneFlags
+    from bala.teachers.simulated import performed_scene
     assert performed_scene("take_phone", "transition") is None
     assert performed_scene("take_phone", "reach") == "take_phone"
     assert performed_scene("", "reach") is None

@@ -11,7 +11,8 @@ import rospy
 import yaml
 
 from bala.demo.stage import LiveStage
-from bala.demo.tracking import NewSceneFlags, performed_scene
+from bala.demo.tracking import NewSceneFlags
+from bala.teachers.simulated import performed_scene
 
 ANSWER = {0: "no answer", 1: "YES", 2: "NO"}
 

@@ -6,13 +6,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from bala.evaluation.metrics import clip_decision
-from bala.teachers.simulated import TRANSITION_PHASE
-
-
-def performed_scene(scene, phase):
-    """The scene a ground-truth state shows, None while the person walks between two scenes
-    (phase "transition"): a walk performs no scene, so nothing said or flagged then is about one."""
-    return scene if scene and phase != TRANSITION_PHASE else None
+from bala.teachers.simulated import performed_scene
 
 
 @dataclass

@@ -21,13 +21,13 @@ import sys
 import numpy as np
 import torch
 
-from bala.demo.tracking import NewSceneFlags, RunTracker, performed_scene
+from bala.demo.tracking import NewSceneFlags, RunTracker
 from bala.evaluation.learner import BalaLearner
 from bala.evaluation.protocol import teacher_question
 from bala.perception.lstm import SETTLE_DEFAULTS, SettleRestart
 from bala.perception.streams import NounStream, VerbStream
 from bala.teachers.answers import ANSWER_NAMES
-from bala.teachers.simulated import TRANSITION_PHASE, GroundTruthHistory, SimulatedCooperator
+from bala.teachers.simulated import TRANSITION_PHASE, GroundTruthHistory, SimulatedCooperator, performed_scene
 
 ANSWER_DELAY_S = 0.5   # the cooperator's response time in the recorded runs
 NOVELTY_FLAG = 0.5     # the demo story's novelty_threshold (config/demo.yaml)
@@ -115,8 +115,9 @@ def replay(data, graph_db, workdir, q_settings, verbose=False, words_params=None
                 q = belief["question"]
                 if q is not None:
                     at = history.at(q["stamp"])
-                    if at and performed_scene(at[0], at[2]):
-                        flags.on_question(at[0], q["proposed_scene"], tracker.learned_before(at[0], q["stamp"]))
+                    asked_about = performed_scene(at[0], at[2]) if at else None
+                    if asked_about:
+                        flags.on_question(asked_about, q["proposed_scene"], tracker.learned_before(asked_about, q["stamp"]))
                     pending.append((stamp + ANSWER_DELAY_S, q, at))
         tracker.finish(data["frames"][-1][0])
         learned = learner.scenes()

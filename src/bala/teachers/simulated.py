@@ -11,6 +11,13 @@ from bala.teachers.answers import NO, UNKNOWN, YES, Answer
 TRANSITION_PHASE = "transition"
 
 
+def performed_scene(scene, phase):
+    """The scene a ground-truth state shows, None while the person walks between two scenes
+    (phase "transition") or no scene is named: a walk performs no scene, so nothing asked, answered
+    or flagged then is about one."""
+    return scene if scene and phase != TRANSITION_PHASE else None
+
+
 class GroundTruthHistory:
     """Recent ground-truth states by stamp, to answer about the frame a question refers to."""
 
@@ -66,7 +73,7 @@ class SimulatedCooperator:
     def answer(self, question, truth):
         """The answer to a Question, given the true (scene, clip_id, phase) or None."""
         reply = Answer(question.question_id)
-        if truth is None or truth[2] == TRANSITION_PHASE or not truth[0]:
+        if truth is None or performed_scene(truth[0], truth[2]) is None:
             return reply  # cannot tell what the robot is looking at
         if self._rng.random() < self.refusal_rate:
             return reply
