@@ -44,16 +44,22 @@ class SkeletonTest(unittest.TestCase):
         gap = position(self.tf.lookup_transform("head", "person/head", rospy.Time(0)))
         self.assertGreater(np.linalg.norm(gap), 0.5)
         # Every skeleton on /tf carries exactly the stamp of a ground-truth message, i.e. of a
-        # head-camera frame, all 15 joints in one message.
+        # head-camera frame, all 15 joints in one message. Only skeletons stamped after the first
+        # ground truth this test received count: /tf may have connected earlier than /standin/scene.
+        first_truth = self.truth.messages()[0].header.stamp
+
         def skeletons():
-            return [m for m in self.raw_tf.messages() if any(t.child_frame_id == "person/head" for t in m.transforms)]
+            return [m for m in self.raw_tf.messages()
+                    if any(t.child_frame_id == "person/head" and t.header.stamp > first_truth for t in m.transforms)]
         self.assertTrue(wait_for(lambda: len(skeletons()) >= 10, 5.0), "fewer than 10 skeletons on /tf")
         for m in skeletons()[-10:]:
             self.assertEqual(sorted(t.child_frame_id for t in m.transforms), sorted("person/" + j for j in JOINTS))
             stamps = {t.header.stamp.to_nsec() for t in m.transforms}
             self.assertEqual(len(stamps), 1)
-            self.assertTrue(wait_for(lambda: stamps <= set(self.truth.by_stamp()), 2.0),
-                            "a skeleton stamped unlike every head-camera frame")
+            found = wait_for(lambda: stamps <= set(self.truth.by_stamp()), 2.0)
+            truth = sorted(self.truth.by_stamp())
+            self.assertTrue(found, "a skeleton stamped %d ns unlike every head-camera frame (%d ground truths, "
+                            "%d..%d ns)" % (min(stamps), len(truth), truth[0], truth[-1]))
 
     def sample(self):
         """(ground truth with the stamp of the latest skeleton, joint positions in the base frame)."""
