@@ -194,6 +194,27 @@ def test_stream_starts(corpora, trained, tmp_path):
     assert without["files"]["lstm"]["sha256"] != with_starts["files"]["lstm"]["sha256"]
 
 
+def test_lstm_scene_head(corpora, trained, tmp_path):
+    """--lstm-scene-weight: the LSTM's training also names each clip's scene through a temporary
+    head (kept in the epoch checkpoints for resuming, not in the shipped files); another LSTM than
+    the verbs-only one, the same CNN, recorded in the config; off, it leaves the stage key as before."""
+    config = tiny_config(corpora, str(tmp_path), lstm_scene_weight=1.0, lstm_epochs=2)
+    assert "lstm_scene_weight" in config.stage_key("lstm")
+    assert "lstm_scene_weight" not in dataclasses.replace(config, lstm_scene_weight=0.0).stage_key("lstm")
+    path, manifest = pretrain.run(config)
+    assert manifest["config"]["lstm_scene_weight"] == 1.0 and trained[2]["config"]["lstm_scene_weight"] == 0.0
+    assert manifest["files"]["cnn"]["sha256"] == trained[2]["files"]["cnn"]["sha256"]
+    verbs_only = pretrain.run(dataclasses.replace(config, lstm_scene_weight=0.0, work=str(tmp_path / "work2"),
+                                                  out=str(tmp_path / "m2")))[1]
+    assert manifest["files"]["lstm"]["sha256"] != verbs_only["files"]["lstm"]["sha256"]
+    folder = os.path.join(config.work, "lstm", manifest["files"]["cnn"]["sha256"][:16])
+    checkpoint = torch.load(os.path.join(folder, "epoch_002.pt"), weights_only=True)
+    scenes = sorted({c.scene for c in Corpus(corpora[0]).clips})
+    assert checkpoint["scene_head"]["weight"].shape == (len(scenes), 80)
+    assert model_files.ModelSet(os.path.dirname(path)).lstm.hidden == 80  # the node loads it as any LSTM
+    assert pretrain.parse_args(["--corpus", "a", "--heldout", "b", "--lstm-scene-weight", "0.5"]).lstm_scene_weight == 0.5
+
+
 def test_top1_by_scene_counts_each_scene_and_its_most_named_word():
     words = ["cut", "pour", "wipe"]
     confidences = torch.tensor([[0.9, 0.1, 0.0], [0.8, 0.2, 0.0], [0.1, 0.9, 0.0],  # scene a: cut, cut, pour

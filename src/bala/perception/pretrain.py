@@ -108,6 +108,11 @@ class PretrainConfig:
     # frames, scored 0.679 that way but 0.298 after another clip; with stream starts and 30
     # frames 0.681 and 0.531).
     lstm_stream_starts: bool = True
+    # The LSTM's temporary heads also name the clip's scene (softmax over the corpus' scenes, this
+    # weight on its cross-entropy; 0 = verbs only). Caption verbs overlap across scenes (pick, take:
+    # five scenes each), so the verb loss alone barely pushes apart scenes that share them; a clip
+    # without a scene (an imported corpus) adds nothing. The head is dropped like the verb head.
+    lstm_scene_weight: float = 0.0
     # Directions per word fitted to tell its samples from the others (bala.perception.vocabulary);
     # 0 = score by the word's mean prototype. Measured on 2026-12-18 with the shipped CNN and LSTM
     # (held-out verb top-1 per window): means 0.681; one, two, four fitted directions 0.740, 0.729, 0.748.
@@ -128,10 +133,10 @@ class PretrainConfig:
                                     "lstm_window",
                                     "lstm_epochs", "lstm_windows_per_clip", "lstm_batch", "lstm_lr",
                                     "lstm_input_dropout", "lstm_threads", "lstm_motion",
-                                    "lstm_baseline_frames", "lstm_stream_starts"]}[stage]
+                                    "lstm_baseline_frames", "lstm_stream_starts", "lstm_scene_weight"]}[stage]
         # Options added later count only when set, so work folders written before them still resume.
         optional = {"cnn_corpus": "", "lstm_motion": False, "cnn_colour_jitter": 0.0, "lstm_baseline_frames": 0,
-                    "lstm_stream_starts": False}
+                    "lstm_stream_starts": False, "lstm_scene_weight": 0.0}
         return {f: getattr(self, f) for f in fields if optional.get(f, None) != getattr(self, f)}
 
 
@@ -456,6 +461,9 @@ class Pretrainer:
         model = lstm_module.VerbLSTM(input_dropout=cfg.lstm_input_dropout, motion=cfg.lstm_motion,
                                      baseline_frames=cfg.lstm_baseline_frames)
         head = nn.Linear(model.hidden, len(self.verb_words))
+        scene_names = sorted({c.scene for c in self.train.clips if c.scene})
+        scene_head = nn.Linear(model.hidden, len(scene_names)) if cfg.lstm_scene_weight and scene_names else None
+        scene_targets = torch.tensor([scene_names.index(c.scene) if c.scene else -100 for c in self.train.clips])
         # Each clip's running baseline from its first frame, before the windows are cut from it,
         # and (lstm_stream_starts) once more after the last baseline_frames frames of another clip.
         train, clip_of = self._baselined_sequences(features["train"], cfg.lstm_baseline_frames,
@@ -478,6 +486,8 @@ class Pretrainer:
         started = time.time()
         _log("lstm: " + set_threads(cfg.lstm_threads))
         parameters = list(model.parameters()) + list(head.parameters())
+        if scene_head is not None:
+            parameters += list(scene_head.parameters())
         optimizer = torch.optim.AdamW(parameters, lr=cfg.lstm_lr, weight_decay=1e-4)
         per_epoch = len(features["train"]) * cfg.lstm_windows_per_clip
         steps_per_epoch = math.ceil(per_epoch / cfg.lstm_batch)
@@ -487,6 +497,8 @@ class Pretrainer:
             state = torch.load(os.path.join(folder, "epoch_%03d.pt" % start_epoch), weights_only=True)
             model.load_state_dict(state["model"])
             head.load_state_dict(state["head"])
+            if scene_head is not None:
+                scene_head.load_state_dict(state["scene_head"])
             _restore_optimizer(optimizer, state["optimizer"])
             _log("lstm: resuming after epoch %d of %d" % (start_epoch, cfg.lstm_epochs))
         versions = len(train) // len(features["train"])  # sequences per clip (1, or 2 with stream starts)
@@ -510,7 +522,12 @@ class Pretrainer:
                 global_step = (epoch - 1) * steps_per_epoch + step
                 for group in optimizer.param_groups:
                     group["lr"] = _cosine_lr(cfg.lstm_lr, global_step, total_steps)
-                loss = F.binary_cross_entropy_with_logits(head(model.verb_vectors(x, standardised=True)), y)
+                verb_vectors = model.verb_vectors(x, standardised=True)
+                loss = F.binary_cross_entropy_with_logits(head(verb_vectors), y)
+                if scene_head is not None:
+                    scenes = scene_targets[[clip_of[v] for v, _ in chosen]]
+                    if (scenes >= 0).any():  # ignore_index: a clip without a scene
+                        loss = loss + cfg.lstm_scene_weight * F.cross_entropy(scene_head(verb_vectors), scenes)
                 optimizer.zero_grad(set_to_none=True)
                 loss.backward()
                 nn.utils.clip_grad_norm_(parameters, 1.0)
@@ -518,8 +535,11 @@ class Pretrainer:
                 losses.append(loss.item())
             if hasattr(bar, "set_postfix"):
                 bar.set_postfix(loss="%.4f" % np.mean(losses))
-            _atomic_save({"model": model.state_dict(), "head": head.state_dict(),
-                          "optimizer": _optimizer_tensors(optimizer), "epoch": epoch},
+            state = {"model": model.state_dict(), "head": head.state_dict(),
+                     "optimizer": _optimizer_tensors(optimizer), "epoch": epoch}
+            if scene_head is not None:
+                state["scene_head"] = scene_head.state_dict()
+            _atomic_save(state,
                          os.path.join(folder, "epoch_%03d.pt" % epoch))
             if epoch == cfg.lstm_epochs:
                 _log("lstm: epoch %d/%d, training loss %.4f" % (epoch, cfg.lstm_epochs, float(np.mean(losses))))
@@ -804,6 +824,9 @@ def parse_args(argv=None):
     parser.add_argument("--no-lstm-stream-starts", action="store_true",
                         help="train the LSTM on running baselines from each clip's own first frame only "
                              "(default: also after the end of another clip, as in a stream)")
+    parser.add_argument("--lstm-scene-weight", type=float, default=defaults.lstm_scene_weight,
+                        help="weight of a temporary scene head's loss in LSTM training (0: verbs only; "
+                             "default %(default)s)")
     parser.add_argument("--verb-directions", type=int, default=defaults.verb_directions,
                         help="directions per verb fitted to tell its windows from the others (0: the mean "
                              "prototype; default %(default)s)")
@@ -827,6 +850,7 @@ def parse_args(argv=None):
                           lstm_lr=args.lstm_lr, lstm_motion=args.lstm_motion,
                           lstm_baseline_frames=args.lstm_baseline_frames,
                           lstm_stream_starts=not args.no_lstm_stream_starts,
+                          lstm_scene_weight=args.lstm_scene_weight,
                           verb_directions=args.verb_directions, noun_directions=args.noun_directions,
                           lstm_input_dropout=args.lstm_input_dropout, min_word_clips=args.min_word_clips,
                           store_dtype=args.store_dtype,
