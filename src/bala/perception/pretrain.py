@@ -112,6 +112,9 @@ class PretrainConfig:
     # weight on its cross-entropy; 0 = verbs only). Caption verbs overlap across scenes (pick, take:
     # five scenes each), so the verb loss alone barely pushes apart scenes that share them; a clip
     # without a scene (an imported corpus) adds nothing. The head is dropped like the verb head.
+    # Measured on 2026-12-21 on the shipped set's CNN and features (README "The shipped model set"):
+    # held-out verb top-1 per window 0.780 (0), 0.804 (1), 0.795 (3); on the tuning clips 0.778 (0),
+    # 0.777 (1), so off by default until a rerun of the whole set says otherwise.
     lstm_scene_weight: float = 0.0
     # Directions per word fitted to tell its samples from the others (bala.perception.vocabulary);
     # 0 = score by the word's mean prototype. Measured on 2026-12-18 with the shipped CNN and LSTM
