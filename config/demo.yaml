@@ -1,6 +1,8 @@
 # The live demo's story (the paper's Fig. 8 and Fig. 9), played by demo_director.
 # Each phase shows clips of the stand-in's scenes in rotation until its goal is met or
 # its time budget runs out. The learner decides by itself when to ask; the teacher answers.
+# A phase may also say `settle: true`: after its goal, go on until the learner stops confirming
+# the scenes it teaches (SceneBelief.stable), within the budget; off here (README "The demo").
 
 phases:
   - title: "Learning wiping the table against doing nothing (paper Fig. 8, left)"

@@ -83,3 +83,14 @@ def test_a_walk_between_scenes_performs_no_scene_and_flags_none():
     assert flags.flagged == {}
     flags.on_belief(performed_scene("take_phone", "reach"), {"do_nothing"}, 0.7)
     assert flags.flagged == {"take_phone": "novelty 0.70"}
+
+
+def test_settled_follows_the_latest_beliefs_stable_flags():
+    tracker = RunTracker()
+    assert not tracker.settled(["a"]) and tracker.settled([])
+    tracker.on_belief(0.0, ["a", "b"], [0.8, 0.2], 0.1, "a", [True, False])
+    assert tracker.settled(["a"]) and not tracker.settled(["a", "b"])
+    tracker.on_belief(0.1, ["a", "b"], [0.8, 0.2], 0.1, "a")  # a belief without flags changes nothing
+    assert tracker.settled(["a"])
+    tracker.on_belief(0.2, ["a", "b", "c"], [0.3, 0.7, 0.1], 0.1, "b", [False, True, True])  # a NO undid "a"
+    assert not tracker.settled(["a"]) and tracker.settled(["b", "c"])

@@ -77,6 +77,10 @@ class DemoDirector:
                 return False
         return True
 
+    def phase_settled(self, phase):
+        """The learner no longer asks to confirm any scene the phase teaches."""
+        return self.tracker.settled(phase.get("learn", []))
+
     def run(self):
         self.stage.wait_ready()
         say("bala demo: the robot watches the stand-in's person and learns scenes by asking a human.")
@@ -100,13 +104,17 @@ class DemoDirector:
                 self.stage.show(phase["rotate"][i % len(phase["rotate"])])
                 i += 1
                 with self.lock:
-                    if self.phase_done(phase):
+                    if self.phase_done(phase) and (not phase.get("settle") or self.phase_settled(phase)):
                         break
             with self.lock:
                 done = self.phase_done(phase)
-            say("   phase %s after %.0f s" % ("complete" if done else "INCOMPLETE (time budget spent)",
-                                              self.elapsed() - phase_start))
-            outcome["phases"].append({"title": phase["title"], "complete": done,
+                settled = self.phase_settled(phase)
+            say("   phase %s after %.0f s%s" % ("complete" if done else "INCOMPLETE (time budget spent)",
+                                                self.elapsed() - phase_start,
+                                                (", the learner stopped asking about %s" % ", ".join(phase["learn"])
+                                                 if settled else ", the learner still confirms some of its scenes")
+                                                if phase.get("settle") else ""))
+            outcome["phases"].append({"title": phase["title"], "complete": done, "settled": settled,
                                       "seconds": self.elapsed() - phase_start,
                                       "interactions": self.interactions_since(first_interaction)})
         return self.summarize(final_clips, outcome)

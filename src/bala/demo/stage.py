@@ -44,7 +44,7 @@ class LiveStage:
         with self.lock:
             learned_before = list(self.tracker.learned)
             self.tracker.on_belief(msg.header.stamp.to_sec(), list(msg.scenes), list(msg.confidences),
-                                   msg.novelty, msg.decision)
+                                   msg.novelty, msg.decision, [bool(b) for b in msg.stable])
             self._hook("belief", msg, learned_before)
 
     def _on_interaction(self, msg):

@@ -45,6 +45,7 @@ class RunTracker:
         self.interactions = []   # (question_stamp, truth scene or None, Interaction-like dict)
         self.learned = []        # scene names in order of learning
         self.learned_stamp = {}  # scene -> stamp of the first belief that knew it
+        self.stable = {}         # scene -> the learner's stopping rule holds (latest belief)
         self._truth = []         # (stamp, scene, clip_id, phase) for attribution
 
     def on_truth(self, stamp, scene, clip_id, phase):
@@ -71,13 +72,22 @@ class RunTracker:
     def finish(self, stamp):
         return self._close(stamp)
 
-    def on_belief(self, stamp, scenes, confidences, novelty, decision):
+    def on_belief(self, stamp, scenes, confidences, novelty, decision, stable=()):
+        """stable: per scene of `scenes`, whether the learner has stopped confirming it (empty when
+        the belief does not say)."""
+        if stable:
+            self.stable = dict(zip(scenes, stable))
         for scene in scenes:
             if scene not in self.learned:
                 self.learned.append(scene)
                 self.learned_stamp[scene] = stamp
         if self.current is not None and stamp >= self.current.start:
             self.current.beliefs.append((stamp, dict(zip(scenes, confidences)), novelty, decision))
+
+    def settled(self, scenes):
+        """Whether the learner's stopping rule holds for every one of `scenes` (the latest belief's
+        SceneBelief.stable): learned, and no more questions to confirm them."""
+        return all(self.stable.get(scene, False) for scene in scenes)
 
     def truth_at(self, stamp):
         best = None
