@@ -109,11 +109,12 @@ class DemoDirector:
             with self.lock:
                 done = self.phase_done(phase)
                 settled = self.phase_settled(phase)
+            settling = ""
+            if phase.get("settle"):
+                settling = (", the learner stopped asking about %s" % ", ".join(phase["learn"]) if settled
+                            else ", the learner still confirms some of its scenes")
             say("   phase %s after %.0f s%s" % ("complete" if done else "INCOMPLETE (time budget spent)",
-                                                self.elapsed() - phase_start,
-                                                (", the learner stopped asking about %s" % ", ".join(phase["learn"])
-                                                 if settled else ", the learner still confirms some of its scenes")
-                                                if phase.get("settle") else ""))
+                                                self.elapsed() - phase_start, settling))
             outcome["phases"].append({"title": phase["title"], "complete": done, "settled": settled,
                                       "seconds": self.elapsed() - phase_start,
                                       "interactions": self.interactions_since(first_interaction)})

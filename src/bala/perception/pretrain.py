@@ -465,8 +465,11 @@ class Pretrainer:
                                      baseline_frames=cfg.lstm_baseline_frames)
         head = nn.Linear(model.hidden, len(self.verb_words))
         scene_names = sorted({c.scene for c in self.train.clips if c.scene})
-        scene_head = nn.Linear(model.hidden, len(scene_names)) if cfg.lstm_scene_weight and scene_names else None
-        scene_targets = torch.tensor([scene_names.index(c.scene) if c.scene else -100 for c in self.train.clips])
+        scene_head = None
+        if cfg.lstm_scene_weight and scene_names:
+            scene_head = nn.Linear(model.hidden, len(scene_names))
+            # -100: cross_entropy's ignore_index, for a clip without a scene
+            scene_targets = torch.tensor([scene_names.index(c.scene) if c.scene else -100 for c in self.train.clips])
         # Each clip's running baseline from its first frame, before the windows are cut from it,
         # and (lstm_stream_starts) once more after the last baseline_frames frames of another clip.
         train, clip_of = self._baselined_sequences(features["train"], cfg.lstm_baseline_frames,
@@ -529,7 +532,7 @@ class Pretrainer:
                 loss = F.binary_cross_entropy_with_logits(head(verb_vectors), y)
                 if scene_head is not None:
                     scenes = scene_targets[[clip_of[v] for v, _ in chosen]]
-                    if (scenes >= 0).any():  # ignore_index: a clip without a scene
+                    if (scenes >= 0).any():  # a batch of scene-less clips only would give NaN
                         loss = loss + cfg.lstm_scene_weight * F.cross_entropy(scene_head(verb_vectors), scenes)
                 optimizer.zero_grad(set_to_none=True)
                 loss.backward()
