@@ -113,7 +113,9 @@ def test_story_checks_count_as_the_e2e_test_does():
            "flagged": {"take_phone": "novelty 0.61"},
            "question_list": [(5.0, "do_nothing", "stand", "?", "NO", "do_nothing"),
                              (59.0, "open_door", "transition", "wipe_table", "UNKNOWN", ""),
-                             (70.0, "wipe_table", "transition", "open_door", "UNKNOWN", ""),  # walking to wipe_table
+                             # walking to wipe_table: about no scene ("(between scenes)" in the director)
+                             (70.0, "wipe_table", "transition", "open_door", "UNKNOWN", ""),
                              (80.0, "wipe_table", "wipe", "wipe_table", "YES", ""),
+                             (90.0, "do_nothing", "stand", "do_nothing", "YES", ""),
                              (110.0, "take_phone", "reach", "do_nothing", "NO", "take_phone")]}
     assert story_checks(run) == {"phase1": 2, "asked_again": 2, "flagged": True}

@@ -137,11 +137,13 @@ def replay(data, graph_db, workdir, q_settings, verbose=False, words_params=None
 
 def story_checks(run, first=("do_nothing", "wipe_table"), next_scene="open_door", novel="take_phone"):
     """The e2e test's paper-figure checks on a replayed run of the demo story (test/integration):
-    questions before `next_scene` first appeared (phase 1, target <= 10), questions about the
-    `first` scenes after it (walks count for the scene walked to, as the test counts them; target
+    questions before `next_scene` first appeared (phase 1, walks included; target <= 10), questions
+    asked while one of the `first` scenes was performed after it (a question during a walk is
+    about no scene: the demo director counts it "(between scenes)", and so does the test; target
     0), and whether `novel` was flagged as new."""
     start = run["first_seen"].get(next_scene, float("inf"))
     questions = run["question_list"]
     return {"phase1": sum(1 for q in questions if q[0] < start),
-            "asked_again": sum(1 for q in questions if q[0] >= start and q[1] in first),
+            "asked_again": sum(1 for q in questions
+                               if q[0] >= start and performed_scene(q[1], q[2]) in first),
             "flagged": bool(run["flagged"].get(novel))}
