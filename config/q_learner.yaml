@@ -99,8 +99,15 @@ cooldown: 3.0
 # live stream"). Default: 8.0.
 unanswered_cooldown: 8.0
 # Seconds after a YES about X during which "Is this X?" is not asked again while X stays the best
-# scene (novelty can still ask), s. Default: 10.0.
+# scene, s. Default: 10.0.
 repeat_cooldown: 10.0
+# true: the repeat cool-down also starts when the human names X (an answer "it is X"), and it
+# also holds back "This looks new to me (closest: X)" while X stays the best scene. The human just
+# said what this is: the next seconds look new only because one answer's window covers one part
+# of the scene. false: novelty asks at any time. Chosen on the tuning clips (Acc22 0.830 either
+# way, forgetting 0.051 -> 0.035) and recorded live runs (questions per run 19.4 -> 17.4) (README
+# "Asking on a live stream"). Default: true.
+repeat_cooldown_novel: true
 # Confident YES answers in a row that make a scene stable (no more confirmation questions). Default: 2.
 stable_after_yes: 2
 # A YES counts toward stability only when the scene scored at least this when asked, in [0, 1]. Default: 0.6.

@@ -31,7 +31,8 @@ PolicyDecision AskingPolicy::step(const PolicyFrame& frame) {
     return out;
   }
   out.trigger = trigger(frame);
-  if ((out.trigger == QuestionKind::kUncertain || out.trigger == QuestionKind::kConfirm) &&
+  if ((out.trigger == QuestionKind::kUncertain || out.trigger == QuestionKind::kConfirm ||
+       (settings_.repeat_cooldown_novel && out.trigger == QuestionKind::kNovel)) &&
       frame.top == confirmed_column_ && frame.now_s < confirmed_until_)
     out.trigger = QuestionKind::kNone;  // just confirmed by the human: not a doubt
   if (settings_.same_top_streak && frame.top != streak_top_) streak_ = 0;

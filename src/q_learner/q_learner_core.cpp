@@ -523,6 +523,8 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
   } else if (!positive_scene.empty() && settings_.follow_through_s > 0.0) {
     follow_ = GatheredFrames{positive_scene, now_s + settings_.follow_through_s, {}, 0};
   }
+  if (!name.empty() && settings_.asking.repeat_cooldown_novel)
+    policy_.noteConfirmed(static_cast<int>(column_of_.at(name)), now_s);  // the human just named it
   return done(message.str());
 }
 

@@ -63,6 +63,7 @@ const std::map<std::string, Entry>& table() {
       {"stable_after_yes", nested(&QLearnerSettings::asking, &AskingSettings::stable_after_yes, 1.0)},
       {"stable_confidence", nested(&QLearnerSettings::asking, &AskingSettings::stable_confidence, 0.0)},
       {"same_top_streak", nested(&QLearnerSettings::asking, &AskingSettings::same_top_streak, 0.0)},
+      {"repeat_cooldown_novel", nested(&QLearnerSettings::asking, &AskingSettings::repeat_cooldown_novel, 0.0)},
       {"min_window", nested(&QLearnerSettings::asking, &AskingSettings::min_window_s, 0.0)},
   };
   return entries;

@@ -140,6 +140,7 @@ QLearnerSettings testSettings() {
   s.asking.cooldown_s = 1.0;
   s.score_frames = 1;  // the rules below are stated on one frame's scores (smoothing: its own test)
   s.follow_through_s = 0.0;  // an update is the answer's or the label's only (follow-through: its own test)
+  s.asking.repeat_cooldown_novel = false;  // its own tests
   return s;
 }
 
@@ -833,6 +834,7 @@ TEST(AskingPolicy, NoRepeatedQuestionAboutAJustConfirmedScene) {
   s.ask_after_frames = 1;
   s.cooldown_s = 0.0;
   s.repeat_cooldown_s = 10.0;
+  s.repeat_cooldown_novel = false;  // on: the next test
   AskingPolicy policy(s);
   PolicyFrame f;
   f.window_ready = true;
@@ -855,6 +857,73 @@ TEST(AskingPolicy, NoRepeatedQuestionAboutAJustConfirmedScene) {
   policy.noteConfirmed(0, f.now_s);
   policy.scenesChanged();
   EXPECT_TRUE(policy.step(f).ask) << "columns changed: the confirmation is forgotten";
+}
+
+TEST(AskingPolicy, RepeatCooldownNovelAlsoHoldsBackTheNoveltyQuestionAboutTheNamedScene) {
+  AskingSettings s;
+  s.ask_after_frames = 1;
+  s.cooldown_s = 0.0;
+  s.repeat_cooldown_s = 10.0;
+  s.repeat_cooldown_novel = true;
+  AskingPolicy policy(s);
+  PolicyFrame f;
+  f.window_ready = true;
+  f.top = 0;
+  f.top_score = 0.3f;
+  f.novelty = 0.9f;  // "this looks new to me (closest: scene 0)"
+  f.now_s = 1.0;
+  ASSERT_TRUE(policy.step(f).ask);
+  policy.questionResolved(f.now_s);
+  policy.noteConfirmed(0, f.now_s);  // the human named scene 0
+  f.now_s = 2.0;
+  EXPECT_FALSE(policy.step(f).ask) << "the human just said it is scene 0";
+  EXPECT_EQ(policy.step(f).trigger, QuestionKind::kNone);
+  f.top = 1;
+  EXPECT_TRUE(policy.step(f).ask) << "new with another scene closest is another doubt";
+  f.top = 0;
+  f.now_s = 11.5;
+  EXPECT_TRUE(policy.step(f).ask) << "after repeat_cooldown_s it is asked again";
+  s.repeat_cooldown_novel = false;
+  policy.configure(s);
+  policy.noteConfirmed(0, f.now_s);
+  EXPECT_TRUE(policy.step(f).ask) << "off: novelty asks during the repeat cool-down";
+}
+
+TEST_F(CosineRule, WithRepeatCooldownNovelANamedAnswerStartsTheRepeatCooldown) {
+  // One scene learned; an unknown window is asked about as new and named as that scene. The
+  // window stays novel (the answer's step is switched off), but the human just named it: with
+  // the option it is not asked about again within repeat_cooldown_s; without it, it is.
+  const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
+  const WordsFrame odd = frameOf({{1, kKindNoun, 0.2f}, {30, kKindNoun, 1.0f}, {31, kKindNoun, 1.0f}});
+  for (bool hold : {false, true}) {
+    SCOPED_TRACE(hold ? "repeat_cooldown_novel" : "without it");
+    QLearnerSettings with = settings;
+    with.asking.repeat_cooldown_s = 10.0;
+    with.asking.repeat_cooldown_novel = hold;
+    core = QLearnerCore(with);
+    ASSERT_TRUE(core.open("", &report, &error));
+    show(a);
+    ASSERT_TRUE(core.label("scene_a", {}, now).ok);
+    with.learning_rate = 0.0f;  // the named answer below changes no column
+    core.configure(with);
+    const Question q = askAbout(odd);
+    ASSERT_EQ(q.proposed_scene, "") << q.text;
+    HumanAnswer named;
+    named.question_id = q.id;
+    named.answer = AnswerValue::kNo;
+    named.scene_name = "scene_a";
+    const Outcome o = core.answer(named, {}, now);
+    ASSERT_TRUE(o.ok) << o.message;
+    const double answered = now;
+    FrameDecision d = feed(&core, odd, 50, &now);  // 5 s, past the 1-s cool-down
+    EXPECT_EQ(d.question.has_value(), !hold);
+    if (hold) {
+      EXPECT_GT(d.novelty.score, with.asking.novelty_threshold) << "still novel, held back";
+      d = feed(&core, odd, 70, &now);
+      ASSERT_TRUE(d.question.has_value()) << "after repeat_cooldown_s it is asked again";
+      EXPECT_GE(now - answered, with.asking.repeat_cooldown_s);
+    }
+  }
 }
 
 TEST(AskingPolicy, TheStreakNeedsOneBestScene) {

@@ -14,7 +14,10 @@
 // person walks between scenes, and the next seconds are more of the walk), never while the window is filling, and
 // not "Is this X?" again within repeat_cooldown_s of a YES about X while X is still the best
 // scene (the human just said so; measured live on the stand-in, the learner otherwise asked
-// "Is this wipe_table?" four times in one performance).
+// "Is this wipe_table?" four times in one performance); with repeat_cooldown_novel, not
+// "This looks new to me (closest: X)" either, and an answer naming X starts that cool-down
+// too (live, the learner asked "what is it?" again seconds after being told, because one
+// answer's window covers one part of the scene).
 #pragma once
 
 #include <cstdint>
@@ -47,6 +50,7 @@ struct AskingSettings {
   double min_window_s = 0.0;        // the bag-of-words window must span at least this (seconds; 0: any)
   double repeat_cooldown_s = 10.0;  // no "Is this X?" within this of a YES about X while X is on top
   bool same_top_streak = true;      // the streak restarts when the best scene changes
+  bool repeat_cooldown_novel = true;  // the repeat cool-down also holds back "this looks new (closest: X)", and starts when the human names X
 };
 
 // One frame as the policy sees it.
