@@ -104,10 +104,11 @@ repeat_cooldown: 10.0
 # true: the repeat cool-down also starts when the human names X (an answer "it is X"), and it
 # also holds back "This looks new to me (closest: X)" while X stays the best scene. The human just
 # said what this is: the next seconds look new only because one answer's window covers one part
-# of the scene. false: novelty asks at any time. Chosen on the tuning clips (Acc22 0.830 either
-# way, forgetting 0.051 -> 0.035) and recorded live runs (questions per run 19.4 -> 17.4) (README
-# "Asking on a live stream"). Default: true.
-repeat_cooldown_novel: true
+# of the scene. false: novelty asks at any time. Tuning clips: Acc22 0.830 either way, forgetting
+# 0.051 -> 0.035; recorded live runs: questions per run 19.4 -> 17.4; but live (make e2e, 2 runs)
+# the fewer phase-1 answers left wipe_table weaker, and one run's take_phone phase ran out of
+# time, so it is off (README "Asking on a live stream"). Default: false.
+repeat_cooldown_novel: false
 # Confident YES answers in a row that make a scene stable (no more confirmation questions). Default: 2.
 stable_after_yes: 2
 # A YES counts toward stability only when the scene scored at least this when asked, in [0, 1]. Default: 0.6.

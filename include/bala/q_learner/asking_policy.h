@@ -50,7 +50,7 @@ struct AskingSettings {
   double min_window_s = 0.0;        // the bag-of-words window must span at least this (seconds; 0: any)
   double repeat_cooldown_s = 10.0;  // no "Is this X?" within this of a YES about X while X is on top
   bool same_top_streak = true;      // the streak restarts when the best scene changes
-  bool repeat_cooldown_novel = true;  // the repeat cool-down also holds back "this looks new (closest: X)", and starts when the human names X
+  bool repeat_cooldown_novel = false;  // the repeat cool-down also holds back "this looks new (closest: X)", and starts when the human names X
 };
 
 // One frame as the policy sees it.
