@@ -1,0 +1,98 @@
+"""Learner states from the LSTM's 80-d verb vector, next to the bag of words (a probe; not in the
+nodes yet): a codebook of verb-vector directions from the pretraining windows, and the states a
+frame's verb vector gives (its nearest codewords). tools/verb_code_probe.py runs the offline
+evaluation with them (README "Learner states from the verb vector")."""
+import glob
+import os
+
+import numpy as np
+import torch
+
+from bala.evaluation import learner as learner_module
+from bala.evaluation import protocol
+from bala.knowledge.scene_words import NS
+from bala.knowledge.store import VERB
+from bala.perception import lstm as lstm_module
+
+CODE_ID_BASE = 50_000_000  # no word has such an id; code states never reach the knowledge graph
+
+
+def build_codebook(models, features_root, k, rounds=30, seed=0):
+    """(mean [80], centres [k, 80]) from every pretraining window's verb vector (the LSTM windows
+    of the cached noun vectors under features_root/*/train)."""
+    recurrence = lstm_module.VerbRecurrence(models.lstm)
+    files = sorted(glob.glob(os.path.join(features_root, "*", "train", "*.pt")))
+    if not files:
+        raise FileNotFoundError("no cached pretraining noun vectors under %s/*/train (make pretrain writes them "
+                                "to data/pretrain_work/features)" % features_root)
+    with torch.no_grad():
+        vectors = torch.cat([recurrence.windows(v, min(models.window, len(v)))
+                             for v in (torch.load(f, weights_only=True).float() for f in files)])
+    mean = vectors.mean(0)
+    unit = torch.nn.functional.normalize(vectors - mean, dim=1)
+    centres = unit[torch.randperm(len(unit), generator=torch.Generator().manual_seed(seed))[:k]].clone()
+    for _ in range(rounds):
+        nearest = (unit @ centres.T).argmax(1)
+        for c in range(k):
+            members = unit[nearest == c]
+            if len(members):
+                centres[c] = torch.nn.functional.normalize(members.mean(0), dim=0)
+    sizes = torch.bincount((unit @ centres.T).argmax(1), minlength=k)
+    print("verb codes: %d codewords from %d windows of %d clips (cluster sizes %d to %d)" % (
+        k, len(unit), len(files), sizes.min(), sizes.max()))
+    return mean.numpy(), centres.numpy()
+
+
+def code_states(vector, mean, centres, top, factor):
+    """[(id, weight)] of the `top` codewords nearest one verb vector (none before the window fills)."""
+    if vector is None or np.isnan(vector).any():
+        return []
+    direction = vector - mean
+    direction = direction / (np.linalg.norm(direction) + 1e-9)
+    cosines = centres @ direction
+    return [(CODE_ID_BASE + int(c), factor * max(0.0, float(cosines[c]))) for c in np.argsort(-cosines)[:top]]
+
+
+def install(mean, centres, top, factor):
+    """Makes the evaluation's BALA learner see the code states, for this process only: the
+    learner class of bala.evaluation.learner (scripts/evaluate's cli takes it from there when it
+    runs) and the stream player, which hands each frame's verb vector to the learner."""
+
+    class CodeStateLearner(learner_module.BalaLearner):
+        verb_vector = None  # the frame's 80-d verb vector, set by the stream player below
+
+        def frame(self, stamp, nouns, verbs):
+            codes = code_states(self.verb_vector, mean, centres, top, factor)
+            beliefs = []
+            for out in self.scene_words(stamp, nouns, verbs):
+                entries = out.entries
+                beliefs.append(self.q.observe([e.id for e in entries] + [i for i, _ in codes],
+                                              [e.kind for e in entries] + [VERB] * len(codes),
+                                              [e.weight for e in entries] + [w for _, w in codes],
+                                              out.window_start / NS, out.window_end / NS, out.stamp / NS))
+            self._sync_events()
+            return beliefs
+
+        def _sync_events(self):
+            for event in self.q.take_events():
+                window = [(i, w) for i, w in event["window"] if i < CODE_ID_BASE]  # words only
+                self.words.apply_scene_event(learner_module.EVENT_CODES[event["kind"]], event["scene"],
+                                             [i for i, _ in window], [w for _, w in window])
+
+    play = protocol.StreamPlayer.play
+
+    def play_with_vectors(player, clip, learning=True):
+        frame = player.learner.frame
+        rows = iter(clip["lstm"])
+
+        def frame_with_vector(stamp, nouns, verbs):
+            player.learner.verb_vector = np.asarray(next(rows), np.float32)
+            return frame(stamp, nouns, verbs)
+        player.learner.frame = frame_with_vector
+        try:
+            return play(player, clip, learning)
+        finally:
+            player.learner.frame = frame
+
+    learner_module.BalaLearner = CodeStateLearner  # cli.main imports it from the module when it runs
+    protocol.StreamPlayer.play = play_with_vectors
