@@ -9,6 +9,7 @@ import torch
 from bala.evaluation import learner as learner_module
 from bala.evaluation import protocol
 from bala.evaluation import verb_codes
+from bala.knowledge.scene_words import SceneWordsCore
 from bala.knowledge.store import VERB
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -55,6 +56,13 @@ def test_the_codebook_is_deterministic_and_made_of_unit_directions(tmp_path):
 def test_the_learner_sees_the_code_states_and_the_graph_only_words(tmp_path, monkeypatch):
     monkeypatch.setattr(learner_module, "BalaLearner", learner_module.BalaLearner)  # undone after the test
     monkeypatch.setattr(protocol.StreamPlayer, "play", protocol.StreamPlayer.play)
+    seen = []  # the ids of every scene event that reaches the knowledge graph
+    apply_scene_event = SceneWordsCore.apply_scene_event
+
+    def recording(core, kind, scene, ids, weights):
+        seen.append(list(ids))
+        return apply_scene_event(core, kind, scene, ids, weights)
+    monkeypatch.setattr(SceneWordsCore, "apply_scene_event", recording)
     centres = np.eye(4, 80, dtype=np.float32)
     verb_codes.install(np.zeros(80, np.float32), centres, top=2, factor=1.0)
     learner = learner_module.BalaLearner(os.path.join(MODELS, "knowledge.db"), str(tmp_path))
@@ -72,8 +80,6 @@ def test_the_learner_sees_the_code_states_and_the_graph_only_words(tmp_path, mon
         window = dict(events[-1]["window"])
         assert window.get(verb_codes.CODE_ID_BASE + 1, 0.0) > 0.0, "the nearest codeword is a state of the window"
         assert wipe in window
-        seen = []
-        monkeypatch.setattr(learner.words, "apply_scene_event", lambda kind, scene, ids, weights: seen.append(ids))
         ok, message = learner.q.label("wipe_table", [], 2.1)
         assert ok, message
         learner._sync_events()

@@ -10,7 +10,7 @@ import torch
 
 from bala.evaluation import learner as learner_module
 from bala.evaluation import protocol
-from bala.knowledge.scene_words import NS
+from bala.knowledge.scene_words import Entry
 from bala.knowledge.store import VERB
 from bala.perception import lstm as lstm_module
 
@@ -61,23 +61,19 @@ def install(mean, centres, top, factor):
     class CodeStateLearner(learner_module.BalaLearner):
         verb_vector = None  # the frame's 80-d verb vector, set by the stream player below
 
-        def frame(self, stamp, nouns, verbs):
-            codes = code_states(self.verb_vector, mean, centres, top, factor)
-            beliefs = []
-            for out in self.scene_words(stamp, nouns, verbs):
-                entries = out.entries
-                beliefs.append(self.q.observe([e.id for e in entries] + [i for i, _ in codes],
-                                              [e.kind for e in entries] + [VERB] * len(codes),
-                                              [e.weight for e in entries] + [w for _, w in codes],
-                                              out.window_start / NS, out.window_end / NS, out.stamp / NS))
-            self._sync_events()
-            return beliefs
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            apply_scene_event = self.words.apply_scene_event
 
-        def _sync_events(self):
-            for event in self.q.take_events():
-                window = [(i, w) for i, w in event["window"] if i < CODE_ID_BASE]  # words only
-                self.words.apply_scene_event(learner_module.EVENT_CODES[event["kind"]], event["scene"],
-                                             [i for i, _ in window], [w for _, w in window])
+            def words_only(kind, scene, ids, weights):  # code states never reach the knowledge graph
+                kept = [(i, w) for i, w in zip(ids, weights) if i < CODE_ID_BASE]
+                apply_scene_event(kind, scene, [i for i, _ in kept], [w for _, w in kept])
+            self.words.apply_scene_event = words_only
+
+        def scene_words(self, stamp, nouns, verbs):
+            codes = [Entry(i, "code:%d" % (i - CODE_ID_BASE), VERB, w, None)
+                     for i, w in code_states(self.verb_vector, mean, centres, top, factor)]
+            return [out._replace(entries=out.entries + codes) for out in super().scene_words(stamp, nouns, verbs)]
 
     play = protocol.StreamPlayer.play
 
