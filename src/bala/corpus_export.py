@@ -7,9 +7,11 @@ person performing the scene in its own Bullet world, filmed by the robot's head 
 ``clips/<id>/meta.json``; ``index.json`` lists every clip with the seed range and the
 variations file. No ROS master is needed.
 """
+import argparse
 import json
 import multiprocessing
 import os
+import sys
 import time
 
 import numpy as np
@@ -183,3 +185,36 @@ def _variations_record(variations):
     """The variations file as an index names it: relative to the package when inside it, else absolute."""
     variations = os.path.abspath(variations)
     return os.path.relpath(variations, PACKAGE_ROOT) if variations.startswith(PACKAGE_ROOT + os.sep) else variations
+
+
+def main(argv=None):
+    """Renders the stand-in's captioned clip corpus (scripts/export_corpus)."""
+    parser = argparse.ArgumentParser(prog="export_corpus", description=main.__doc__.split("\n")[0])
+    parser.add_argument("--scenes", default="all", help="comma-separated scene names, or all (default)")
+    parser.add_argument("--clips-per-scene", type=int, default=1)
+    parser.add_argument("--first-seed", type=int, default=0,
+                        help="seed of the first clip; clips get consecutive seeds (README: seed ranges)")
+    parser.add_argument("--rate", type=float, default=10.0, help="stored frames per second (default 10)")
+    parser.add_argument("--size", type=int, default=227, help="frame width and height in pixels (default 227)")
+    parser.add_argument("--variations", default=VARIATIONS_FILE, help="variations file")
+    parser.add_argument("--world", default=WORLD_FILE, help="stand-in world file")
+    parser.add_argument("--out", required=True, help="output folder (must be empty unless --overwrite)")
+    parser.add_argument("--jobs", type=int, default=2, help="worker processes (default 2)")
+    parser.add_argument("--overwrite", action="store_true", help="write into a non-empty folder")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--append", action="store_true",
+                        help="add these clips to the corpus in --out (same size, rate, variations, appearance; new seeds)")
+    parser.add_argument("--shared-appearance", action="store_true",
+                        help="clip k of every scene gets the look (person, objects, lighting, camera) of seed first-seed + k")
+    args = parser.parse_args(argv)
+    scenes = None if args.scenes == "all" else [s for s in args.scenes.split(",") if s]
+    try:
+        index = export_corpus(
+            args.out, scenes, args.clips_per_scene, args.first_seed, args.rate, args.size, args.variations,
+            args.jobs, args.overwrite, not args.no_progress, world=args.world,
+            shared_appearance=args.shared_appearance, append=args.append)
+    except ExportError as e:
+        print("export_corpus: %s" % e, file=sys.stderr)
+        return 2
+    print(json.dumps(dict(index["export"], clips=len(index["clips"]), out=args.out), sort_keys=True))
+    return 0

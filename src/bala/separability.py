@@ -5,6 +5,10 @@ disjoint seeds, over all scenes (issue 4). Also draws a contact sheet: frames of
 A high accuracy would mean a scene is told by its look alone (where the person stands, what
 is on the table), so learning curves built on the stand-in would mean little.
 """
+import argparse
+import json
+import sys
+
 import numpy as np
 
 from bala import corpus_export
@@ -95,3 +99,31 @@ def write_contact_sheet(path, rows):
         tiles.append(np.concatenate([label, strip], axis=1))
     sheet = np.concatenate(tiles, axis=0)
     cv2.imwrite(path, cv2.cvtColor(sheet, cv2.COLOR_RGB2BGR))
+
+
+def seed_range(text):
+    first, last = text.split(":")
+    return list(range(int(first), int(last)))
+
+
+def main(argv=None):
+    """Nearest-neighbour baseline on raw downscaled pixels of single stand-in frames (scripts/check_separability)."""
+    parser = argparse.ArgumentParser(prog="check_separability", description=main.__doc__.split("\n")[0])
+    parser.add_argument("--train-seeds", type=seed_range, default=seed_range("300000:300003"),
+                        help="FIRST:END (end excluded) seeds of the training clips, per scene")
+    parser.add_argument("--test-seeds", type=seed_range, default=seed_range("300100:300102"),
+                        help="FIRST:END seeds of the test clips, per scene (disjoint from training)")
+    parser.add_argument("--rate", type=float, default=2.0, help="frames per second sampled from each clip")
+    parser.add_argument("--size", type=int, default=64, help="rendered frame size (pixels)")
+    parser.add_argument("--side", type=int, default=16, help="downscaled side the classifier sees (pixels)")
+    parser.add_argument("--variations", default=corpus_export.VARIATIONS_FILE)
+    parser.add_argument("--sheet", help="write a contact sheet PNG (frames of every scene, first test seed)")
+    args = parser.parse_args(argv)
+    try:
+        result = run(args.train_seeds, args.test_seeds, args.rate, args.size, args.side,
+                                  args.variations, sheet=args.sheet)
+    except ValueError as e:
+        print("check_separability: %s" % e, file=sys.stderr)
+        return 2
+    print(json.dumps(result, sort_keys=True))
+    return 0

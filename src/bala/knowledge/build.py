@@ -41,12 +41,14 @@ Rebuilding into an existing database keeps every known word's id (new words get 
 in sorted order), replaces the corpus and WordNet edges and keeps learned scenes and their
 links; the whole rebuild is one transaction.
 """
+import argparse
 import collections
 import csv
 import functools
 import json
 import math
 import os
+import sys
 import time
 
 from .. import text
@@ -371,3 +373,43 @@ def open_graph(path, initial_graph="", params=None, association=None, log=print)
         notes.append(("warn", "the knowledge graph %s is empty: no associations until it is built "
                       "(rosrun bala build_knowledge_graph CORPUS) or ~initial_graph is set" % path))
     return graph, notes
+
+
+def main(argv=None):
+    """Builds (or rebuilds in place) bala's knowledge graph from a caption corpus (scripts/build_knowledge_graph)."""
+    parser = argparse.ArgumentParser(prog="build_knowledge_graph", description=main.__doc__.split("\n")[0])
+    parser.add_argument("corpus", help="corpus folder, index.json or video_corpus.csv")
+    parser.add_argument("--database", default=st.default_database_path(),
+                        help="SQLite file to write (default: $ROS_HOME/bala/knowledge.db)")
+    defaults = BuildParams()
+    parser.add_argument("--min-npmi", type=float, default=defaults.min_npmi,
+                        help="smallest normalised PMI of a co-occurrence edge (default %(default)s)")
+    parser.add_argument("--min-pair-clips", type=int, default=defaults.min_pair_clips,
+                        help="clips two words must share to be linked (default %(default)s)")
+    parser.add_argument("--max-fanout", type=int, default=defaults.max_fanout,
+                        help="co-occurrence edges each word keeps, strongest first (default %(default)s)")
+    parser.add_argument("--no-wordnet", action="store_true", help="skip the WordNet relations")
+    parser.add_argument("--senses", type=int, default=defaults.senses,
+                        help="WordNet senses per word considered (default %(default)s)")
+    parser.add_argument("--max-group", type=int, default=defaults.max_group,
+                        help="largest sibling / shared-hyponym group linked (default %(default)s)")
+    parser.add_argument("--language", default=defaults.language,
+                        help="MSVD Language column to keep, '' for all (default %(default)s)")
+    args = parser.parse_args(argv)
+    params = BuildParams(args.min_npmi, args.min_pair_clips, args.max_fanout, not args.no_wordnet,
+                               args.senses, args.max_group, args.language)
+    try:
+        clips = read_clips(args.corpus, args.language)
+        graph_store = st.GraphStore(args.database)
+        if graph_store.recovered_from:
+            print("build_knowledge_graph: %s was corrupt; moved aside to %s"
+                  % (args.database, graph_store.recovered_from), file=sys.stderr)
+        summary = build_graph(graph_store, clips, params, source=args.corpus,
+                                    log=lambda m: print(m, file=sys.stderr))
+        graph_store.close()
+    except (CorpusError, st.StoreError) as e:
+        print("build_knowledge_graph: %s" % e, file=sys.stderr)
+        return 2
+    summary["database"] = args.database
+    print(json.dumps(summary, sort_keys=True))
+    return 0
