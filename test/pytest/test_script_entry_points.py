@@ -1,6 +1,10 @@
-"""The entry points in scripts/ run as the README shows them (`scripts/import_alexnet ...`,
-`rosrun bala cnn_node`): each is executable, runs Debian's Python (where rospy and torch are,
-not the pyenv python3 on PATH), and stays a thin wrapper over a module in src/bala/."""
+"""The entry points in scripts/ run as the README shows them (`rosrun bala import_alexnet ...`,
+`<node type="cnn_node">`): each runs Debian's Python (where rospy and torch are, not the pyenv
+python3 on PATH) and stays a thin wrapper over a module in src/bala/. None is executable in
+the source tree: catkin_install_python puts an executable relay of each into devel/lib/bala,
+and with the package at the workspace root rosrun does not see that the two are one program:
+it lists both and waits for a choice on stdin (measured: `rosrun bala export_corpus` failed that
+way, non-interactively, when scripts/ was executable)."""
 import ast
 import os
 import re
@@ -16,9 +20,9 @@ def test_there_are_entry_points():
 
 
 @pytest.mark.parametrize("name", SCRIPTS)
-def test_entry_point_is_an_executable_thin_wrapper(name):
+def test_entry_point_is_a_thin_wrapper_that_rosrun_finds_once(name):
     path = os.path.join(ROOT, "scripts", name)
-    assert os.access(path, os.X_OK), "scripts/%s is not executable (git update-index --chmod=+x)" % name
+    assert not os.access(path, os.X_OK), "scripts/%s is executable: rosrun would find it twice" % name
     with open(path) as f:
         text = f.read()
     assert text.startswith("#!/usr/bin/python3\n"), "scripts/%s must start with #!/usr/bin/python3" % name
