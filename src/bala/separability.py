@@ -121,7 +121,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     try:
         result = run(args.train_seeds, args.test_seeds, args.rate, args.size, args.side,
-                                  args.variations, sheet=args.sheet)
+                     args.variations, sheet=args.sheet)
     except ValueError as e:
         print("check_separability: %s" % e, file=sys.stderr)
         return 2

@@ -397,7 +397,7 @@ def main(argv=None):
                         help="MSVD Language column to keep, '' for all (default %(default)s)")
     args = parser.parse_args(argv)
     params = BuildParams(args.min_npmi, args.min_pair_clips, args.max_fanout, not args.no_wordnet,
-                               args.senses, args.max_group, args.language)
+                         args.senses, args.max_group, args.language)
     try:
         clips = read_clips(args.corpus, args.language)
         graph_store = st.GraphStore(args.database)
@@ -405,7 +405,7 @@ def main(argv=None):
             print("build_knowledge_graph: %s was corrupt; moved aside to %s"
                   % (args.database, graph_store.recovered_from), file=sys.stderr)
         summary = build_graph(graph_store, clips, params, source=args.corpus,
-                                    log=lambda m: print(m, file=sys.stderr))
+                              log=lambda m: print(m, file=sys.stderr))
         graph_store.close()
     except (CorpusError, st.StoreError) as e:
         print("build_knowledge_graph: %s" % e, file=sys.stderr)
