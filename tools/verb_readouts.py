@@ -2,7 +2,8 @@
 """Other read-outs of the same LSTM verb vectors, and where in a clip the verbs fail.
 
 Runs `scripts/pretrain`'s stages up to the LSTM in WORK (each resumes from its cache: with the
-shipped CNN's features and LSTM checkpoint there, nothing is trained again), then scores held-out
+shipped CNN's features and LSTM checkpoints there, nothing is trained again; in an empty WORK it
+computes the features, about 17 min on 2 cores, and trains the LSTM, about 7 min), then scores held-out
 verb top-1 per window (as the manifest's `verb_top1`) with:
   - the vocabulary's fitted directions, M per verb (the shipped read-out is M = 2);
   - the LSTM's temporary verb head (sigmoid of its logits; not shipped, dropped after training);
@@ -60,7 +61,7 @@ def main(argv=None):
     parser.add_argument("--corpus", default="data/corpus/pretrain")
     parser.add_argument("--cnn-weights", default="models/cnn.pt")
     parser.add_argument("--lstm-scene-weight", type=float, default=0.0)
-    parser.add_argument("--directions", default="2,4", help="M values for the fitted directions")
+    parser.add_argument("--directions", default="2,4", help="M values for the fitted directions (the shipped M always)")
     parser.add_argument("--k", default="100,400", help="k values for the nearest-neighbour vote")
     parser.add_argument("--threads", type=int, default=2)
     args = parser.parse_args(argv)
@@ -80,7 +81,8 @@ def main(argv=None):
     words = p.verb_words
     labelled = positives.any(1)
     rows = []
-    for m in [int(x) for x in args.directions.split(",") if x]:
+    counts_m = sorted({int(x) for x in args.directions.split(",") if x} | {config.verb_directions})
+    for m in counts_m:  # always the shipped M too: the table by window end uses it
         vocabulary = build_vocabulary("verb", words, train_vectors, train_positives, seed=config.seed,
                                       directions_per_word=m)
         scored = torch.zeros(len(vectors), len(words))
@@ -90,7 +92,11 @@ def main(argv=None):
         if m == config.verb_directions:
             shipped = top1(scored, positives)
     folder = os.path.join(p._stage_dir("lstm"), cnn_sha[:16])
-    state = torch.load(sorted(glob.glob(os.path.join(folder, "epoch_*.pt")))[-1], weights_only=True)
+    epochs = sorted(glob.glob(os.path.join(folder, "epoch_*.pt")))
+    if not epochs:
+        sys.exit("%s: no epoch_*.pt checkpoint, so no LSTM head to read out (train the LSTM in this work folder)"
+                 % folder)
+    state = torch.load(epochs[-1], weights_only=True)
     head = torch.nn.Linear(model.hidden, len(words))
     head.load_state_dict(state["head"])
     rows.append(("the LSTM's temporary verb head", top1(torch.sigmoid(head(vectors)).detach(), positives)))
