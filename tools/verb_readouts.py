@@ -72,11 +72,7 @@ def main(argv=None):
     features, cnn_sha = p.extract_features(p.train_cnn())
     model = p.train_lstm(features, cnn_sha)
     recurrence = lstm_module.VerbRecurrence(model)
-    # The pretraining windows as build_vocabularies takes them: own starts and stream starts.
-    own = p._verb_samples(p.train_labels, features["train"], recurrence)
-    stream = p._verb_samples(p.train_labels, features["train"], recurrence, after_other=25)
-    train_vectors, train_positives = torch.cat([own[0], stream[0]]), torch.cat([own[1], stream[1]])
-    train_clips = own[2] + stream[2]
+    train_vectors, train_positives, train_clips = p.vocabulary_verb_samples(features, recurrence)
     vectors, positives, clip_of = p._verb_samples(p.heldout_labels, features["heldout"], recurrence)
     words = p.verb_words
     labelled = positives.any(1)
@@ -87,10 +83,10 @@ def main(argv=None):
                                       directions_per_word=m)
         scored = torch.zeros(len(vectors), len(words))
         scored[:, [words.index(w) for w in vocabulary.words]] = vocabulary.confidences(vectors)
-        rows.append(("fitted directions, M = %d%s" % (m, " (shipped)" if m == config.verb_directions else ""),
-                     top1(scored, positives)))
+        hits = top1(scored, positives)
+        rows.append(("fitted directions, M = %d%s" % (m, " (shipped)" if m == config.verb_directions else ""), hits))
         if m == config.verb_directions:
-            shipped = top1(scored, positives)
+            shipped = hits
     folder = os.path.join(p._stage_dir("lstm"), cnn_sha[:16])
     epochs = sorted(glob.glob(os.path.join(folder, "epoch_*.pt")))
     if not epochs:

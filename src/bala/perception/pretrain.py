@@ -599,19 +599,24 @@ class Pretrainer:
             clip_of += [number] * verbs.shape[0]
         return torch.cat(rows), torch.tensor(positives, dtype=torch.bool), clip_of
 
+    def vocabulary_verb_samples(self, features, recurrence):
+        """The pretraining windows the verb vocabulary is built from, as (vectors, positives, clip of
+        each): every clip from its own start and, with a running baseline and stream starts, once
+        more after the end of another clip (prototypes of both starts, as in training)."""
+        vectors, positives, clip_of = self._verb_samples(self.train_labels, features["train"], recurrence)
+        if recurrence.baseline_frames and self.config.lstm_stream_starts:
+            more = self._verb_samples(self.train_labels, features["train"], recurrence, after_other=25)
+            vectors, positives = torch.cat([vectors, more[0]]), torch.cat([positives, more[1]])
+            clip_of = clip_of + more[2]
+        return vectors, positives, clip_of
+
     def build_vocabularies(self, features, lstm):
         cfg = self.config
         started = time.time()
         vectors, positives = self._noun_samples(self.train_labels, features["train"], cfg.vocab_frame_stride)
         nouns = build_vocabulary("noun", self.noun_words, vectors, positives, self.noun_counts, seed=cfg.seed,
                                  directions_per_word=cfg.noun_directions)
-        recurrence = lstm_module.VerbRecurrence(lstm)
-        verb_vectors, verb_positive, _ = self._verb_samples(self.train_labels, features["train"], recurrence)
-        if recurrence.baseline_frames and cfg.lstm_stream_starts:  # prototypes of both starts, as in training
-            more_vectors, more_positive, _ = self._verb_samples(self.train_labels, features["train"], recurrence,
-                                                                after_other=25)
-            verb_vectors = torch.cat([verb_vectors, more_vectors])
-            verb_positive = torch.cat([verb_positive, more_positive])
+        verb_vectors, verb_positive, _ = self.vocabulary_verb_samples(features, lstm_module.VerbRecurrence(lstm))
         verbs = build_vocabulary("verb", self.verb_words, verb_vectors, verb_positive, self.verb_counts, seed=cfg.seed,
                                  directions_per_word=cfg.verb_directions)
         majority = {"noun": nouns.words[int(torch.argmax(positives[:, [self.noun_words.index(w) for w in nouns.words]]
