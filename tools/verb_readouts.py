@@ -124,7 +124,8 @@ def main(argv=None):
     phases = [[f.get("phase") for f in meta["frames"]] for meta in p.heldout_labels.metas]
     approach = torch.tensor([phases[c][i:i + config.lstm_window].count("approach") / config.lstm_window
                              for c in sorted(counts) for i in range(counts[c])])
-    print("by the frame where the window ends (shipped read-out; windows of %d frames at 10 Hz):" % config.lstm_window)
+    print("by the frame where the window ends (shipped read-out; windows of %d frames at 10 Hz; %d of %d clips have "
+          "an approach phase):" % (config.lstm_window, sum("approach" in f for f in phases), len(phases)))
     for low, high in [(40, 50), (50, 60), (60, 70), (70, 80), (80, 90), (90, 10 ** 6)]:
         inside = (ends >= low) & (ends < high) & labelled
         if inside.any():
