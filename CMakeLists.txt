@@ -167,6 +167,7 @@ catkin_install_python(PROGRAMS
 # ROS-free core: dynamic Q matrix, novelty, asking policy, SQLite persistence.
 add_library(${PROJECT_NAME}_q_core
   src/q_learner/asking_policy.cpp
+  src/q_learner/episodic_memory.cpp
   src/q_learner/novelty.cpp
   src/q_learner/q_learner_core.cpp
   src/q_learner/q_matrix.cpp

@@ -9,6 +9,11 @@
 # database_path: ~/.ros/bala/q_matrix.sqlite
 # Rows (states) the Q matrix holds at most; past it, new state ids count as unknown. Default: 1000000.
 max_states: 1000000
+# Episodic memory: LSTM verb vectors the memory keeps per scene, the frames the human confirmed
+# as it (an answer's evidence, its follow-through, a label, a demonstration); when a scene is
+# full a new vector replaces the stored one nearest to it. 0: no memory (and no "far from
+# memory" novelty). Vectors. Default: 100.
+exemplars_per_scene: 100
 
 # --- window: activation of a state = its SceneWords weight x the factor of its kind
 # Factor of NOUN states (from the CNN's bag of words), dimensionless. 0 leaves nouns out of the
@@ -63,17 +68,29 @@ decision_threshold: 0.5
 # ... and lead the second-best by at least this, in [0, 1]. Default: 0.15.
 decision_margin: 0.15
 
-# --- novelty (weighted mean of unknown mass, 1 - best score, instability)
+# --- novelty (weighted mean of unknown mass, 1 - best score, instability, far from memory)
 # A state whose best Q value reaches this counts as known, in (0, 1]. Default: 0.25.
 familiar_level: 0.25
 # Frames of score history for the instability signal, frames. Default: 10.
 history_frames: 10
 # Top-scene changes per frame that count as fully unstable, per frame. Default: 0.3.
 flip_rate_ref: 0.3
-# Weights of the three signals (normalised by their sum), dimensionless. Defaults: 0.5, 0.25, 0.25.
+# Weights of the signals (normalised by the sum of those present), dimensionless.
+# Defaults: 0.5, 0.25, 0.25, 1.0.
 novelty_weight_unknown: 0.5
 novelty_weight_low_score: 0.25
 novelty_weight_unstable: 0.25
+# Weight of "far from memory": the frame's verb vector's cosine distance (1 - cos) to the nearest
+# remembered vector, mapped to 0 at memory_near and below, 1 at memory_far and above. Left out
+# (with its weight) on frames without a vector and while nothing is remembered. Default: 1.0.
+novelty_weight_memory: 1.0
+# Cosine distances of that mapping, dimensionless. Defaults: 0.1, 0.3.
+memory_near: 0.1
+memory_far: 0.3
+# Scales the whole novelty score by 1 - memory_discount x (1 - far from memory), in [0, 1]: a
+# vector close to a remembered one lowers it (measured and left off, README "Episodic memory").
+# Default: 0.0.
+memory_discount: 0.0
 # How much the unknown-mass signal counts states the best scene has no weight on (1) rather than
 # states no scene has weight on (0), in [0, 1]. Default: 0.0.
 novelty_unknown_top_weight: 0.0
@@ -109,10 +126,14 @@ repeat_cooldown: 10.0
 # the fewer phase-1 answers left wipe_table weaker, and one run's take_phone phase ran out of
 # time, so it is off (README "Asking on a live stream"). Default: false.
 repeat_cooldown_novel: false
-# Confident YES answers in a row that make a scene stable (no more confirmation questions). Default: 2.
-stable_after_yes: 2
-# A YES counts toward stability only when the scene scored at least this when asked, in [0, 1]. Default: 0.6.
-stable_confidence: 0.6
+# Confident YES answers in a row that make a scene stable (no more confirmation questions).
+# 2 until 2026-12-22; with the episodic memory 1 (and stable_confidence 0.5) costs the 22 tuning
+# scenes nothing (Acc22 0.858 against 0.858 with 2) and removes most live confirmations (README
+# "Episodic memory"). Default: 1.
+stable_after_yes: 1
+# A YES counts toward stability only when the scene scored at least this when asked, in [0, 1].
+# 0.6 until 2026-12-22. Default: 0.5.
+stable_confidence: 0.5
 # The bag-of-words window (window_end - window_start) must span at least this before asking, s.
 # 0: any window with activation (knowledge_node's window is one frame; no verbs arrive before the
 # LSTM's window is full, so a filling window has no activation anyway). Default: 0.0.
@@ -135,6 +156,12 @@ max_pending_calls: 2
 # --- ROS plumbing
 # Subscriber queue of the words topic, messages (every message gets a belief). Default: 10.
 words_queue_size: 10
+# Subscribe to verb_vector (lstm_node's FeatureVector) for the episodic memory; false: words only.
+# Default: true.
+use_verb_vectors: true
+# A words message gets the newest verb vector not after its stamp and at most this much older
+# (lstm_node publishes both from one frame, so they share the stamp), s. Default: 0.5.
+verb_vector_max_age: 0.5
 # Period of the check that expires unanswered questions, s. Default: 0.5.
 tick_period: 0.5
 # Minimum seconds between two warnings about refused input. Default: 5.0.

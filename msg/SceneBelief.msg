@@ -15,3 +15,4 @@ uint32 interactions         # questions answered YES or NO since the memory was 
 bool[] stable               # per scene, parallel to scenes: the stopping rule holds (no more confirmation questions)
 float32 unknown_mass        # novelty part: share of the window's activation on states no scene knows, in [0, 1]
 float32 instability         # novelty part: rate of top-scene changes over the recent frames, in [0, 1]
+float32 far_from_memory     # novelty part: the verb vector's distance from the remembered ones, in [0, 1]; -1: none

@@ -39,8 +39,14 @@ float NoveltyMonitor::instability() const {
   return std::min(1.0f, flip_rate / std::max(settings_.flip_rate_ref, 1e-6f));
 }
 
+float NoveltyMonitor::farFromMemory(float memory_distance) const {
+  if (!(memory_distance >= 0.0f)) return -1.0f;
+  const float span = std::max(settings_.memory_far - settings_.memory_near, 1e-6f);
+  return std::clamp((memory_distance - settings_.memory_near) / span, 0.0f, 1.0f);
+}
+
 NoveltyParts NoveltyMonitor::update(const QMatrix& q, const std::vector<ActiveState>& window,
-                                    const std::vector<float>& scores) {
+                                    const std::vector<float>& scores, float memory_distance) {
   if (!history_.empty() && history_.back().size() != scores.size()) history_.clear();  // columns changed
   history_.push_back(scores);
   while (static_cast<int>(history_.size()) > std::max(1, settings_.history_frames)) history_.pop_front();
@@ -56,12 +62,16 @@ NoveltyParts NoveltyMonitor::update(const QMatrix& q, const std::vector<ActiveSt
   }
   parts.low_score = 1.0f - std::clamp(best, 0.0f, 1.0f);
   parts.instability = instability();
-  const float total = settings_.weight_unknown + settings_.weight_low_score + settings_.weight_unstable;
+  parts.far_from_memory = farFromMemory(memory_distance);
+  const float w_memory = parts.far_from_memory >= 0.0f ? settings_.weight_memory : 0.0f;
+  const float total = settings_.weight_unknown + settings_.weight_low_score + settings_.weight_unstable + w_memory;
   if (total > 0.0f) {
     parts.score = (settings_.weight_unknown * parts.unknown_mass + settings_.weight_low_score * parts.low_score +
-                   settings_.weight_unstable * parts.instability) /
+                   settings_.weight_unstable * parts.instability + w_memory * std::max(parts.far_from_memory, 0.0f)) /
                   total;
   }
+  if (parts.far_from_memory >= 0.0f)
+    parts.score *= 1.0f - std::clamp(settings_.memory_discount, 0.0f, 1.0f) * (1.0f - parts.far_from_memory);
   parts.score = std::clamp(parts.score, 0.0f, 1.0f);
   return parts;
 }

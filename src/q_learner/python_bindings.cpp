@@ -48,8 +48,10 @@ class PyQLearner {
   }
 
   py::dict observe(const std::vector<std::uint32_t>& ids, const std::vector<std::uint8_t>& kinds,
-                   const std::vector<float>& weights, double window_start, double window_end, double now) {
+                   const std::vector<float>& weights, double window_start, double window_end, double now,
+                   const std::vector<float>& verb_vector) {
     WordsFrame frame;
+    frame.verb_vector = verb_vector;
     frame.ids = ids;
     frame.kinds = kinds;
     frame.weights = weights;
@@ -67,6 +69,8 @@ class PyQLearner {
     d["novelty"] = decision.novelty.score;
     d["unknown_mass"] = decision.novelty.unknown_mass;
     d["instability"] = decision.novelty.instability;
+    d["far_from_memory"] = decision.novelty.far_from_memory;
+    d["verb_vector_mismatch"] = decision.verb_vector_mismatch;
     d["waiting"] = static_cast<int>(decision.waiting);
     d["trigger"] = questionKindName(decision.trigger);
     d["interactions"] = decision.interactions;
@@ -139,7 +143,7 @@ PYBIND11_MODULE(_q_core, m) {
       .def(py::init<const py::dict&, const std::string&>(), py::arg("settings") = py::dict(), py::arg("path") = "",
            "settings: {parameter name: value} as in config/q_learner.yaml; path: SQLite memory, '' = RAM only")
       .def("observe", &PyQLearner::observe, py::arg("ids"), py::arg("kinds"), py::arg("weights"),
-           py::arg("window_start"), py::arg("window_end"), py::arg("now"))
+           py::arg("window_start"), py::arg("window_end"), py::arg("now"), py::arg("verb_vector") = std::vector<float>())
       .def("answer", &PyQLearner::answer, py::arg("question_id"), py::arg("answer"), py::arg("scene_name") = "",
            py::arg("will_demonstrate") = false, py::arg("priors") = std::vector<std::pair<std::uint32_t, float>>(),
            py::arg("now") = 0.0)
@@ -156,6 +160,10 @@ PYBIND11_MODULE(_q_core, m) {
              const auto q = self.core_.outstandingQuestion();
              return q ? py::object(questionDict(*q)) : py::object(py::none()); })
       .def("scenes", &PyQLearner::scenes)
+      .def("exemplars", [](const PyQLearner& self) {
+             std::vector<std::size_t> out;
+             for (std::size_t c = 0; c < self.core_.episodes().columns(); ++c) out.push_back(self.core_.episodes().exemplars(c).size());
+             return out; }, "verb vectors remembered per scene (column order)")
       .def("take_events", &PyQLearner::takeEvents)
       .def_property_readonly("interactions", [](const PyQLearner& self) { return self.core_.counters().interactions; });
 }

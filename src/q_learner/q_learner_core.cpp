@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -121,6 +122,22 @@ class QLearnerCore::ChangeBuilder {
       set(s.id, column, value(s.id, column) + rate * (s.activation / strongest) * error);
   }
 
+  // Stores unit verb vectors as examples of column (on a copy of its list, written when applied).
+  void remember(int column, const Vectors& vectors) {
+    const std::size_t capacity = core_.settings_.exemplars_per_scene;
+    if (column < 0 || vectors.empty() || capacity == 0) return;
+    const std::size_t c = static_cast<std::size_t>(column);
+    auto it = remembered_.find(c);
+    if (it == remembered_.end())
+      it = remembered_.emplace(c, Remembered{c < core_.episodes_.columns() ? core_.episodes_.exemplars(c) : Vectors(), {}})
+               .first;
+    for (const EpisodicMemory::Vector& v : vectors) {
+      if (v.empty()) continue;
+      const std::size_t slot = EpisodicMemory::add(&it->second.list, v, capacity);
+      if (slot != EpisodicMemory::kNotStored) it->second.written.insert(slot);
+    }
+  }
+
   void event(SceneChange::Kind kind, const std::string& scene, const std::vector<ActiveState>& window) {
     events.push_back(SceneChange{kind, scene, window});
   }
@@ -135,6 +152,10 @@ class QLearnerCore::ChangeBuilder {
       change.cells.push_back(
           QCell{static_cast<std::uint32_t>(edit.first & 0xffffffffu), records_[column].scene_id, edit.second});
     }
+    for (const auto& entry : remembered_)
+      for (std::size_t slot : entry.second.written)
+        change.exemplars.push_back(
+            ExemplarRow{records_[entry.first].scene_id, static_cast<std::uint32_t>(slot), entry.second.list[slot]});
     return change;
   }
 
@@ -142,8 +163,10 @@ class QLearnerCore::ChangeBuilder {
   void applyTo(QLearnerCore* core) const {
     for (std::size_t c = core->scenes_.size(); c < records_.size(); ++c) {
       core->q_.addColumn();
+      core->episodes_.addColumn();
       core->column_of_[records_[c].name] = c;
     }
+    for (const auto& entry : remembered_) core->episodes_.exemplars(entry.first) = entry.second.list;
     core->scenes_ = records_;
     for (const auto& edit : edits_)
       core->q_.set(static_cast<std::uint32_t>(edit.first & 0xffffffffu), static_cast<std::size_t>(edit.first >> 32),
@@ -161,6 +184,11 @@ class QLearnerCore::ChangeBuilder {
   std::set<std::size_t> changed_;
   std::unordered_map<std::uint64_t, float> edits_;
   std::set<std::uint32_t> new_rows_;
+  struct Remembered {
+    Vectors list;                  // the column's exemplars after this change
+    std::set<std::size_t> written;  // the slots it wrote
+  };
+  std::map<std::size_t, Remembered> remembered_;
 };
 
 QLearnerCore::QLearnerCore(const QLearnerSettings& settings)
@@ -182,6 +210,8 @@ bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string
   demonstration_.reset();
   follow_.reset();
   recent_.clear();
+  recent_vectors_.clear();
+  episodes_.clear();
   clearScoreHistory();
   policy_.scenesChanged();
   path_ = path;
@@ -196,10 +226,15 @@ bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string
   std::unordered_map<std::int64_t, std::size_t> column_of_id;
   for (const SceneRecord& scene : memory.scenes) {
     column_of_id[scene.scene_id] = q_.addColumn();
+    episodes_.addColumn();
     column_of_[scene.name] = scenes_.size();
     scenes_.push_back(scene);
   }
   for (const QCell& cell : memory.cells) q_.set(cell.state_id, column_of_id.at(cell.scene_id), cell.value);
+  for (const ExemplarRow& row : memory.exemplars) {
+    EpisodicMemory::Vector unit = row.vector;
+    if (EpisodicMemory::normalise(&unit)) episodes_.exemplars(column_of_id.at(row.scene_id)).push_back(std::move(unit));
+  }
   counters_ = memory.counters;
   store_ = std::move(store);
   return true;
@@ -224,6 +259,22 @@ std::vector<ActiveState> QLearnerCore::buildWindow(const WordsFrame& frame) cons
     }
   }
   return window;
+}
+
+EpisodicMemory::Vector QLearnerCore::unitVerbVector(const WordsFrame& frame) const {
+  if (frame.verb_vector.empty() || settings_.exemplars_per_scene == 0) return {};
+  const std::size_t dim = episodes_.dim();
+  if (dim != 0 && dim != frame.verb_vector.size()) return {};
+  EpisodicMemory::Vector unit = frame.verb_vector;
+  if (!EpisodicMemory::normalise(&unit)) return {};
+  return unit;
+}
+
+QLearnerCore::Vectors QLearnerCore::evidenceVectors() const {
+  Vectors out;
+  for (const EpisodicMemory::Vector& v : recent_vectors_)
+    if (!v.empty()) out.push_back(v);
+  return out;
 }
 
 const std::vector<ActiveState>& QLearnerCore::lastWindow() const {
@@ -266,11 +317,16 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   std::vector<ActiveState> window = buildWindow(frame);
   for (const ActiveState& s : window) q_.ensureRow(s.id);  // rows are allocated the first time an id is seen
   const std::vector<float> scores = smoothScores(q_.scores(window, settings_.cosine_scores));
-  const NoveltyParts novelty = novelty_.update(q_, window, scores);
+  const EpisodicMemory::Vector unit = unitVerbVector(frame);
+  float memory_distance = -1.0f;
+  if (!unit.empty() && episodes_.size() > 0) memory_distance = std::max(0.0f, 1.0f - episodes_.nearest(unit));
+  const NoveltyParts novelty = novelty_.update(q_, window, scores, memory_distance);
   const std::vector<std::size_t> order = ranking(scores);
 
   *out = FrameDecision();
   out->novelty = novelty;
+  out->verb_vector_mismatch = !frame.verb_vector.empty() && settings_.exemplars_per_scene > 0 && episodes_.dim() != 0 &&
+                              episodes_.dim() != frame.verb_vector.size();
   out->confidences = scores;
   for (const SceneRecord& scene : scenes_) {
     out->scenes.push_back(scene.name);
@@ -287,10 +343,12 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   }
   last_decision_ = out->decision;
   recent_.push_back(window);
+  recent_vectors_.push_back(unit);
   while (static_cast<int>(recent_.size()) > std::max(1, settings_.evidence_frames)) recent_.pop_front();
+  while (recent_vectors_.size() > recent_.size()) recent_vectors_.pop_front();
 
   if (demonstration_) {
-    demonstration_->add(window);
+    demonstration_->add(window, unit);
     if (now_s >= demonstration_->until_s) finishDemonstration(now_s);
   }
   if (follow_) {
@@ -300,7 +358,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
     const auto it = column_of_.find(follow_->scene);
     if (it != column_of_.end() && !window.empty() && top == static_cast<int>(it->second) &&
         novelty.score < ask.novelty_threshold && now_s < follow_->until_s) {
-      follow_->add(window);
+      follow_->add(window, unit);
     } else {
       finishFollowThrough();
     }
@@ -326,6 +384,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
     pending.question = makeQuestion(decision.trigger, top, scores, now_s);
     pending.question.stamp_s = frame.window_end_s;  // the teacher answers about this frame
     pending.window = evidence();
+    pending.vectors = evidenceVectors();
     pending.scores = scores;
     pending.deadline_s = now_s + settings_.question_timeout_s + settings_.answer_grace_s;
     out->question = pending.question;
@@ -511,6 +570,7 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
   } else if (proposed.empty()) {
     message << "NO without a scene name: nothing to learn";
   }
+  if (!positive_scene.empty()) change.remember(change.columnOf(positive_scene), pending.vectors);
   ++change.counters.interactions;
   std::string error;
   if (!commit(change.build(), &error)) return refuse("answer not applied: the memory could not be saved: " + error);
@@ -518,10 +578,10 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
   resolveQuestion(now_s);
   clearScoreHistory();
   if (answer.will_demonstrate && !positive_scene.empty()) {
-    demonstration_ = GatheredFrames{positive_scene, now_s + settings_.demonstration_s, {}, 0};
+    demonstration_ = GatheredFrames{positive_scene, now_s + settings_.demonstration_s, {}, 0, {}};
     message << "; watching the demonstration of '" << positive_scene << "' for " << settings_.demonstration_s << " s";
   } else if (!positive_scene.empty() && settings_.follow_through_s > 0.0) {
-    follow_ = GatheredFrames{positive_scene, now_s + settings_.follow_through_s, {}, 0};
+    follow_ = GatheredFrames{positive_scene, now_s + settings_.follow_through_s, {}, 0, {}};
   }
   if (!name.empty() && settings_.asking.repeat_cooldown_novel)
     policy_.noteConfirmed(static_cast<int>(column_of_.at(name)), now_s);  // the human just named it
@@ -546,20 +606,22 @@ Outcome QLearnerCore::label(const std::string& name, const TransferPriors& prior
   ChangeBuilder change(*this);
   const bool known = change.has(name);
   learnNamed(&change, name, window, priors, known && last_decision_ != name, nullptr);
+  change.remember(change.columnOf(name), evidenceVectors());
   ++change.counters.labels;
   std::string error;
   if (!commit(change.build(), &error)) return refuse("label not applied: the memory could not be saved: " + error);
   change.applyTo(this);
   clearScoreHistory();
   policy_.scenesChanged();
-  if (settings_.follow_through_s > 0.0) follow_ = GatheredFrames{name, now_s + settings_.follow_through_s, {}, 0};
+  if (settings_.follow_through_s > 0.0) follow_ = GatheredFrames{name, now_s + settings_.follow_through_s, {}, 0, {}};
   return done(known ? "reinforced '" + name + "' on the current window"
                     : "learned new scene '" + name + "' (column " + std::to_string(scenes_.size() - 1) + ")");
 }
 
-void QLearnerCore::GatheredFrames::add(const std::vector<ActiveState>& window) {
+void QLearnerCore::GatheredFrames::add(const std::vector<ActiveState>& window, const EpisodicMemory::Vector& vector) {
   for (const ActiveState& s : window) activation_sum[s.id] += s.activation;
   ++frames;
+  if (!vector.empty()) vectors.push_back(vector);
 }
 
 std::vector<ActiveState> QLearnerCore::GatheredFrames::mean() const {
@@ -577,6 +639,7 @@ void QLearnerCore::finishDemonstration(double now_s) {
   if (demo.frames == 0 || !column_of_.count(demo.scene)) return;
   ChangeBuilder change(*this);
   learnNamed(&change, demo.scene, demo.mean(), {}, false, nullptr);
+  change.remember(change.columnOf(demo.scene), demo.vectors);
   std::string error;
   if (commit(change.build(), &error)) {
     change.applyTo(this);
@@ -593,6 +656,7 @@ void QLearnerCore::finishFollowThrough() {
   ChangeBuilder change(*this);
   change.reward(window, it->second, 1.0f, settings_.learning_rate);
   pushCompetitors(&change, window, {it->second});
+  change.remember(static_cast<int>(it->second), follow.vectors);
   change.event(SceneChange::kReinforced, follow.scene, window);
   std::string error;
   if (commit(change.build(), &error)) {
@@ -611,6 +675,7 @@ Outcome QLearnerCore::forget(const std::string& name, double now_s) {
   if (store_ && !store_->forgetScene(scenes_[column].scene_id, counters_, &error))
     return refuse("forget not applied: the memory could not be saved: " + error);
   q_.removeColumn(column);
+  episodes_.removeColumn(column);
   scenes_.erase(scenes_.begin() + static_cast<std::ptrdiff_t>(column));
   column_of_.clear();
   for (std::size_t c = 0; c < scenes_.size(); ++c) column_of_[scenes_[c].name] = c;
@@ -640,6 +705,7 @@ Outcome QLearnerCore::reset(const std::string& confirm, double now_s) {
   }
   const std::size_t erased = scenes_.size();
   q_.clear();
+  episodes_.clear();
   scenes_.clear();
   column_of_.clear();
   counters_ = counters;

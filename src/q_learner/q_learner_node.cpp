@@ -75,6 +75,9 @@ bool QLearnerNode::start(std::string* error) {
   pnh_.param("warn_throttle", warn_throttle_s_, 5.0);
   int words_queue = 10;
   pnh_.param("words_queue_size", words_queue, 10);
+  bool use_verb_vectors = true;
+  pnh_.param("use_verb_vectors", use_verb_vectors, true);
+  pnh_.param("verb_vector_max_age", verb_vector_max_age_s_, 0.5);
   double tick_period = 0.5;
   pnh_.param("tick_period", tick_period, 0.5);
   double q_matrix_rate = 1.0;
@@ -115,6 +118,8 @@ bool QLearnerNode::start(std::string* error) {
   save_srv_ = nh_.advertiseService("save", &QLearnerNode::saveService, this);
   reset_srv_ = nh_.advertiseService("reset", &QLearnerNode::resetService, this);
   words_sub_ = nh_.subscribe("words", static_cast<std::uint32_t>(std::max(1, words_queue)), &QLearnerNode::wordsCallback, this);
+  if (use_verb_vectors)
+    verb_vector_sub_ = nh_.subscribe("verb_vector", 10, &QLearnerNode::verbVectorCallback, this);
   tick_timer_ = nh_.createTimer(ros::Duration(std::max(0.05, tick_period)), &QLearnerNode::tickCallback, this);
   if (q_matrix_rate > 0.0) {
     q_matrix_pub_ = nh_.advertise<QMatrixView>("q_matrix_view", 1);
@@ -212,6 +217,22 @@ TransferPriors QLearnerNode::mergePriors(const TransferPriors& a, const Transfer
   return merged;
 }
 
+void QLearnerNode::verbVectorCallback(const FeatureVector::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!verb_vectors_.empty() && msg->header.stamp < verb_vectors_.back().first) verb_vectors_.clear();  // time went back
+  verb_vectors_.emplace_back(msg->header.stamp, msg->data);
+  while (verb_vectors_.size() > 20) verb_vectors_.pop_front();  // 2 s at 10 Hz: words follow their vector closely
+}
+
+std::vector<float> QLearnerNode::verbVectorFor(const ros::Time& stamp) const {
+  for (auto it = verb_vectors_.rbegin(); it != verb_vectors_.rend(); ++it) {
+    if (it->first > stamp) continue;
+    if ((stamp - it->first).toSec() <= verb_vector_max_age_s_) return it->second;
+    break;
+  }
+  return {};
+}
+
 void QLearnerNode::wordsCallback(const SceneWords::ConstPtr& msg) {
   WordsFrame frame;
   frame.ids = msg->ids;
@@ -224,12 +245,18 @@ void QLearnerNode::wordsCallback(const SceneWords::ConstPtr& msg) {
   std::vector<SceneChange> events;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    frame.verb_vector = verbVectorFor(msg->header.stamp);
     if (!core_.observe(frame, ros::Time::now().toSec(), &decision, &reason)) {
       ++rejected_;
       ROS_WARN_THROTTLE(warn_throttle_s_, "q_learner: words message refused (%lu so far): %s",
                         static_cast<unsigned long>(rejected_), reason.c_str());
       return;
     }
+    if (decision.verb_vector_mismatch)
+      ROS_WARN_THROTTLE(warn_throttle_s_,
+                        "q_learner: the verb vector has %zu values, the remembered ones %zu: the episodic memory is "
+                        "not used (the LSTM model changed? /bala/reset starts a new memory)",
+                        frame.verb_vector.size(), core_.episodes().dim());
     rememberWords(*msg);
     events = core_.takeEvents();
   }
@@ -243,6 +270,7 @@ void QLearnerNode::wordsCallback(const SceneWords::ConstPtr& msg) {
   belief.novelty = decision.novelty.score;
   belief.unknown_mass = decision.novelty.unknown_mass;
   belief.instability = decision.novelty.instability;
+  belief.far_from_memory = decision.novelty.far_from_memory;
   belief.waiting_for = static_cast<std::uint8_t>(decision.waiting);
   belief.interactions = static_cast<std::uint32_t>(decision.interactions);
   belief_pub_.publish(belief);

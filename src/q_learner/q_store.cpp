@@ -3,7 +3,9 @@
 #include <sqlite3.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -36,7 +38,24 @@ const char* const kSchema =
     "  scene_id INTEGER NOT NULL REFERENCES scenes(scene_id),"
     "  value REAL NOT NULL,"
     "  PRIMARY KEY(state_id, scene_id)) WITHOUT ROWID;"
-    "CREATE INDEX q_values_by_scene ON q_values(scene_id);";
+    "CREATE INDEX q_values_by_scene ON q_values(scene_id);"
+    "CREATE TABLE exemplars("
+    "  scene_id INTEGER NOT NULL REFERENCES scenes(scene_id),"
+    "  slot INTEGER NOT NULL,"
+    "  vector BLOB NOT NULL,"
+    "  PRIMARY KEY(scene_id, slot)) WITHOUT ROWID;";
+
+// Schema 1 -> 2: the episodic memory's table (empty: a version-1 memory remembers no vectors).
+const char* const kUpgrade1To2 =
+    "CREATE TABLE exemplars("
+    "  scene_id INTEGER NOT NULL REFERENCES scenes(scene_id),"
+    "  slot INTEGER NOT NULL,"
+    "  vector BLOB NOT NULL,"
+    "  PRIMARY KEY(scene_id, slot)) WITHOUT ROWID;"
+    "UPDATE meta SET value = '2' WHERE key = 'schema_version';";
+
+// Longest verb vector a stored exemplar may have (the LSTM's is 80-d).
+constexpr std::size_t kMaxExemplarDim = 65536;
 
 // RAII for a prepared statement used once.
 class Statement {
@@ -221,9 +240,9 @@ bool QStore::openExisting(StoredMemory* memory, std::string* problem) {
     *problem = "the meta table has no valid schema_version";
     return false;
   }
-  if (version != static_cast<std::uint64_t>(kQStoreSchemaVersion)) {
-    *problem = "schema version " + std::to_string(version) + " is not the supported version " +
-               std::to_string(kQStoreSchemaVersion);
+  if (version != 1 && version != static_cast<std::uint64_t>(kQStoreSchemaVersion)) {
+    *problem = "schema version " + std::to_string(version) + " is not a supported version (1 or " +
+               std::to_string(kQStoreSchemaVersion) + ")";
     return false;
   }
   if (!parseUnsigned(meta["interactions"], std::numeric_limits<std::uint64_t>::max(), &interactions) ||
@@ -316,12 +335,73 @@ bool QStore::openExisting(StoredMemory* memory, std::string* problem) {
       return false;
     }
   }
+  if (version == 1) {
+    if (!upgradeFrom1(problem)) return false;
+  } else if (!readExemplars(scene_ids, memory, problem)) {
+    return false;
+  }
   std::string error;
   if (!configure(&error)) {
     *problem = error;
     return false;
   }
   column_count_ = static_cast<int>(memory->scenes.size());
+  return true;
+}
+
+bool QStore::upgradeFrom1(std::string* problem) {
+  std::string error;
+  const std::string sql = std::string("BEGIN IMMEDIATE;") + kUpgrade1To2 + "COMMIT;";
+  if (!exec(sql.c_str(), &error)) {
+    exec("ROLLBACK", nullptr);
+    *problem = "cannot upgrade schema version 1 to 2: " + error;
+    return false;
+  }
+  return true;
+}
+
+bool QStore::readExemplars(const std::set<std::int64_t>& scene_ids, StoredMemory* memory, std::string* problem) {
+  Statement read(db_, "SELECT scene_id, slot, vector FROM exemplars ORDER BY scene_id, slot");
+  if (!read.ok()) {
+    *problem = "cannot read the exemplars table: " + lastError();
+    return false;
+  }
+  std::size_t dim = 0;
+  int rc;
+  while ((rc = sqlite3_step(read.get())) == SQLITE_ROW) {
+    ExemplarRow row;
+    row.scene_id = sqlite3_column_int64(read.get(), 0);
+    const sqlite3_int64 slot = sqlite3_column_int64(read.get(), 1);
+    const int bytes = sqlite3_column_bytes(read.get(), 2);
+    const void* blob = sqlite3_column_blob(read.get(), 2);
+    std::ostringstream where;
+    where << "exemplar (scene " << row.scene_id << ", slot " << slot << ")";
+    if (!scene_ids.count(row.scene_id) || slot < 0 || slot > std::numeric_limits<std::uint32_t>::max()) {
+      *problem = where.str() + " belongs to no stored scene or has an invalid slot";
+      return false;
+    }
+    const std::size_t n = static_cast<std::size_t>(std::max(bytes, 0)) / sizeof(float);
+    if (!blob || bytes <= 0 || bytes % static_cast<int>(sizeof(float)) != 0 || n > kMaxExemplarDim ||
+        (dim != 0 && n != dim)) {
+      *problem = where.str() + " has a malformed vector (" + std::to_string(bytes) + " bytes)";
+      return false;
+    }
+    dim = n;
+    row.slot = static_cast<std::uint32_t>(slot);
+    row.vector.resize(n);
+    std::memcpy(row.vector.data(), blob, n * sizeof(float));
+    for (float x : row.vector) {
+      if (!std::isfinite(x)) {
+        *problem = where.str() + " holds a value that is not finite";
+        return false;
+      }
+    }
+    memory->exemplars.push_back(std::move(row));
+  }
+  if (rc != SQLITE_DONE) {
+    *problem = "reading exemplars failed: " + lastError();
+    return false;
+  }
   return true;
 }
 
@@ -341,6 +421,9 @@ bool QStore::prepareStatements(std::string* error) {
        "UPDATE scenes SET interactions = ?2, positives = ?3, negatives = ?4, consecutive_yes = ?5, stable = ?6 "
        "WHERE scene_id = ?1"},
       {&set_meta_, "INSERT OR REPLACE INTO meta(key, value) VALUES(?1, ?2)"},
+      {&upsert_exemplar_,
+       "INSERT INTO exemplars(scene_id, slot, vector) VALUES(?1, ?2, ?3) "
+       "ON CONFLICT(scene_id, slot) DO UPDATE SET vector = excluded.vector"},
   };
   for (auto& s : statements) {
     if (sqlite3_prepare_v2(db_, s.sql, -1, s.stmt, nullptr) != SQLITE_OK) {
@@ -353,7 +436,7 @@ bool QStore::prepareStatements(std::string* error) {
 }
 
 void QStore::finalizeStatements() {
-  for (sqlite3_stmt** stmt : {&upsert_cell_, &delete_cell_, &insert_scene_, &update_scene_, &set_meta_}) {
+  for (sqlite3_stmt** stmt : {&upsert_cell_, &delete_cell_, &insert_scene_, &update_scene_, &set_meta_, &upsert_exemplar_}) {
     sqlite3_finalize(*stmt);
     *stmt = nullptr;
   }
@@ -413,6 +496,14 @@ bool QStore::commit(const MemoryChange& change, std::string* error) {
     if (cell.value != 0.0f) sqlite3_bind_double(stmt, 3, cell.value);
     if (sqlite3_step(stmt) != SQLITE_DONE) return fail("writing a Q value failed");
   }
+  for (const ExemplarRow& row : change.exemplars) {
+    sqlite3_reset(upsert_exemplar_);
+    sqlite3_bind_int64(upsert_exemplar_, 1, row.scene_id);
+    sqlite3_bind_int64(upsert_exemplar_, 2, row.slot);
+    sqlite3_bind_blob(upsert_exemplar_, 3, row.vector.data(), static_cast<int>(row.vector.size() * sizeof(float)),
+                      SQLITE_TRANSIENT);
+    if (sqlite3_step(upsert_exemplar_) != SQLITE_DONE) return fail("writing an exemplar failed");
+  }
   if (!writeCounters(change.counters, error)) {
     exec("ROLLBACK", nullptr);
     return false;
@@ -441,7 +532,8 @@ bool QStore::forgetScene(std::int64_t scene_id, const MemoryCounters& counters, 
   const std::string index = std::to_string(sqlite3_column_int64(column.get(), 0));
   const std::string id = std::to_string(scene_id);
   // Shift later columns down in two steps, so that UNIQUE(column_index) holds at every row update.
-  const std::string sql = "DELETE FROM q_values WHERE scene_id = " + id + ";DELETE FROM scenes WHERE scene_id = " +
+  const std::string sql = "DELETE FROM q_values WHERE scene_id = " + id + ";DELETE FROM exemplars WHERE scene_id = " +
+                          id + ";DELETE FROM scenes WHERE scene_id = " +
                           id + ";UPDATE scenes SET column_index = -column_index WHERE column_index > " + index +
                           ";UPDATE scenes SET column_index = -column_index - 1 WHERE column_index < 0;";
   if (!exec(sql.c_str(), error) || !writeCounters(counters, error) || !exec("COMMIT", error)) {
@@ -465,7 +557,7 @@ bool QStore::eraseAll(const std::string& backup_path, const MemoryCounters& coun
       return false;
     }
   }
-  if (!exec("BEGIN IMMEDIATE; DELETE FROM q_values; DELETE FROM scenes;", error) ||
+  if (!exec("BEGIN IMMEDIATE; DELETE FROM q_values; DELETE FROM exemplars; DELETE FROM scenes;", error) ||
       !writeCounters(counters, error) || !exec("COMMIT", error)) {
     exec("ROLLBACK", nullptr);
     return false;

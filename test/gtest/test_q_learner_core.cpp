@@ -1362,6 +1362,219 @@ TEST(Persistence, AKillBetweenTwoUpdatesLosesAtMostTheUnacknowledgedOne) {
     EXPECT_EQ(reloaded.scenes()[i].positives, replay.scenes()[i].positives);
 }
 
+
+// -------------------------------------------------------------- episodic memory (verb vectors)
+
+// A frame of `scene`'s words carrying a verb vector.
+WordsFrame frameWithVector(const std::string& scene, const std::vector<float>& vector) {
+  WordsFrame frame = frameOf(kScenes.at(scene));
+  frame.verb_vector = vector;
+  return frame;
+}
+
+std::vector<float> axis(std::size_t dim, std::size_t i, float tilt = 0.0f) {
+  std::vector<float> v(dim, 0.0f);
+  v[i] = 1.0f;
+  v[(i + 1) % dim] = tilt;
+  return v;
+}
+
+QLearnerSettings memorySettings() {
+  QLearnerSettings s = testSettings();
+  s.novelty.weight_memory = 1.0f;
+  s.asking.ask_after_frames = 1000;  // labels only, unless a test asks
+  return s;
+}
+
+TEST(EpisodicMemory, AFullSceneReplacesTheExemplarNearestTheNewVector) {
+  std::vector<EpisodicMemory::Vector> list;
+  EpisodicMemory::Vector a = axis(4, 0), b = axis(4, 1), c = axis(4, 0, 0.2f);
+  ASSERT_TRUE(EpisodicMemory::normalise(&c));
+  EXPECT_EQ(EpisodicMemory::add(&list, a, 2), 0u);
+  EXPECT_EQ(EpisodicMemory::add(&list, b, 2), 1u);
+  EXPECT_EQ(EpisodicMemory::add(&list, c, 2), 0u);  // c is nearest a: a goes, b stays
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list[0], c);
+  EXPECT_EQ(list[1], b);
+  EXPECT_EQ(EpisodicMemory::add(&list, a, 0), EpisodicMemory::kNotStored);
+  EpisodicMemory::Vector zero(4, 0.0f), nan = {1.0f, std::nanf(""), 0.0f, 0.0f};
+  EXPECT_FALSE(EpisodicMemory::normalise(&zero));
+  EXPECT_FALSE(EpisodicMemory::normalise(&nan));
+}
+
+TEST(EpisodicMemory, ALabelRemembersItsFramesVectorsAndOnlyUnfamiliarVectorsLookFarFromThem) {
+  QLearnerCore core(memorySettings());
+  openOrFail(&core, "");
+  double now = 0.0;
+  FrameDecision d = feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
+  EXPECT_LT(d.novelty.far_from_memory, 0.0f) << "nothing remembered yet";
+  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  ASSERT_EQ(core.episodes().columns(), 1u);
+  EXPECT_EQ(core.episodes().exemplars(0).size(), static_cast<std::size_t>(kEvidence));
+
+  const FrameDecision same = feed(&core, frameWithVector("wipe_table", axis(8, 0, 0.1f)), 1, &now);
+  const FrameDecision other = feed(&core, frameWithVector("wipe_table", axis(8, 3)), 1, &now);
+  const FrameDecision none = feed(&core, frameOf(kScenes.at("wipe_table")), 1, &now);
+  EXPECT_FLOAT_EQ(same.novelty.far_from_memory, 0.0f);   // cosine distance 0.005 < memory_near
+  EXPECT_FLOAT_EQ(other.novelty.far_from_memory, 1.0f);  // orthogonal: distance 1 > memory_far
+  EXPECT_LT(none.novelty.far_from_memory, 0.0f) << "no vector: the signal is left out";
+  // The same words: the other three signals agree, so the memory alone moves the score.
+  EXPECT_GT(other.novelty.score, same.novelty.score + 0.2f);
+  const NoveltySettings& n = core.settings().novelty;
+  const float three = (n.weight_unknown * none.novelty.unknown_mass + n.weight_low_score * none.novelty.low_score +
+                       n.weight_unstable * none.novelty.instability) /
+                      (n.weight_unknown + n.weight_low_score + n.weight_unstable);
+  EXPECT_NEAR(none.novelty.score, three, 1e-6f) << "without a vector the weight of the memory is left out too";
+
+  // A vector of another length (another LSTM) is not compared and is reported.
+  const FrameDecision longer = feed(&core, frameWithVector("wipe_table", axis(16, 0)), 1, &now);
+  EXPECT_TRUE(longer.verb_vector_mismatch);
+  EXPECT_LT(longer.novelty.far_from_memory, 0.0f);
+}
+
+TEST(EpisodicMemory, AnswersAndTheFollowThroughRememberOnlyForTheConfirmedScene) {
+  QLearnerSettings s = memorySettings();
+  s.follow_through_s = 2.0;
+  s.asking.ask_after_frames = 3;
+  QLearnerCore core(s);
+  openOrFail(&core, "");
+  double now = 0.0;
+  FrameDecision d = feed(&core, frameWithVector("wipe_table", axis(8, 0)), 20, &now);
+  ASSERT_TRUE(d.question.has_value());
+  ASSERT_EQ(d.question->kind, QuestionKind::kNovel);
+  ASSERT_TRUE(core.answer(teacherAnswer(*d.question, "wipe_table"), {}, now).ok);
+  const std::size_t after_answer = core.episodes().exemplars(0).size();
+  EXPECT_EQ(after_answer, 3u) << "the question came after 3 frames: its evidence";
+  feed(&core, frameWithVector("wipe_table", axis(8, 0)), 10, &now);  // follow-through frames
+  feed(&core, frameOf({}), 1, &now);                                 // a gap ends it
+  EXPECT_GT(core.episodes().exemplars(0).size(), after_answer);
+
+  // An unknown answer remembers nothing.
+  QLearnerCore other(s);
+  openOrFail(&other, "");
+  now = 0.0;
+  d = feed(&other, frameWithVector("wipe_table", axis(8, 0)), 20, &now);
+  ASSERT_TRUE(d.question.has_value());
+  HumanAnswer unknown;
+  unknown.question_id = d.question->id;
+  ASSERT_TRUE(other.answer(unknown, {}, now).ok);
+  EXPECT_EQ(other.episodes().size(), 0u);
+}
+
+TEST(EpisodicMemory, TheCapacityBoundsEachScene) {
+  QLearnerSettings s = memorySettings();
+  s.exemplars_per_scene = 3;
+  QLearnerCore core(s);
+  openOrFail(&core, "");
+  double now = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    feed(&core, frameWithVector("wipe_table", axis(8, static_cast<std::size_t>(i))), kEvidence, &now);
+    ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  }
+  EXPECT_EQ(core.episodes().exemplars(0).size(), 3u);
+  s.exemplars_per_scene = 0;  // off: nothing more is stored and nothing is compared
+  core.configure(s);
+  const FrameDecision d = feed(&core, frameWithVector("wipe_table", axis(8, 5)), 1, &now);
+  EXPECT_LT(d.novelty.far_from_memory, 0.0f);
+}
+
+TEST(Validation, BadVerbVectorsAreRefusedAndChangeNothing) {
+  QLearnerCore core(memorySettings());
+  openOrFail(&core, "");
+  FrameDecision d;
+  std::string reason;
+  WordsFrame frame = frameWithVector("wipe_table", {1.0f, std::nanf(""), 0.0f});
+  EXPECT_FALSE(core.observe(frame, 1.0, &d, &reason));
+  EXPECT_NE(reason.find("verb vector"), std::string::npos) << reason;
+  frame.verb_vector = {0.0f, 0.0f, 0.0f};
+  EXPECT_FALSE(core.observe(frame, 1.0, &d, &reason));
+  EXPECT_NE(reason.find("all zeros"), std::string::npos) << reason;
+  EXPECT_TRUE(core.lastWindow().empty()) << "a refused frame changes nothing";
+}
+
+TEST(Persistence, RememberedVectorsSurviveARestartAndGoWithAForgottenScene) {
+  TempDir dir;
+  const std::string path = dir.file("q.sqlite");
+  float far_before = 0.0f;
+  {
+    QLearnerCore core(memorySettings());
+    openOrFail(&core, path);
+    double now = 0.0;
+    feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
+    ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+    feed(&core, frameWithVector("do_nothing", axis(8, 4)), kEvidence, &now);
+    ASSERT_TRUE(core.label("do_nothing", {}, now).ok);
+    far_before = feed(&core, frameWithVector("wipe_table", axis(8, 2, 1.0f)), 1, &now).novelty.far_from_memory;
+  }
+  QLearnerCore core(memorySettings());
+  openOrFail(&core, path);
+  ASSERT_EQ(core.episodes().columns(), 2u);
+  EXPECT_EQ(core.episodes().exemplars(core.column("wipe_table")).size(), static_cast<std::size_t>(kEvidence));
+  EXPECT_EQ(core.episodes().exemplars(core.column("do_nothing")).size(), static_cast<std::size_t>(kEvidence));
+  double now = 10.0;
+  EXPECT_FLOAT_EQ(feed(&core, frameWithVector("wipe_table", axis(8, 2, 1.0f)), 1, &now).novelty.far_from_memory,
+                  far_before);
+  ASSERT_TRUE(core.forget("wipe_table", now).ok);
+  QLearnerCore reopened(memorySettings());
+  openOrFail(&reopened, path);
+  ASSERT_EQ(reopened.episodes().columns(), 1u);
+  EXPECT_EQ(reopened.episodes().size(), static_cast<std::size_t>(kEvidence));
+}
+
+TEST(Persistence, ASchemaVersion1MemoryIsUpgradedInPlaceAndKeepsItsScenes) {
+  TempDir dir;
+  const std::string path = dir.file("q.sqlite");
+  {
+    QLearnerCore core;
+    openOrFail(&core, path);
+    double now = 0.0;
+    labelScene(&core, "wipe_table", &now);
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "DROP TABLE exemplars; UPDATE meta SET value = '1' WHERE key = 'schema_version'",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  QLearnerCore core(memorySettings());
+  OpenReport report;
+  openOrFail(&core, path, &report);
+  EXPECT_FALSE(report.moved_aside) << report.problem;
+  ASSERT_EQ(core.scenes().size(), 1u);
+  double now = 1.0;
+  feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
+  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);  // the upgraded file stores vectors
+  QLearnerCore reopened;
+  openOrFail(&reopened, path, &report);
+  EXPECT_FALSE(report.moved_aside) << report.problem;
+  EXPECT_EQ(reopened.episodes().size(), static_cast<std::size_t>(kEvidence));
+}
+
+TEST(Persistence, AMalformedRememberedVectorMovesTheMemoryAside) {
+  for (const char* sql : {"UPDATE exemplars SET vector = x'0000'", "UPDATE exemplars SET scene_id = 99",
+                          "UPDATE exemplars SET vector = x'0000c07f0000803f'"}) {  // too short; no scene; a NaN
+    TempDir dir;
+    const std::string path = dir.file("q.sqlite");
+    {
+      QLearnerCore core(memorySettings());
+      openOrFail(&core, path);
+      double now = 0.0;
+      feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
+      ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+    }
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+    sqlite3_close(db);
+    QLearnerCore core;
+    OpenReport report;
+    openOrFail(&core, path, &report);
+    EXPECT_TRUE(report.moved_aside) << sql;
+    EXPECT_NE(report.problem.find("exemplar"), std::string::npos) << report.problem;
+    EXPECT_TRUE(fs::exists(report.moved_to)) << sql;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -5,7 +5,7 @@ import pytest
 
 from bala.evaluation.learner import BalaLearner
 from bala.evaluation.metrics import auroc, forgetting, accuracy_matrix
-from bala.evaluation.protocol import ProtocolParams, run_order
+from bala.evaluation.protocol import ProtocolParams, clip_verb_vectors, run_order
 from bala.knowledge.scene_words import SceneWordsParams
 
 SCENE_WORDS = {
@@ -78,9 +78,10 @@ def test_a_continuous_stream_plays_the_verbs_its_lstm_gives(tmp_path):
         def __init__(self):
             self.played = []
 
-        def clip(self, features):
+        def clip_with_vectors(self, features):
             self.played.append(features["clip_id"])
-            return features["verbs"]  # the clip's own verbs: the run must equal the "clips" one
+            # the clip's own verbs and vectors: the run must equal the "clips" one
+            return features["verbs"], clip_verb_vectors(features)
 
     order = ["do_nothing", "wipe_table"]
     interactive = {s: [synthetic_clip(s, 200000 + i) for i in range(4)] for s in order}

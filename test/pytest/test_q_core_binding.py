@@ -8,7 +8,8 @@ from bala import _q_core
 
 CONFIG = os.path.join(os.path.dirname(__file__), "..", "..", "config", "q_learner.yaml")
 NODE_ONLY = {"database_path", "associate_service", "associate_wait", "ask_enabled", "max_pending_calls",
-             "warn_throttle", "words_queue_size", "tick_period", "q_matrix_rate", "q_matrix_rows", "q_matrix_order"}
+             "warn_throttle", "words_queue_size", "tick_period", "q_matrix_rate", "q_matrix_rows", "q_matrix_order",
+             "use_verb_vectors", "verb_vector_max_age"}
 
 
 def config_settings():
@@ -79,3 +80,23 @@ def test_config_documents_every_core_setting_with_its_default():
     assert not missing, "config/q_learner.yaml lacks %s" % missing
     differ = {k: (values[k], defaults[k]) for k in defaults if float(values[k]) != pytest.approx(float(defaults[k]))}
     assert not differ, "config/q_learner.yaml (value, core default) differ: %s" % differ
+
+
+def test_verb_vectors_reach_the_episodic_memory_through_the_binding():
+    learner = _q_core.QLearner({**config_settings(), "ask_after_frames": 1000})
+    near, far = [1.0] + [0.0] * 79, [0.0] * 40 + [1.0] + [0.0] * 39
+    t = 10.0
+    for _ in range(5):
+        t += 0.1
+        belief = learner.observe([1, 2], [1, 1], [1.0, 0.8], t - 0.1, t, t, near)
+    assert belief["far_from_memory"] == -1.0  # nothing remembered yet
+    ok, message = learner.label("wipe_table", now=t)
+    assert ok, message
+    assert learner.exemplars() == [5]
+    t += 0.1
+    assert learner.observe([1, 2], [1, 1], [1.0, 0.8], t - 0.1, t, t, near)["far_from_memory"] == 0.0
+    t += 0.1
+    assert learner.observe([1, 2], [1, 1], [1.0, 0.8], t - 0.1, t, t, far)["far_from_memory"] == 1.0
+    with pytest.raises(ValueError, match="verb vector"):
+        learner.observe([1], [1], [1.0], t, t, t, [float("nan")] * 80)
+    assert learner.observe([1], [1], [1.0], t, t, t + 0.1, [1.0] * 64)["verb_vector_mismatch"]

@@ -69,11 +69,10 @@ def test_the_learner_sees_the_code_states_and_the_graph_only_words(tmp_path, mon
     try:
         vector = np.zeros(80, np.float32)
         vector[1] = 1.0
-        learner.verb_vector = vector
         wipe = learner.graph.lookup(VERB, "wipe")
         assert wipe is not None
         for i in range(10):
-            learner.frame(1.0 + 0.1 * i, ([], [], []), ([wipe], ["wipe"], [0.9]))
+            learner.frame(1.0 + 0.1 * i, ([], [], []), ([wipe], ["wipe"], [0.9]), vector)
         ok, message = learner.q.label("wipe_table", [], 2.0)
         assert ok, message
         events = learner.q.take_events()

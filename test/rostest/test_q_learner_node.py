@@ -17,7 +17,7 @@ import rosnode
 import rospy
 import rostest
 
-from bala.msg import SceneBelief, SceneEvent, SceneWords
+from bala.msg import FeatureVector, SceneBelief, SceneEvent, SceneWords
 from bala.srv import AskHuman, AskHumanResponse, Forget, Label, ListScenes, Reset
 from std_srvs.srv import Trigger
 
@@ -32,15 +32,20 @@ SCENES = {
                    (16, "take", VERB, 1.0), (17, "pick", VERB, 0.7), (24, "call", ASSOCIATED, 0.5)],
 }
 NODE = "/bala/q_learner"
+# lstm_node's 80-d verb vector for each scene: one direction each (the episodic memory's input).
+DIRECTION = {"wipe_table": 0, "do_nothing": 1, "take_phone": 2, "unseen": 3}
 
 
 class Player(threading.Thread):
     """Publishes /bala/words at 10 Hz: the current scene's words with noisy weights, blended
-    over one second into the next scene (like a sliding bag-of-words window)."""
+    over one second into the next scene (like a sliding bag-of-words window), each just after a
+    /bala/verb_vector with the same stamp (the scene's direction, blended alike, plus noise)."""
 
     def __init__(self):
         super().__init__(daemon=True)
         self.pub = rospy.Publisher("/bala/words", SceneWords, queue_size=10)
+        self.vector_pub = rospy.Publisher("/bala/verb_vector", FeatureVector, queue_size=10)
+        self.vector_scene = None  # set: publish this scene's direction whatever is played
         self.lock = threading.Lock()
         self.scene, self.previous, self.blend = "wipe_table", None, 1.0
         self.switched_at = time.monotonic()
@@ -74,6 +79,12 @@ class Player(threading.Thread):
                     words[wid] = (lemma, kind, w)
         msg = SceneWords()
         now = rospy.Time.now()
+        vector = [self.rng.uniform(-0.02, 0.02) for _ in range(80)]
+        with self.lock:
+            override = self.vector_scene
+        for scene, share in ([(override, 1.0)] if override else parts):
+            vector[DIRECTION[scene]] += share
+        self.vector_pub.publish(FeatureVector(header=rospy.Header(stamp=now), model="test", data=vector))
         msg.header.stamp = now
         msg.window_start, msg.window_end = now - rospy.Duration(1.0), now
         ids = sorted(words)
@@ -286,6 +297,27 @@ class TestQLearner(unittest.TestCase):
         decisions = [b.decision for b in self.beliefs.since(time.monotonic() - 1.0)]
         self.assertTrue(decisions)
         self.assertGreaterEqual(decisions.count("do_nothing"), 0.8 * len(decisions), decisions)
+
+    def test_5_verb_vectors_are_remembered_across_the_respawn(self):
+        """The episodic memory: the learned scenes' vectors look familiar after test 4's kill -9,
+        and a vector unlike any answered one (with known words) looks far from memory."""
+        self.player.play("wipe_table")
+        time.sleep(2.5)
+        familiar = [b.far_from_memory for b in self.beliefs.since(time.monotonic() - 1.0)]
+        self.assertTrue(familiar)
+        self.assertTrue(all(0.0 <= f < 0.2 for f in familiar), familiar)
+        self.teacher.hang = True  # a "what is it?" now must not teach the unseen vector
+        with self.player.lock:
+            self.player.vector_scene = "unseen"
+        try:
+            time.sleep(1.0)
+            far = [b.far_from_memory for b in self.beliefs.since(time.monotonic() - 0.5)]
+            self.assertTrue(far)
+            self.assertTrue(all(f > 0.9 for f in far), far)
+        finally:
+            with self.player.lock:
+                self.player.vector_scene = None
+            self.teacher.hang = False
 
 
 if __name__ == "__main__":

@@ -45,8 +45,8 @@ struct AskingSettings {
   int ask_after_frames = 25;        // a trigger must hold this many frames in a row (2.5 s at 10 Hz)
   double cooldown_s = 3.0;          // seconds after a question is resolved before the next
   double unanswered_cooldown_s = 8.0;  // ... after one the human could not answer (UNKNOWN, or expired)
-  int stable_after_yes = 2;         // confident YES answers in a row that make a scene stable
-  float stable_confidence = 0.6f;   // a YES counts toward stability only at or above this score
+  int stable_after_yes = 1;         // confident YES answers in a row that make a scene stable
+  float stable_confidence = 0.5f;   // a YES counts toward stability only at or above this score
   double min_window_s = 0.0;        // the bag-of-words window must span at least this (seconds; 0: any)
   double repeat_cooldown_s = 10.0;  // no "Is this X?" within this of a YES about X while X is on top
   bool same_top_streak = true;      // the streak restarts when the best scene changes

@@ -1,5 +1,5 @@
 // Novelty score: "this window is none of the scenes I know", in [0, 1].
-// Three signals, each in [0, 1], combined as a weighted mean:
+// Four signals, each in [0, 1], combined as a weighted mean:
 //   unknown mass  the share of the window's activation on states that no learned scene
 //                 has weight on (open-set: evidence the learned columns cannot explain),
 //                 blended by unknown_top_weight with the share the best scene has no weight
@@ -13,7 +13,11 @@
 //                 sliding from one known scene to another crosses once (a low rate); noise
 //                 on a known scene does not cross (its lead is a margin). Per-frame score
 //                 jitter is deliberately not counted: word weights are noisy on known scenes
-//                 too, and an early version that counted it flagged them as new.
+//                 too, and an early version that counted it flagged them as new;
+//   far from memory  how far the frame's LSTM verb vector is from every vector the human
+//                 confirmed as a learned scene (EpisodicMemory): 0 up to a cosine distance of
+//                 memory_near, 1 from memory_far, linear between. Left out of the mean (its
+//                 weight too) while there is no vector or nothing remembered.
 #pragma once
 
 #include <deque>
@@ -31,13 +35,18 @@ struct NoveltySettings {
   float weight_low_score = 0.25f;
   float weight_unstable = 0.25f;
   float unknown_top_weight = 0.0f;  // 0: unknown to every scene; 1: unknown to the best scene
+  float weight_memory = 1.0f;       // weight of the verb vector's distance from the episodic memory
+  float memory_near = 0.1f;        // cosine distance (1 - cos) that still counts as remembered
+  float memory_far = 0.3f;         // cosine distance that counts as fully unfamiliar
+  float memory_discount = 0.0f;    // the score is scaled by 1 - memory_discount x (1 - far from memory)
 };
 
 struct NoveltyParts {
   float unknown_mass = 0.0f;
   float low_score = 0.0f;
   float instability = 0.0f;
-  float score = 0.0f;  // the weighted mean of the three
+  float far_from_memory = -1.0f;  // in [0, 1]; -1: no verb vector or nothing remembered
+  float score = 0.0f;  // the weighted mean of the signals present
 };
 
 class NoveltyMonitor {
@@ -45,8 +54,12 @@ class NoveltyMonitor {
   explicit NoveltyMonitor(const NoveltySettings& settings = NoveltySettings()) : settings_(settings) {}
   void configure(const NoveltySettings& settings);
 
-  // Scores one frame and appends its scene scores to the history.
-  NoveltyParts update(const QMatrix& q, const std::vector<ActiveState>& window, const std::vector<float>& scores);
+  // Scores one frame and appends its scene scores to the history. memory_distance: the cosine
+  // distance of the frame's verb vector to the nearest remembered one (< 0: none).
+  NoveltyParts update(const QMatrix& q, const std::vector<ActiveState>& window, const std::vector<float>& scores,
+                      float memory_distance = -1.0f);
+  // memory_distance -> the "far from memory" signal (-1 for a negative distance).
+  float farFromMemory(float memory_distance) const;
   // Forgets the history (after the Q matrix changed: old scores no longer compare).
   void clearHistory() { history_.clear(); }
 

@@ -46,6 +46,10 @@
 // novel frame, or follow_through_s), their mean gets one r = 1 step at learning_rate. The human
 // said the scene is going on now, and its next seconds are more of it: prototypes from a few
 // answers' 5-frame evidence alone are short of examples (README "Follow-through").
+// Episodic memory: every positive reward above also stores the LSTM verb vectors of the frames
+// it rewards (a frame's WordsFrame::verb_vector) as examples of that scene (EpisodicMemory,
+// exemplars_per_scene at most), in the same transaction; the novelty's "far from memory"
+// signal is the distance of each new frame's vector to the nearest of them.
 #pragma once
 
 #include <cstdint>
@@ -57,6 +61,7 @@
 #include <vector>
 
 #include "bala/q_learner/asking_policy.h"
+#include "bala/q_learner/episodic_memory.h"
 #include "bala/q_learner/novelty.h"
 #include "bala/q_learner/q_matrix.h"
 #include "bala/q_learner/q_store.h"
@@ -84,6 +89,7 @@ struct QLearnerSettings {
   double demonstration_s = 5.0;      // frames gathered after "I will demonstrate"
   double follow_through_s = 5.0;     // after a confirmed scene: its next frames, while it stays best, at most this long (0: off)
   std::size_t max_states = 1000000;  // rows of the Q matrix at most (memory bound)
+  std::size_t exemplars_per_scene = 100;  // verb vectors the episodic memory keeps per scene (0: none)
   NoveltySettings novelty;
   AskingSettings asking;
 };
@@ -105,6 +111,7 @@ struct FrameDecision {
   std::string decision;             // "" when none is confident
   float decision_confidence = 0.0f;
   NoveltyParts novelty;
+  bool verb_vector_mismatch = false;  // the frame's verb vector is not the remembered vectors' length: not used
   Waiting waiting = Waiting::kNothing;
   QuestionKind trigger = QuestionKind::kNone;
   std::uint64_t interactions = 0;
@@ -172,6 +179,7 @@ class QLearnerCore {
   std::optional<Question> outstandingQuestion() const;
   const MemoryCounters& counters() const { return counters_; }
   const QMatrix& matrix() const { return q_; }
+  const EpisodicMemory& episodes() const { return episodes_; }
   std::size_t column(const std::string& name) const { return column_of_.at(name); }
   const std::string& path() const { return path_; }
   std::vector<SceneChange> takeEvents();
@@ -181,9 +189,11 @@ class QLearnerCore {
   std::vector<ActiveState> evidence() const;
 
  private:
+  using Vectors = std::vector<EpisodicMemory::Vector>;
   struct Pending {  // an outstanding question
     Question question;
     std::vector<ActiveState> window;
+    Vectors vectors;  // the verb vectors of the window's frames (the evidence)
     std::vector<float> scores;
     double deadline_s = 0.0;
   };
@@ -192,12 +202,17 @@ class QLearnerCore {
     double until_s = 0.0;
     std::unordered_map<std::uint32_t, double> activation_sum;
     int frames = 0;
-    void add(const std::vector<ActiveState>& window);
+    Vectors vectors;  // the frames' unit verb vectors (those that had one)
+    void add(const std::vector<ActiveState>& window, const EpisodicMemory::Vector& vector);
     std::vector<ActiveState> mean() const;  // the mean window, by state id
   };
   class ChangeBuilder;
 
   std::vector<ActiveState> buildWindow(const WordsFrame& frame) const;
+  // The frame's verb vector at unit length, or empty (none, or not the remembered vectors' length).
+  EpisodicMemory::Vector unitVerbVector(const WordsFrame& frame) const;
+  // The unit verb vectors of the last evidence_frames frames (those that had one).
+  Vectors evidenceVectors() const;
   bool commit(const MemoryChange& change, std::string* error);
   void learnNamed(ChangeBuilder* change, const std::string& name, const std::vector<ActiveState>& window,
                   const TransferPriors& priors, bool correction, std::size_t* column_out);
@@ -227,6 +242,8 @@ class QLearnerCore {
   std::optional<GatheredFrames> demonstration_;
   std::optional<GatheredFrames> follow_;  // frames after a YES or a named answer, gathered while the scene stays best
   std::deque<std::vector<ActiveState>> recent_;  // the last evidence_frames windows
+  std::deque<EpisodicMemory::Vector> recent_vectors_;  // their unit verb vectors (empty: none)
+  EpisodicMemory episodes_;
   std::deque<std::vector<float>> score_history_;  // the last score_frames frames' raw scores
   std::string last_decision_;
   std::vector<SceneChange> events_;

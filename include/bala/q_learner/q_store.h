@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,8 @@ struct sqlite3_stmt;
 
 namespace bala {
 
-constexpr int kQStoreSchemaVersion = 1;
+// 2 added the episodic memory (table exemplars); a version-1 file is upgraded in place when opened.
+constexpr int kQStoreSchemaVersion = 2;
 
 struct SceneRecord {
   std::int64_t scene_id = 0;          // stable database key, never reused
@@ -30,6 +32,13 @@ struct QCell {
   float value = 0.0f;  // in [0, 1]; 0 deletes the cell (rows are sparse)
 };
 
+// One remembered verb vector of a scene (EpisodicMemory), at a slot of that scene's list.
+struct ExemplarRow {
+  std::int64_t scene_id = 0;
+  std::uint32_t slot = 0;
+  std::vector<float> vector;  // unit length
+};
+
 // Counters kept in the meta table.
 struct MemoryCounters {
   std::uint64_t interactions = 0;     // questions answered YES or NO since the memory was created
@@ -42,15 +51,18 @@ struct MemoryCounters {
 struct StoredMemory {
   std::vector<SceneRecord> scenes;  // in column order
   std::vector<QCell> cells;
+  std::vector<ExemplarRow> exemplars;  // by scene, in slot order
   MemoryCounters counters;
 };
 
 // One update, written in one transaction: new scenes appended as columns (in order),
-// counters of existing scenes replaced, cells upserted (or deleted when 0), meta counters set.
+// counters of existing scenes replaced, cells upserted (or deleted when 0), exemplars
+// upserted at their slots, meta counters set.
 struct MemoryChange {
   std::vector<SceneRecord> new_scenes;
   std::vector<SceneRecord> changed_scenes;
   std::vector<QCell> cells;
+  std::vector<ExemplarRow> exemplars;
   MemoryCounters counters;
 };
 
@@ -88,6 +100,8 @@ class QStore {
   bool exec(const char* sql, std::string* error);
   bool openExisting(StoredMemory* memory, std::string* problem);
   bool createFresh(std::string* error);
+  bool upgradeFrom1(std::string* problem);
+  bool readExemplars(const std::set<std::int64_t>& scene_ids, StoredMemory* memory, std::string* problem);
   bool configure(std::string* error);
   bool writeCounters(const MemoryCounters& counters, std::string* error);
   bool prepareStatements(std::string* error);
@@ -101,6 +115,7 @@ class QStore {
   sqlite3_stmt* insert_scene_ = nullptr;
   sqlite3_stmt* update_scene_ = nullptr;
   sqlite3_stmt* set_meta_ = nullptr;
+  sqlite3_stmt* upsert_exemplar_ = nullptr;
   int column_count_ = 0;  // scenes in the database, for the column index of new ones
 };
 

@@ -21,14 +21,18 @@ struct WordsFrame {
   std::vector<float> weights;       // activation in [0, 1]
   double window_start_s = 0.0;
   double window_end_s = 0.0;
+  std::vector<float> verb_vector;   // the LSTM verb vector of the newest frame (empty: none came)
 };
+
+constexpr std::size_t kMaxVerbVectorLength = 65536;
 
 constexpr std::uint8_t kKindNoun = 0;
 constexpr std::uint8_t kKindVerb = 1;
 constexpr std::uint8_t kKindAssociated = 2;
 
 // Parallel arrays of equal length, kinds known, weights finite and in [0, 1], stamps finite
-// and ordered (window_start <= window_end).
+// and ordered (window_start <= window_end), a verb vector (if any) finite, not all zero and at
+// most kMaxVerbVectorLength long.
 bool validateWordsFrame(const WordsFrame& frame, std::string* reason);
 
 // Transfer priors for a new scene: (state id, weight) with weight finite and in [0, 1].

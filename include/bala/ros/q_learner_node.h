@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <future>
 #include <mutex>
 #include <string>
@@ -12,6 +13,7 @@
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 
+#include "bala/FeatureVector.h"
 #include "bala/Forget.h"
 #include "bala/Label.h"
 #include "bala/ListScenes.h"
@@ -31,6 +33,10 @@ class QLearnerNode {
 
  private:
   void wordsCallback(const SceneWords::ConstPtr& msg);
+  void verbVectorCallback(const FeatureVector::ConstPtr& msg);
+  // The verb vector of the frame the words are stamped with (lstm_node publishes both from one
+  // frame): the newest one not after the stamp and at most verb_vector_max_age older; else empty.
+  std::vector<float> verbVectorFor(const ros::Time& stamp) const;
   void tickCallback(const ros::TimerEvent&);
   void qMatrixCallback(const ros::TimerEvent&);  // QMatrixView on q_matrix_view, only while subscribed
   bool labelService(Label::Request& req, Label::Response& res);
@@ -52,7 +58,9 @@ class QLearnerNode {
   void reapFinishedCalls();
 
   ros::NodeHandle nh_, pnh_;
-  ros::Subscriber words_sub_;
+  ros::Subscriber words_sub_, verb_vector_sub_;
+  std::deque<std::pair<ros::Time, std::vector<float>>> verb_vectors_;  // the latest few, oldest first
+  double verb_vector_max_age_s_ = 0.5;
   ros::Publisher belief_pub_, events_pub_;
   ros::ServiceServer label_srv_, forget_srv_, list_srv_, save_srv_, reset_srv_;
   ros::Timer tick_timer_;

@@ -107,10 +107,15 @@ class ContinuousVerbs:
         self.baseline = None   # running mean of the projections so far
         self.tail = None       # the last window - 1 (baselined) projections
 
-    @torch.no_grad()
     def clip(self, features):
         """One clip's features (FeatureExtractor.clip) -> its per-frame verb candidates (None while
         the stream holds less than a window), advancing the stream past the clip."""
+        return self.clip_with_vectors(features)[0]
+
+    @torch.no_grad()
+    def clip_with_vectors(self, features):
+        """As clip(), and the per-frame verb vectors (float32 [80] arrays, None where there are no
+        candidates) -> (candidates, vectors)."""
         nouns = torch.from_numpy(np.asarray(features["cnn"], np.float32))
         restarts = {t for t in range(len(nouns)) if self.settle is not None and self.settle.update(nouns[t])}
         projections, self.baseline = self.recurrence.continue_baseline(self.recurrence.project(nouns), self.baseline,
@@ -118,7 +123,9 @@ class ContinuousVerbs:
         sequence = projections if self.tail is None else torch.cat([self.tail, projections])
         self.tail = sequence[-(self.window - 1):].clone() if self.window > 1 else sequence[:0].clone()
         rows = [None] * len(features["cnn"])
+        per_frame = [None] * len(rows)
         vectors = self.recurrence.recur_windows(sequence, self.window)
         if len(vectors):
             rows[len(rows) - len(vectors):] = top_candidates(self.verbs, vectors, self.top_k, self.ranking)
-        return rows
+            per_frame[len(rows) - len(vectors):] = list(vectors.numpy())
+        return rows, per_frame

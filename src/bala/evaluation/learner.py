@@ -36,14 +36,17 @@ class BalaLearner:
     def close(self):
         self.graph.close()
 
-    def frame(self, stamp, nouns, verbs):
+    def frame(self, stamp, nouns, verbs, verb_vector=None):
         """One frame's candidates ((ids, words, confidences) per kind; verbs None before the
-        LSTM window fills) -> the learner's belief dicts (usually one)."""
+        LSTM window fills) and its verb vector (None before the window fills) -> the learner's
+        belief dicts (usually one). The vector goes with the frame's words, as q_learner pairs
+        /bala/verb_vector with /bala/words by stamp."""
         beliefs = []
+        vector = [] if verb_vector is None else [float(v) for v in verb_vector]
         for out in self.scene_words(stamp, nouns, verbs):
             entries = out.entries
             belief = self.q.observe([e.id for e in entries], [e.kind for e in entries], [e.weight for e in entries],
-                                    out.window_start / NS, out.window_end / NS, out.stamp / NS)
+                                    out.window_start / NS, out.window_end / NS, out.stamp / NS, vector)
             beliefs.append(belief)
         self._sync_events()
         return beliefs

@@ -38,7 +38,7 @@ def extract(bag_path, models, cache_dir):
     (stamp, noun candidates, verb candidates or None) and the ground truth, cached."""
     key = hashlib.sha256("|".join([os.path.abspath(bag_path), str(os.path.getsize(bag_path)), models.id("cnn"),
                                    models.id("lstm"), models.id("nouns"), models.id("verbs"),
-                                   "settle %r" % sorted(SETTLE_DEFAULTS.items())]).encode()).hexdigest()[:16]
+                                   "settle %r" % sorted(SETTLE_DEFAULTS.items()), "verb vectors"]).encode()).hexdigest()[:16]
     path = os.path.join(cache_dir, "%s-%s.json" % (os.path.basename(bag_path), key))
     if os.path.exists(path):
         with open(path) as f:
@@ -57,7 +57,8 @@ def extract(bag_path, models, cache_dir):
                 vector, ids, words, confidences = nouns.process(rgb)
                 verb = verbs.push(stamp, vector)
             frames.append((stamp, (list(ids), list(words), [float(c) for c in confidences]),
-                           None if verb is None else (list(verb[1]), list(verb[2]), [float(c) for c in verb[3]])))
+                           None if verb is None else (list(verb[1]), list(verb[2]), [float(c) for c in verb[3]]),
+                           None if verb is None else [float(v) for v in verb[0]]))
             if len(frames) % 200 == 0:
                 print("  %s: %d frames" % (os.path.basename(bag_path), len(frames)), file=sys.stderr)
     frames.sort(key=lambda f: f[0])
@@ -84,7 +85,7 @@ def replay(data, graph_db, workdir, q_settings, verbose=False, words_params=None
     flags = NewSceneFlags(NOVELTY_FLAG)
     first_seen = {}         # scene -> stamp of its first non-walk truth
     try:
-        for stamp, nouns, verbs in data["frames"]:
+        for stamp, nouns, verbs, verb_vector in data["frames"]:
             while ti < len(truth) and truth[ti][0] <= stamp:
                 s, scene, clip_id, phase = truth[ti]
                 history.add(s, scene, clip_id, phase)
@@ -107,7 +108,7 @@ def replay(data, graph_db, workdir, q_settings, verbose=False, words_params=None
                         at[2] if at else "-", ANSWER_NAMES[reply.answer], reply.scene_name))
             pending = keep
             known_before = set(learner.scenes())
-            for belief in learner.frame(stamp, nouns, verbs):
+            for belief in learner.frame(stamp, nouns, verbs, verb_vector):
                 tracker.on_belief(stamp, belief["scenes"], belief["confidences"], belief["novelty"], belief["decision"])
                 now = history.at(stamp)
                 if now:

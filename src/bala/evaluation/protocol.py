@@ -65,6 +65,15 @@ def teacher_question(q):
     return Question(q["id"], q["stamp"], q["text"], q["proposed_scene"], tuple(q["candidates"]))
 
 
+def clip_verb_vectors(clip):
+    """A clip's cached per-frame verb vectors (features.FeatureExtractor: NaN rows before the
+    window fills) -> a list with None for those frames."""
+    rows = clip.get("lstm")
+    if rows is None:
+        return [None] * clip["frames"]
+    return [None if np.isnan(row).any() else row for row in np.asarray(rows, np.float32)]
+
+
 class StreamPlayer:
     """Plays clips into a learner and answers its questions with a cooperator."""
 
@@ -83,11 +92,14 @@ class StreamPlayer:
         dt = 1.0 / self.params.rate_hz
         start = self.t
         scenes_rows, novelty, asked = [], [], []
-        verbs = self.verbs.clip(clip) if self.verbs is not None else clip["verbs"]
+        if self.verbs is not None:
+            verbs, vectors = self.verbs.clip_with_vectors(clip)
+        else:
+            verbs, vectors = clip["verbs"], clip_verb_vectors(clip)
         for i in range(clip["frames"]):
             self.t = start + i * dt
             self._deliver(learning)
-            for belief in self.learner.frame(self.t, clip["nouns"][i], verbs[i]):
+            for belief in self.learner.frame(self.t, clip["nouns"][i], verbs[i], vectors[i]):
                 q = belief["question"]
                 if q is not None:
                     asked.append(q)

@@ -9,7 +9,6 @@ import numpy as np
 import torch
 
 from bala.evaluation import learner as learner_module
-from bala.evaluation import protocol
 from bala.knowledge.scene_words import Entry
 from bala.knowledge.store import VERB
 from bala.perception import lstm as lstm_module
@@ -56,10 +55,10 @@ def code_states(vector, mean, centres, top, factor):
 def install(mean, centres, top, factor):
     """Makes the evaluation's BALA learner see the code states, for this process only: the
     learner class of bala.evaluation.learner (scripts/evaluate's cli takes it from there when it
-    runs) and the stream player, which hands each frame's verb vector to the learner."""
+    runs), which the stream player hands each frame's verb vector."""
 
     class CodeStateLearner(learner_module.BalaLearner):
-        verb_vector = None  # the frame's 80-d verb vector, set by the stream player below
+        verb_vector = None  # the frame's 80-d verb vector (frame() sets it)
 
         def __init__(self, *args, **kwargs):
             super().__init__(*args, **kwargs)
@@ -70,25 +69,15 @@ def install(mean, centres, top, factor):
                 apply_scene_event(kind, scene, [i for i, _ in kept], [w for _, w in kept])
             self.words.apply_scene_event = words_only
 
+        def frame(self, stamp, nouns, verbs, verb_vector=None):
+            self.verb_vector = None if verb_vector is None else np.asarray(verb_vector, np.float32)
+            return super().frame(stamp, nouns, verbs, verb_vector)
+
         def scene_words(self, stamp, nouns, verbs):
+            if self.verb_vector is None:
+                return super().scene_words(stamp, nouns, verbs)
             codes = [Entry(i, "code:%d" % (i - CODE_ID_BASE), VERB, w, None)
                      for i, w in code_states(self.verb_vector, mean, centres, top, factor)]
             return [out._replace(entries=out.entries + codes) for out in super().scene_words(stamp, nouns, verbs)]
 
-    play = protocol.StreamPlayer.play
-
-    def play_with_vectors(player, clip, learning=True):
-        frame = player.learner.frame
-        rows = iter(clip["lstm"])
-
-        def frame_with_vector(stamp, nouns, verbs):
-            player.learner.verb_vector = np.asarray(next(rows), np.float32)
-            return frame(stamp, nouns, verbs)
-        player.learner.frame = frame_with_vector
-        try:
-            return play(player, clip, learning)
-        finally:
-            player.learner.frame = frame
-
     learner_module.BalaLearner = CodeStateLearner  # cli.main imports it from the module when it runs
-    protocol.StreamPlayer.play = play_with_vectors
