@@ -14,6 +14,10 @@ max_states: 1000000
 # full a new vector replaces the stored one nearest to it. 0: no memory (and no "far from
 # memory" novelty). Vectors. Default: 100.
 exemplars_per_scene: 100
+# Frames before a question whose verb vectors its answer stores (at least evidence_frames of
+# them). 25, the trigger's whole streak, measured: Acc22 0.864 -> 0.855 on the tuning clips and
+# no live change (README "Episodic memory"). Frames. Default: 5.
+memory_frames: 5
 
 # --- window: activation of a state = its SceneWords weight x the factor of its kind
 # Factor of NOUN states (from the CNN's bag of words), dimensionless. 0 leaves nouns out of the
@@ -126,6 +130,13 @@ repeat_cooldown: 10.0
 # the fewer phase-1 answers left wipe_table weaker, and one run's take_phone phase ran out of
 # time, so it is off (README "Asking on a live stream"). Default: false.
 repeat_cooldown_novel: false
+# true: an answer naming a learned scene X breaks X's run of YES answers (and its stability) only
+# when the question confidently proposed another scene (it scored >= stable_confidence); an
+# unsure proposal or "what is it?" claimed nothing about X. false: whenever X is named as the
+# correction of a question (the rule until 2026-12-22). Tuning clips, 22 scenes, 5 orders: Acc22
+# 0.858 -> 0.864, Cost22 2.9 -> 2.8; live replays: later questions about learned scenes 1.0 -> 0.4
+# a run (README "Episodic memory"). Default: true.
+miss_needs_confident_proposal: true
 # Confident YES answers in a row that make a scene stable (no more confirmation questions).
 # 2 until 2026-12-22; with the episodic memory 1 (and stable_confidence 0.5) costs the 22 tuning
 # scenes nothing (Acc22 0.858 against 0.858 with 2) and removes most live confirmations (README

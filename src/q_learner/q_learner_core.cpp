@@ -270,10 +270,11 @@ EpisodicMemory::Vector QLearnerCore::unitVerbVector(const WordsFrame& frame) con
   return unit;
 }
 
-QLearnerCore::Vectors QLearnerCore::evidenceVectors() const {
+QLearnerCore::Vectors QLearnerCore::recentVectors(int frames) const {
   Vectors out;
-  for (const EpisodicMemory::Vector& v : recent_vectors_)
-    if (!v.empty()) out.push_back(v);
+  const std::size_t n = std::min(recent_vectors_.size(), static_cast<std::size_t>(std::max(0, frames)));
+  for (std::size_t i = recent_vectors_.size() - n; i < recent_vectors_.size(); ++i)
+    if (!recent_vectors_[i].empty()) out.push_back(recent_vectors_[i]);
   return out;
 }
 
@@ -345,7 +346,8 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   recent_.push_back(window);
   recent_vectors_.push_back(unit);
   while (static_cast<int>(recent_.size()) > std::max(1, settings_.evidence_frames)) recent_.pop_front();
-  while (recent_vectors_.size() > recent_.size()) recent_vectors_.pop_front();
+  while (static_cast<int>(recent_vectors_.size()) > std::max({1, settings_.evidence_frames, settings_.memory_frames}))
+    recent_vectors_.pop_front();
 
   if (demonstration_) {
     demonstration_->add(window, unit);
@@ -384,7 +386,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
     pending.question = makeQuestion(decision.trigger, top, scores, now_s);
     pending.question.stamp_s = frame.window_end_s;  // the teacher answers about this frame
     pending.window = evidence();
-    pending.vectors = evidenceVectors();
+    pending.vectors = recentVectors(std::max(settings_.evidence_frames, settings_.memory_frames));
     pending.scores = scores;
     pending.deadline_s = now_s + settings_.question_timeout_s + settings_.answer_grace_s;
     out->question = pending.question;
@@ -560,7 +562,12 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
   if (!name.empty()) {
     const bool known = change.has(name);
     std::size_t column = 0;
-    learnNamed(&change, name, pending.window, priors, known, &column);
+    // Named as the correction of a question: X was missed. Unless miss_needs_confident_proposal
+    // asks for more: a wrong confident proposal (an unsure one, or "what is it?", claims nothing).
+    bool missed = known;
+    if (missed && settings_.asking.miss_needs_confident_proposal)
+      missed = !proposed.empty() && pending.scores[column_of_.at(proposed)] >= settings_.asking.stable_confidence;
+    learnNamed(&change, name, pending.window, priors, missed, &column);
     ++change.record(column).interactions;
     positive_scene = name;
     message << (message.tellp() > 0 ? "; " : "") << (known ? "reinforced '" : "learned new scene '") << name << "'";
@@ -606,7 +613,7 @@ Outcome QLearnerCore::label(const std::string& name, const TransferPriors& prior
   ChangeBuilder change(*this);
   const bool known = change.has(name);
   learnNamed(&change, name, window, priors, known && last_decision_ != name, nullptr);
-  change.remember(change.columnOf(name), evidenceVectors());
+  change.remember(change.columnOf(name), recentVectors(settings_.evidence_frames));
   ++change.counters.labels;
   std::string error;
   if (!commit(change.build(), &error)) return refuse("label not applied: the memory could not be saved: " + error);

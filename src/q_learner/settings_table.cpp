@@ -47,6 +47,7 @@ const std::map<std::string, Entry>& table() {
       {"follow_through", field(&QLearnerSettings::follow_through_s, 0.0)},
       {"max_states", field(&QLearnerSettings::max_states, 1.0)},
       {"exemplars_per_scene", field(&QLearnerSettings::exemplars_per_scene, 0.0)},
+      {"memory_frames", field(&QLearnerSettings::memory_frames, 1.0)},
       {"novelty_weight_memory", nested(&QLearnerSettings::novelty, &NoveltySettings::weight_memory, 0.0)},
       {"memory_near", nested(&QLearnerSettings::novelty, &NoveltySettings::memory_near, 0.0)},
       {"memory_far", nested(&QLearnerSettings::novelty, &NoveltySettings::memory_far, 0.0)},
@@ -69,6 +70,7 @@ const std::map<std::string, Entry>& table() {
       {"stable_confidence", nested(&QLearnerSettings::asking, &AskingSettings::stable_confidence, 0.0)},
       {"same_top_streak", nested(&QLearnerSettings::asking, &AskingSettings::same_top_streak, 0.0)},
       {"repeat_cooldown_novel", nested(&QLearnerSettings::asking, &AskingSettings::repeat_cooldown_novel, 0.0)},
+      {"miss_needs_confident_proposal", nested(&QLearnerSettings::asking, &AskingSettings::miss_needs_confident_proposal, 0.0)},
       {"min_window", nested(&QLearnerSettings::asking, &AskingSettings::min_window_s, 0.0)},
   };
   return entries;

@@ -1000,6 +1000,41 @@ TEST(AskingPolicy, TriggersFollowTheThresholds) {
   EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "no scenes and not novel";
 }
 
+// A "what is it?" whose answer names a stable scene X leaves X stable (the learner claimed nothing
+// about X); with miss_needs_confident_proposal false (the rule until 2026-12-22) it breaks X's run.
+TEST(AskingPolicy, ANoveltyQuestionNamingAStableSceneKeepsItStableUnlessEveryMissCounts) {
+  for (const bool confident_only : {true, false}) {
+    QLearnerSettings s = testSettings();
+    s.asking.miss_needs_confident_proposal = confident_only;
+    QLearnerCore core(s);
+    openOrFail(&core, "");
+    double now = 0.0;
+    labelScene(&core, "wipe_table", &now);
+    labelScene(&core, "do_nothing", &now);
+    now += 15.0;  // a question asked while do_nothing was new has expired ...
+    core.tick(now);
+    now += 10.0;  // ... and its unanswered cool-down has passed
+    FrameDecision d = feed(&core, frameOf(kScenes.at("wipe_table")), 40, &now);
+    ASSERT_TRUE(d.question.has_value()) << "decision '" << d.decision << "' trigger " << questionKindName(d.trigger)
+                                        << " waiting " << static_cast<int>(d.waiting) << " novelty " << d.novelty.score
+                                        << " conf " << (d.confidences.empty() ? -1.f : d.confidences[0]);
+    ASSERT_EQ(d.question->proposed_scene, "wipe_table");
+    ASSERT_TRUE(core.answer(teacherAnswer(*d.question, "wipe_table"), {}, now).ok);
+    auto stable = [&](const std::string& name) {
+      for (const SceneSummary& scene : core.scenes())
+        if (scene.name == name) return scene.stable;
+      return false;
+    };
+    ASSERT_TRUE(stable("wipe_table")) << "one confident YES (stable_after_yes 1)";
+    now += 15.0;
+    d = feed(&core, frameOf(kScenes.at("open_door")), 40, &now);  // words no scene knows
+    ASSERT_TRUE(d.question.has_value());
+    ASSERT_EQ(d.question->kind, QuestionKind::kNovel);
+    ASSERT_TRUE(core.answer(teacherAnswer(*d.question, "wipe_table"), {}, now).ok);
+    EXPECT_EQ(stable("wipe_table"), confident_only);
+  }
+}
+
 TEST(AskingPolicy, StoppingRuleNeedsConsecutiveConfidentYes) {
   AskingSettings s;
   s.stable_after_yes = 2;

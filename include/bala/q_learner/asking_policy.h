@@ -51,6 +51,9 @@ struct AskingSettings {
   double repeat_cooldown_s = 10.0;  // no "Is this X?" within this of a YES about X while X is on top
   bool same_top_streak = true;      // the streak restarts when the best scene changes
   bool repeat_cooldown_novel = false;  // the repeat cool-down also holds back "this looks new (closest: X)", and starts when the human names X
+  // true: an answer naming a known X breaks X's run only when the question confidently proposed
+  // another scene (score >= stable_confidence); false: whenever X is named as a correction
+  bool miss_needs_confident_proposal = true;
 };
 
 // One frame as the policy sees it.

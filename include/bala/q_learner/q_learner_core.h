@@ -90,6 +90,7 @@ struct QLearnerSettings {
   double follow_through_s = 5.0;     // after a confirmed scene: its next frames, while it stays best, at most this long (0: off)
   std::size_t max_states = 1000000;  // rows of the Q matrix at most (memory bound)
   std::size_t exemplars_per_scene = 100;  // verb vectors the episodic memory keeps per scene (0: none)
+  int memory_frames = 5;  // frames before a question whose verb vectors its answer stores (at least evidence_frames' worth)
   NoveltySettings novelty;
   AskingSettings asking;
 };
@@ -211,8 +212,8 @@ class QLearnerCore {
   std::vector<ActiveState> buildWindow(const WordsFrame& frame) const;
   // The frame's verb vector at unit length, or empty (none, or not the remembered vectors' length).
   EpisodicMemory::Vector unitVerbVector(const WordsFrame& frame) const;
-  // The unit verb vectors of the last evidence_frames frames (those that had one).
-  Vectors evidenceVectors() const;
+  // The unit verb vectors of the last `frames` frames (those that had one).
+  Vectors recentVectors(int frames) const;
   bool commit(const MemoryChange& change, std::string* error);
   void learnNamed(ChangeBuilder* change, const std::string& name, const std::vector<ActiveState>& window,
                   const TransferPriors& priors, bool correction, std::size_t* column_out);
@@ -242,7 +243,7 @@ class QLearnerCore {
   std::optional<GatheredFrames> demonstration_;
   std::optional<GatheredFrames> follow_;  // frames after a YES or a named answer, gathered while the scene stays best
   std::deque<std::vector<ActiveState>> recent_;  // the last evidence_frames windows
-  std::deque<EpisodicMemory::Vector> recent_vectors_;  // their unit verb vectors (empty: none)
+  std::deque<EpisodicMemory::Vector> recent_vectors_;  // unit verb vectors of the last max(evidence_frames, memory_frames) frames (empty: none)
   EpisodicMemory episodes_;
   std::deque<std::vector<float>> score_history_;  // the last score_frames frames' raw scores
   std::string last_decision_;
