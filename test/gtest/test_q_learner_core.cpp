@@ -1283,6 +1283,14 @@ TEST(Persistence, AGarbageFileIsMovedAsideNeverOverwritten) {
   EXPECT_TRUE(core.label("wipe_table", {}, now).ok) << "the fresh database works";
 }
 
+// Runs sql on the database file at path (a tampering, or an old schema), outside any learner.
+void execSql(const std::string& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+  sqlite3_close(db);
+}
+
 TEST(Persistence, InconsistentDatabasesAreMovedAside) {
   const std::vector<std::string> tamperings = {
       "UPDATE q_values SET value = 2.0",                    // Q value outside [0, 1]
@@ -1300,10 +1308,7 @@ TEST(Persistence, InconsistentDatabasesAreMovedAside) {
       double now = 0.0;
       labelScene(&core, "wipe_table", &now);
     }
-    sqlite3* db = nullptr;
-    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sql;
-    sqlite3_close(db);
+    execSql(path, sql);
     QLearnerCore core;
     OpenReport report;
     openOrFail(&core, path, &report);
@@ -1565,12 +1570,7 @@ TEST(Persistence, ASchemaVersion1MemoryIsUpgradedInPlaceAndKeepsItsScenes) {
     double now = 0.0;
     labelScene(&core, "wipe_table", &now);
   }
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db, "DROP TABLE exemplars; UPDATE meta SET value = '1' WHERE key = 'schema_version'",
-                         nullptr, nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(db);
+  execSql(path, "DROP TABLE exemplars; UPDATE meta SET value = '1' WHERE key = 'schema_version'");
   QLearnerCore core(memorySettings());
   OpenReport report;
   openOrFail(&core, path, &report);
@@ -1597,10 +1597,7 @@ TEST(Persistence, AMalformedRememberedVectorMovesTheMemoryAside) {
       feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
       ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
     }
-    sqlite3* db = nullptr;
-    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
-    sqlite3_close(db);
+    execSql(path, sql);
     QLearnerCore core;
     OpenReport report;
     openOrFail(&core, path, &report);

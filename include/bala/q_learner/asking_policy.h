@@ -108,8 +108,10 @@ class AskingPolicy {
   // stable_after_yes; a YES below it neither counts nor breaks the run). A NO to a confident
   // proposal (score >= stable_confidence) breaks the run and the stability: stability claims
   // that confident recognitions are right. A NO to an unsure proposal (a new scene that looks
-  // a bit like X) only pushes X down. Being named as the correction of another proposal means
-  // the scene was missed: that breaks its run too (recordMiss).
+  // a bit like X) only pushes X down. Being named as the correction of a confident proposal of
+  // another scene means X was missed: that breaks its run too (recordMiss); with
+  // miss_needs_confident_proposal false, so does being named after an unsure proposal or "what
+  // is it?".
   void recordYes(SceneRecord* scene, float score_when_asked) const;
   void recordNo(SceneRecord* scene, float score_when_asked) const;
   void recordMiss(SceneRecord* scene) const;
