@@ -137,6 +137,11 @@ repeat_cooldown_novel: false
 # 0.858 -> 0.864, Cost22 2.9 -> 2.8; live replays: later questions about learned scenes 1.0 -> 0.4
 # a run (README "Episodic memory"). Default: true.
 miss_needs_confident_proposal: true
+# true: an answer naming a learned scene X, when it is not a miss (above), counts as a YES toward
+# X's stability if X scored at least stable_confidence when asked ("This looks new to me
+# (closest: X)" answered "X": the human confirmed it and the learner had it high). Tuning clips:
+# Acc22 0.864 -> 0.873, forgetting 0.051 -> 0.038 (README "Episodic memory"). Default: true.
+named_counts_as_yes: true
 # Confident YES answers in a row that make a scene stable (no more confirmation questions).
 # 2 until 2026-12-22; with the episodic memory 1 (and stable_confidence 0.5) costs the 22 tuning
 # scenes nothing (Acc22 0.858 against 0.858 with 2) and removes most live confirmations (README

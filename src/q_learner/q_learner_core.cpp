@@ -568,6 +568,8 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
     if (missed && settings_.asking.miss_needs_confident_proposal)
       missed = !proposed.empty() && pending.scores[column_of_.at(proposed)] >= settings_.asking.stable_confidence;
     learnNamed(&change, name, pending.window, priors, missed, &column);
+    if (known && !missed && settings_.asking.named_counts_as_yes)
+      policy_.recordYes(&change.record(column), pending.scores[column_of_.at(name)]);
     ++change.record(column).interactions;
     positive_scene = name;
     message << (message.tellp() > 0 ? "; " : "") << (known ? "reinforced '" : "learned new scene '") << name << "'";

@@ -1518,6 +1518,29 @@ TEST(EpisodicMemory, TheCapacityBoundsEachScene) {
   EXPECT_LT(d.novelty.far_from_memory, 0.0f);
 }
 
+TEST(EpisodicMemory, NamingTheClosestSceneOfANoveltyQuestionCountsAsAYesWhenItScoredHigh) {
+  for (const bool counts : {true, false}) {
+    QLearnerSettings s = memorySettings();
+    s.asking.ask_after_frames = 3;
+    s.asking.named_counts_as_yes = counts;
+    QLearnerCore core(s);
+    openOrFail(&core, "");
+    double now = 0.0;
+    feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
+    ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+    now += 15.0;
+    core.tick(now);
+    now += 10.0;
+    // The learned words with a vector unlike the remembered ones: it looks new, wipe_table scores high.
+    const FrameDecision d = feed(&core, frameWithVector("wipe_table", axis(8, 3)), 20, &now);
+    ASSERT_TRUE(d.question.has_value());
+    ASSERT_EQ(d.question->kind, QuestionKind::kNovel);
+    ASSERT_GE(d.confidences.at(0), s.asking.stable_confidence);
+    ASSERT_TRUE(core.answer(teacherAnswer(*d.question, "wipe_table"), {}, now).ok);
+    EXPECT_EQ(core.scenes().at(0).stable, counts);
+  }
+}
+
 TEST(Validation, BadVerbVectorsAreRefusedAndChangeNothing) {
   QLearnerCore core(memorySettings());
   openOrFail(&core, "");

@@ -54,6 +54,9 @@ struct AskingSettings {
   // true: an answer naming a known X breaks X's run only when the question confidently proposed
   // another scene (score >= stable_confidence); false: whenever X is named as a correction
   bool miss_needs_confident_proposal = true;
+  // true: an answer naming a learned scene X that was not a miss counts as a YES for X's run when
+  // X scored >= stable_confidence when asked (the human confirmed X; the learner had it high)
+  bool named_counts_as_yes = true;
 };
 
 // One frame as the policy sees it.
