@@ -172,6 +172,29 @@ def test_cnn_colour_jitter(corpora, trained, tmp_path):
     assert trained[2]["config"]["cnn_colour_jitter"] == 0.0
 
 
+def test_cnn_scene_head(corpora, trained, tmp_path):
+    """--cnn-scene-weight: the CNN's temporary head also names each frame's scene (its epoch
+    checkpoints hold the wider head; the shipped CNN has no head); another CNN than without,
+    recorded in the config and in both stage keys only when set, bit for bit under the seed."""
+    config = tiny_config(corpora, str(tmp_path / "a"), cnn_scene_weight=1.0, lstm_epochs=2)
+    for stage in ("cnn", "lstm"):
+        assert "cnn_scene_weight" in config.stage_key(stage)
+        assert "cnn_scene_weight" not in dataclasses.replace(config, cnn_scene_weight=0.0).stage_key(stage)
+    path, manifest = pretrain.run(config)
+    again = pretrain.run(dataclasses.replace(config, work=str(tmp_path / "b" / "work"),
+                                             out=str(tmp_path / "b" / "models")))[1]
+    assert manifest["config"]["cnn_scene_weight"] == 1.0 and trained[2]["config"]["cnn_scene_weight"] == 0.0
+    assert manifest["files"]["cnn"]["sha256"] == again["files"]["cnn"]["sha256"]
+    assert manifest["files"]["cnn"]["sha256"] != trained[2]["files"]["cnn"]["sha256"]
+    scenes = sorted({c.scene for c in Corpus(corpora[0]).clips})
+    checkpoint = torch.load(os.path.join(config.work, "cnn", "epoch_002.pt"), weights_only=True)
+    without = torch.load(os.path.join(trained[0], "work", "cnn", "epoch_002.pt"), weights_only=True)
+    assert (checkpoint["model"]["head.1.weight"].shape[0]
+            == without["model"]["head.1.weight"].shape[0] + len(scenes))
+    assert model_files.ModelSet(os.path.dirname(path)).cnn is not None
+    assert pretrain.parse_args(["--corpus", "a", "--heldout", "b", "--cnn-scene-weight", "0.5"]).cnn_scene_weight == 0.5
+
+
 def test_stream_starts(corpora, trained, tmp_path):
     """With a running baseline, each training clip also comes after the end of another clip; the
     held-out metrics then include the stream case (each clip after another held-out clip), and

@@ -87,6 +87,11 @@ class PretrainConfig:
     # with objects in view alone, the head taught the CNN nearly nothing that tells scenes apart
     # (measured: Acc4 of BALA 0.25, supervised CNN baseline 0.65 on the paper's four scenes).
     cnn_action_targets: bool = True
+    # The CNN's temporary head also names each training frame's scene (softmax over the corpus'
+    # scenes, this weight on its cross-entropy; 0 = off): the caption verbs overlap across scenes
+    # (pick, take), and the scenes they confuse differ in a few pixels (cup, apple, book in hand).
+    # A frame of a clip without a scene (an imported corpus) adds nothing. Dropped with the head.
+    cnn_scene_weight: float = 0.0
     feature_batch: int = 16
     lstm_window: int = 40
     lstm_epochs: int = 24
@@ -130,16 +135,18 @@ class PretrainConfig:
         """The settings a stage's results depend on (a resumed stage must match them)."""
         common = ["seed", "threads", "min_visible", "min_word_clips"]  # float sums depend on the thread count
         fields = {"cnn": common + ["variant", "cnn_weights", "cnn_corpus", "cnn_epochs", "cnn_pool_per_clip",
-                                   "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "cnn_action_targets", "cnn_colour_jitter"],
+                                   "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "cnn_action_targets", "cnn_colour_jitter",
+                                   "cnn_scene_weight"],
                   "lstm": common + ["variant", "cnn_weights", "cnn_corpus", "cnn_epochs", "cnn_pool_per_clip",
                                     "cnn_action_targets", "cnn_frames_per_clip", "cnn_batch", "cnn_lr", "cnn_colour_jitter",
-                                    "lstm_window",
+                                    "cnn_scene_weight", "lstm_window",
                                     "lstm_epochs", "lstm_windows_per_clip", "lstm_batch", "lstm_lr",
                                     "lstm_input_dropout", "lstm_threads", "lstm_motion",
                                     "lstm_baseline_frames", "lstm_stream_starts", "lstm_scene_weight"]}[stage]
         # Options added later count only when set, so work folders written before them still resume.
         optional = {"cnn_corpus": "", "lstm_motion": False, "cnn_colour_jitter": 0.0, "lstm_baseline_frames": 0,
-                    "lstm_stream_starts": False, "lstm_scene_weight": 0.0}
+                    "lstm_stream_starts": False, "lstm_scene_weight": 0.0,
+                    "cnn_scene_weight": 0.0}
         return {f: getattr(self, f) for f in fields if optional.get(f, None) != getattr(self, f)}
 
 
@@ -356,8 +363,13 @@ class Pretrainer:
         started = time.time()
         pool, targets, masks = self._frame_pool(folder)
         _torch_seed(cfg.seed, 10)
-        model = cnn_module.NounCNNTrainer(len(self.noun_classes) + len(self.cnn_action_verbs),
-                                          cfg.variant)  # seeded initialisation
+        word_classes = len(self.noun_classes) + len(self.cnn_action_verbs)
+        scene_names = sorted({c.scene for c in self.cnn_corpus.clips if c.scene}) if cfg.cnn_scene_weight else []
+        # the pool rows' scene indices (-100: cross_entropy's ignore_index, a clip without a scene)
+        scene_of_row = torch.tensor([scene_names.index(clip.scene) if clip.scene else -100
+                                     for clip, rows in zip(self.cnn_corpus.clips, self._pool_rows())
+                                     for _ in rows]) if scene_names else None
+        model = cnn_module.NounCNNTrainer(word_classes + len(scene_names), cfg.variant)  # seeded initialisation
         model = model.to(memory_format=torch.channels_last)
         optimizer = torch.optim.AdamW(model.parameters(), lr=cfg.cnn_lr, weight_decay=1e-4)
         rows_of_clip = self._pool_rows()
@@ -396,7 +408,12 @@ class Pretrainer:
                 for group in optimizer.param_groups:
                     group["lr"] = _cosine_lr(cfg.cnn_lr, global_step, total_steps)
                 logits = model(x)
-                loss = (F.binary_cross_entropy_with_logits(logits, y, reduction="none") * m).sum() / m.sum().clamp(min=1)
+                loss = (F.binary_cross_entropy_with_logits(logits[:, :word_classes], y, reduction="none")
+                        * m).sum() / m.sum().clamp(min=1)
+                if scene_of_row is not None:
+                    scenes = scene_of_row[rows]
+                    if (scenes >= 0).any():  # a batch of scene-less frames only would give NaN
+                        loss = loss + cfg.cnn_scene_weight * F.cross_entropy(logits[:, word_classes:], scenes)
                 optimizer.zero_grad(set_to_none=True)
                 loss.backward()
                 optimizer.step()
@@ -820,6 +837,9 @@ def parse_args(argv=None):
     parser.add_argument("--min-visible", type=float, default=defaults.min_visible)
     parser.add_argument("--no-cnn-action-targets", action="store_true",
                         help="train the CNN's temporary head on nouns in view only (no caption verbs)")
+    parser.add_argument("--cnn-scene-weight", type=float, default=defaults.cnn_scene_weight,
+                        help="weight of a temporary scene head's loss in CNN training (0: nouns and verbs only; "
+                             "default %(default)s)")
     parser.add_argument("--window", type=int, default=defaults.lstm_window, help="LSTM window, frames")
     parser.add_argument("--lstm-epochs", type=int, default=defaults.lstm_epochs)
     parser.add_argument("--lstm-windows-per-clip", type=int, default=defaults.lstm_windows_per_clip)
@@ -856,6 +876,7 @@ def parse_args(argv=None):
                           cnn_batch=args.cnn_batch, cnn_lr=args.cnn_lr,
                           cnn_colour_jitter=args.cnn_colour_jitter, min_visible=args.min_visible,
                           cnn_action_targets=not args.no_cnn_action_targets,
+                          cnn_scene_weight=args.cnn_scene_weight,
                           lstm_window=args.window, lstm_epochs=args.lstm_epochs,
                           lstm_windows_per_clip=args.lstm_windows_per_clip, lstm_batch=args.lstm_batch,
                           lstm_lr=args.lstm_lr, lstm_motion=args.lstm_motion,
