@@ -173,26 +173,29 @@ def test_cnn_colour_jitter(corpora, trained, tmp_path):
 
 
 def test_cnn_scene_head(corpora, trained, tmp_path):
-    """--cnn-scene-weight: the CNN's temporary head also names each frame's scene (its epoch
-    checkpoints hold the wider head; the shipped CNN has no head); another CNN than without,
-    recorded in the config and in both stage keys only when set, bit for bit under the seed."""
-    config = tiny_config(corpora, str(tmp_path / "a"), cnn_scene_weight=1.0, lstm_epochs=2)
+    """cnn_scene_weight (default 1, --cnn-scene-weight): the CNN's temporary head also names each
+    frame's scene (its epoch checkpoints hold the wider head; the shipped CNN has no head); another
+    CNN than without, recorded in the config and in both stage keys only when set, bit for bit
+    under the seed."""
+    assert pretrain.PretrainConfig(corpus="a", heldout="b").cnn_scene_weight == 1.0
+    on = tiny_config(corpora, str(tmp_path / "on"), lstm_epochs=2)
+    off = tiny_config(corpora, str(tmp_path / "off"), cnn_scene_weight=0.0, lstm_epochs=2)
     for stage in ("cnn", "lstm"):
-        assert "cnn_scene_weight" in config.stage_key(stage)
-        assert "cnn_scene_weight" not in dataclasses.replace(config, cnn_scene_weight=0.0).stage_key(stage)
-    path, manifest = pretrain.run(config)
-    again = pretrain.run(dataclasses.replace(config, work=str(tmp_path / "b" / "work"),
-                                             out=str(tmp_path / "b" / "models")))[1]
-    assert manifest["config"]["cnn_scene_weight"] == 1.0 and trained[2]["config"]["cnn_scene_weight"] == 0.0
-    assert manifest["files"]["cnn"]["sha256"] == again["files"]["cnn"]["sha256"]
-    assert manifest["files"]["cnn"]["sha256"] != trained[2]["files"]["cnn"]["sha256"]
+        assert "cnn_scene_weight" in on.stage_key(stage)
+        assert "cnn_scene_weight" not in off.stage_key(stage)
+    again = pretrain.run(on)[1]
+    path, without_manifest = pretrain.run(off)
+    assert trained[2]["config"]["cnn_scene_weight"] == 1.0 and without_manifest["config"]["cnn_scene_weight"] == 0.0
+    assert again["files"]["cnn"]["sha256"] == trained[2]["files"]["cnn"]["sha256"]
+    assert without_manifest["files"]["cnn"]["sha256"] != trained[2]["files"]["cnn"]["sha256"]
     scenes = sorted({c.scene for c in Corpus(corpora[0]).clips})
-    checkpoint = torch.load(os.path.join(config.work, "cnn", "epoch_002.pt"), weights_only=True)
-    without = torch.load(os.path.join(trained[0], "work", "cnn", "epoch_002.pt"), weights_only=True)
+    checkpoint = torch.load(os.path.join(trained[0], "work", "cnn", "epoch_002.pt"), weights_only=True)
+    without = torch.load(os.path.join(off.work, "cnn", "epoch_002.pt"), weights_only=True)
     assert (checkpoint["model"]["head.1.weight"].shape[0]
             == without["model"]["head.1.weight"].shape[0] + len(scenes))
     assert model_files.ModelSet(os.path.dirname(path)).cnn is not None
     assert pretrain.parse_args(["--corpus", "a", "--heldout", "b", "--cnn-scene-weight", "0.5"]).cnn_scene_weight == 0.5
+    assert pretrain.parse_args(["--corpus", "a", "--heldout", "b"]).cnn_scene_weight == 1.0
 
 
 def test_stream_starts(corpora, trained, tmp_path):

@@ -91,7 +91,10 @@ class PretrainConfig:
     # scenes, this weight on its cross-entropy; 0 = off): the caption verbs overlap across scenes
     # (pick, take), and the scenes they confuse differ in a few pixels (cup, apple, book in hand).
     # A frame of a clip without a scene (an imported corpus) adds nothing. Dropped with the head.
-    cnn_scene_weight: float = 0.0
+    # Measured on 2026-12-22 (660 shared-look clips, everything else the defaults; README "The
+    # shipped model set"): held-out verb top-1 per window 0.780 (0) -> 0.848 (1) on seeds
+    # 100000-100065, 0.784 -> 0.829 on seeds 100066-100219.
+    cnn_scene_weight: float = 1.0
     feature_batch: int = 16
     lstm_window: int = 40
     lstm_epochs: int = 24
@@ -117,9 +120,10 @@ class PretrainConfig:
     # weight on its cross-entropy; 0 = verbs only). Caption verbs overlap across scenes (pick, take:
     # five scenes each), so the verb loss alone barely pushes apart scenes that share them; a clip
     # without a scene (an imported corpus) adds nothing. The head is dropped like the verb head.
-    # Measured on 2026-12-21 on the shipped set's CNN and features (README "The shipped model set"):
+    # Measured on 2026-12-21 on the CNN of then (no CNN scene head; README "The shipped model set"):
     # held-out verb top-1 per window 0.780 (0), 0.804 (1), 0.795 (3); on the tuning clips 0.778 (0),
-    # 0.777 (1), so off by default until a rerun of the whole set says otherwise.
+    # 0.777 (1). On 2026-12-22 on the CNN trained with cnn_scene_weight 1: 0.848 (0), 0.847 (1),
+    # so off by default.
     lstm_scene_weight: float = 0.0
     # Directions per word fitted to tell its samples from the others (bala.perception.vocabulary);
     # 0 = score by the word's mean prototype. Measured on 2026-12-18 with the shipped CNN and LSTM
