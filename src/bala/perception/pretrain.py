@@ -167,6 +167,13 @@ def _seed_ranges_overlap(a, b):
     return bool(a and b and not (a[1] < b[0] or b[1] < a[0]))
 
 
+def _scene_targets(clips):
+    """The clips' scene names (sorted) and each clip's index among them, for a temporary scene
+    head; -100 (cross_entropy's ignore_index) for a clip without a scene (an imported corpus)."""
+    names = sorted({c.scene for c in clips if c.scene})
+    return names, [names.index(c.scene) if c.scene else -100 for c in clips]
+
+
 def _rng(*key):
     return np.random.default_rng([int(k) for k in key])
 
@@ -368,15 +375,13 @@ class Pretrainer:
         pool, targets, masks = self._frame_pool(folder)
         _torch_seed(cfg.seed, 10)
         word_classes = len(self.noun_classes) + len(self.cnn_action_verbs)
-        scene_names = sorted({c.scene for c in self.cnn_corpus.clips if c.scene}) if cfg.cnn_scene_weight else []
-        # the pool rows' scene indices (-100: cross_entropy's ignore_index, a clip without a scene)
-        scene_of_row = torch.tensor([scene_names.index(clip.scene) if clip.scene else -100
-                                     for clip, rows in zip(self.cnn_corpus.clips, self._pool_rows())
-                                     for _ in rows]) if scene_names else None
+        rows_of_clip = self._pool_rows()
+        scene_names, scene_of_clip = _scene_targets(self.cnn_corpus.clips) if cfg.cnn_scene_weight else ([], [])
+        scene_of_row = torch.tensor([scene for scene, rows in zip(scene_of_clip, rows_of_clip)
+                                     for _ in rows]) if scene_names else None  # the pool rows' scenes
         model = cnn_module.NounCNNTrainer(word_classes + len(scene_names), cfg.variant)  # seeded initialisation
         model = model.to(memory_format=torch.channels_last)
         optimizer = torch.optim.AdamW(model.parameters(), lr=cfg.cnn_lr, weight_decay=1e-4)
-        rows_of_clip = self._pool_rows()
         steps_per_epoch = math.ceil(sum(min(cfg.cnn_frames_per_clip, len(r)) for r in rows_of_clip) / cfg.cnn_batch)
         total_steps = steps_per_epoch * cfg.cnn_epochs
         start_epoch = self._latest_epoch(folder, cfg.cnn_epochs)
@@ -485,12 +490,11 @@ class Pretrainer:
         model = lstm_module.VerbLSTM(input_dropout=cfg.lstm_input_dropout, motion=cfg.lstm_motion,
                                      baseline_frames=cfg.lstm_baseline_frames)
         head = nn.Linear(model.hidden, len(self.verb_words))
-        scene_names = sorted({c.scene for c in self.train.clips if c.scene})
+        scene_names, scene_of_clip = _scene_targets(self.train.clips)
         scene_head = None
         if cfg.lstm_scene_weight and scene_names:
             scene_head = nn.Linear(model.hidden, len(scene_names))
-            # -100: cross_entropy's ignore_index, for a clip without a scene
-            scene_targets = torch.tensor([scene_names.index(c.scene) if c.scene else -100 for c in self.train.clips])
+            scene_targets = torch.tensor(scene_of_clip)
         # Each clip's running baseline from its first frame, before the windows are cut from it,
         # and (lstm_stream_starts) once more after the last baseline_frames frames of another clip.
         train, clip_of = self._baselined_sequences(features["train"], cfg.lstm_baseline_frames,
