@@ -106,8 +106,11 @@ novelty_threshold: 0.4
 ask_enabled: true
 # Frames in a row some trigger (novel, uncertain, unconfirmed) must hold before asking, frames.
 # ask_after_frames, cooldown and stable_after_yes were chosen together on the tuning clips (seeds
-# 250000-250065, never the test clips; README "Choosing the asking parameters"). Default: 25.
-ask_after_frames: 25
+# 250000-250065, never the test clips; README "Choosing the asking parameters"). 25 until
+# 2026-12-22; re-chosen for the model set with the CNN scene head: 25 / 28 / 30 / 32 / 35 / 40 gave
+# Acc22 0.921 / 0.958 / 0.958 / 0.955 / 0.955 / 0.894 on the tuning clips (README "Asking on a live
+# stream"). Default: 30.
+ask_after_frames: 30
 # true: those frames must also share one best scene (a change of the best scene starts the count
 # again): a window whose best scene keeps changing is between scenes, not showing one. Chosen on
 # the tuning clips and recorded live runs (README "Asking on a live stream"). Default: true.
@@ -166,6 +169,15 @@ demonstration_duration: 5.0
 # they end (an empty window, another best scene, a novel frame, or this long), s. The human said
 # the scene is going on now; the seconds after the answer are more of it. 0: off. Default: 5.0.
 follow_through: 5.0
+# A frame whose novelty reaches this ends the follow-through, in [0, 1] (above 1: novelty never
+# ends it; it still ends at another best scene, an empty window or follow_through). The guard
+# keeps a first scene, the best of one, from absorbing whatever follows it. Until 2026-12-22 it
+# was novelty_threshold (0.4): live, the seconds right after "it is wipe_table" (the person
+# reaching for the cloth) looked new, ended it at once, and were asked about again later.
+# Tuning clips 0.4 / 0.8 / above 1: Acc22 0.958 at Cost22 2.15 each, novelty AUROC 0.941 / 0.949 /
+# 0.949; recorded live runs: later questions about learned scenes 0.5 / 0.2 / 0.1 a run (README
+# "Asking on a live stream"). Default: 0.7.
+follow_through_novelty: 0.7
 # ask_human calls that may be in flight at once (a teacher that never answers holds one), calls. Default: 2.
 max_pending_calls: 2
 

@@ -359,7 +359,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
     // novel frame ends it.
     const auto it = column_of_.find(follow_->scene);
     if (it != column_of_.end() && !window.empty() && top == static_cast<int>(it->second) &&
-        novelty.score < ask.novelty_threshold && now_s < follow_->until_s) {
+        novelty.score < settings_.follow_through_novelty && now_s < follow_->until_s) {
       follow_->add(window, unit);
     } else {
       finishFollowThrough();

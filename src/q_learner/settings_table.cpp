@@ -45,6 +45,7 @@ const std::map<std::string, Entry>& table() {
       {"answer_grace", field(&QLearnerSettings::answer_grace_s, 0.0)},
       {"demonstration_duration", field(&QLearnerSettings::demonstration_s, 0.0)},
       {"follow_through", field(&QLearnerSettings::follow_through_s, 0.0)},
+      {"follow_through_novelty", field(&QLearnerSettings::follow_through_novelty, 0.0)},
       {"max_states", field(&QLearnerSettings::max_states, 1.0)},
       {"exemplars_per_scene", field(&QLearnerSettings::exemplars_per_scene, 0.0)},
       {"memory_frames", field(&QLearnerSettings::memory_frames, 1.0)},

@@ -615,6 +615,29 @@ TEST_F(CosineRule, FollowThroughEndsAtAGapANovelFrameOrItsDuration) {
   EXPECT_FLOAT_EQ(q(core, 5, "scene_a"), followed) << "one step per follow-through, at most follow_through_s long";
 }
 
+TEST_F(CosineRule, FollowThroughNoveltyCeilingSetsWhichNovelFrameEndsIt) {
+  const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
+  const WordsFrame unknown = frameOf({{1, kKindNoun, 0.1f}, {30, kKindNoun, 1.0f}, {31, kKindNoun, 1.0f}});
+  const WordsFrame empty = frameOf({});
+  settings.follow_through_s = 1.0;
+  settings.follow_through_novelty = 0.4f;
+  core.configure(settings);
+  show(a);
+  ASSERT_TRUE(core.label("scene_a", {}, now).ok);  // one scene: it is the best on every frame
+  const FrameDecision d = feed(&core, unknown, 1, &now);
+  ASSERT_GE(d.novelty.score, settings.follow_through_novelty) << "the frame looks new";
+  stream(empty, 1);
+  EXPECT_FLOAT_EQ(q(core, 30, "scene_a"), 0.0f) << "a frame whose novelty reaches the ceiling is not followed";
+
+  settings.follow_through_novelty = 1.01f;  // above 1: novelty never ends it
+  core.configure(settings);
+  show(a);
+  ASSERT_TRUE(core.label("scene_a", {}, now).ok);
+  stream(unknown, 1);
+  stream(empty, 1);  // the gap ends it
+  EXPECT_GT(q(core, 30, "scene_a"), 0.0f) << "above 1 the novel frame is followed as the labelled scene";
+}
+
 TEST_F(UpdateRule, KindFactorsWeakenAssociatedStates) {
   feed(&core, frameOf({{1, kKindNoun, 1.0f}, {2, kKindAssociated, 1.0f}}), 1, &now);
   const std::vector<ActiveState>& w = core.lastWindow();

@@ -42,7 +42,7 @@ struct AskingSettings {
   float decision_threshold = 0.5f;  // the best scene must score at least this to be decided
   float decision_margin = 0.15f;    // ... and lead the second by at least this
   float novelty_threshold = 0.4f;   // novelty at or above this: "none of the scenes I know"
-  int ask_after_frames = 25;        // a trigger must hold this many frames in a row (2.5 s at 10 Hz)
+  int ask_after_frames = 30;        // a trigger must hold this many frames in a row (3 s at 10 Hz)
   double cooldown_s = 3.0;          // seconds after a question is resolved before the next
   double unanswered_cooldown_s = 8.0;  // ... after one the human could not answer (UNKNOWN, or expired)
   int stable_after_yes = 1;         // confident YES answers in a row that make a scene stable

@@ -42,7 +42,7 @@
 // answer: those before the question was asked), which removes per-frame word flicker.
 // Follow-through: after a YES, an answer naming a scene, or a label, the frames that follow are
 // gathered while that scene stays the best of the scores (averaged since the answer) and the
-// novelty stays below novelty_threshold; when they end (an empty window, another best scene, a
+// novelty stays below follow_through_novelty; when they end (an empty window, another best scene, a
 // novel frame, or follow_through_s), their mean gets one r = 1 step at learning_rate. The human
 // said the scene is going on now, and its next seconds are more of it: prototypes from a few
 // answers' 5-frame evidence alone are short of examples (README "Follow-through").
@@ -88,6 +88,7 @@ struct QLearnerSettings {
   double answer_grace_s = 2.0;       // extra wait for the transport before the question expires
   double demonstration_s = 5.0;      // frames gathered after "I will demonstrate"
   double follow_through_s = 5.0;     // after a confirmed scene: its next frames, while it stays best, at most this long (0: off)
+  float follow_through_novelty = 0.7f;  // a frame whose novelty reaches this ends the follow-through (> 1: never)
   std::size_t max_states = 1000000;  // rows of the Q matrix at most (memory bound)
   std::size_t exemplars_per_scene = 100;  // verb vectors the episodic memory keeps per scene (0: none)
   int memory_frames = 5;  // frames before a question whose verb vectors its answer stores (at least evidence_frames' worth)
