@@ -165,15 +165,15 @@ answer_grace: 2.0
 demonstration_duration: 5.0
 # After a YES, an answer naming the scene, or a label: the frames that follow, while that scene
 # stays the best of the scores since the answer and no frame looks new (novelty below
-# novelty_threshold), are learned as the scene too, as one prototype step at learning_rate when
+# follow_through_novelty), are learned as the scene too, as one prototype step at learning_rate when
 # they end (an empty window, another best scene, a novel frame, or this long), s. The human said
 # the scene is going on now; the seconds after the answer are more of it. 0: off. Default: 5.0.
 follow_through: 5.0
 # A frame whose novelty reaches this ends the follow-through, in [0, 1] (above 1: novelty never
 # ends it; it still ends at another best scene, an empty window or follow_through). The guard
 # keeps a first scene, the best of one, from absorbing whatever follows it. Until 2026-12-22 it
-# was novelty_threshold (0.4): live, the seconds right after "it is wipe_table" (the person
-# reaching for the cloth) looked new, ended it at once, and were asked about again later.
+# was novelty_threshold (0.4); with the CNN-scene-head models a learned wipe_table was asked about
+# again live, and a higher ceiling made that rarer in the recorded runs.
 # Tuning clips 0.4 / 0.8 / above 1: Acc22 0.958 at Cost22 2.15 each, novelty AUROC 0.941 / 0.949 /
 # 0.949; recorded live runs: later questions about learned scenes 0.5 / 0.2 / 0.1 a run (README
 # "Asking on a live stream"). Default: 0.7.
