@@ -12,10 +12,11 @@ tolerance: 3.0
 # moment to answer); capped below the question's timeout. Default: 2.0.
 wait: 2.0
 
-# A recorded label (a YES, or a NO naming the scene) that no replayed question came within
-# `tolerance` of is given to the learner's label service instead, label_after seconds after
-# the bag plays it: the replayed learner's questions can fall at other moments than the
-# recorded ones, and the recorded answers are still what the human said. false = answers only.
+# A recorded label (a YES, or a NO naming the scene) that no replayed question received (none
+# came within `tolerance` of it, or one came before the bag played the answer) is given to the
+# learner's label service instead, label_after seconds after the bag plays it: the replayed
+# learner's questions can fall at other moments than the recorded ones, and the recorded answers
+# are still what the human said. false = answers only.
 # Default: true.
 label_unasked: true
 

@@ -140,9 +140,16 @@ def test_replay_teacher_knows_which_recorded_moments_went_unasked():
     assert labels.recorded_label("", NO, "open_door") == ("open_door", None)
     assert labels.recorded_label("do_nothing", NO, "") == (None, "do_nothing")
     assert labels.recorded_label("x", UNKNOWN, "") is None
-    assert labels.unasked(10.0)
-    labels.note_question(11.5)
-    assert not labels.unasked(10.0) and not labels.unasked(13.5)  # within 2 s of the question
-    assert labels.unasked(9.4) and labels.unasked(13.6)
-    labels.note_question(5.0)
-    assert labels.unasked(8.0) and not labels.unasked(4.0)
+    # A replayed question about the moment that came before the recording's answer arrived got
+    # nothing, so the recorded answer still counts as unasked (it is then given as a label).
+    assert labels.answer(Question(1, 9.0, "?", "")).answer == 0
+    assert labels.add(10.0, "wipe_table", YES, "")
+    assert labels.add(12.5, "", NO, "open_door")
+    assert labels.unasked(10.0) and labels.unasked(12.5)
+    assert labels.answer(Question(2, 11.0, "?", "wipe_table")).answer == YES  # the nearer one, 10.0
+    assert not labels.unasked(10.0)
+    assert labels.unasked(12.5), "a nearby question answered from another recorded answer leaves this one"
+    assert labels.answer(Question(3, 5.0, "?", "")).answer == 0  # nothing near
+    assert labels.unasked(12.5)
+    reply = labels.answer(Question(4, 13.0, "?", "wipe_table"))
+    assert (reply.answer, reply.scene_name) == (NO, "open_door") and not labels.unasked(12.5)

@@ -20,7 +20,7 @@ class RecordedLabels:
         self._stamps = []
         self._labels = []   # scene name, or None
         self._not = []      # a scene it was not (from a NO without a name), or None
-        self._asked = []    # stamps of the replayed learner's questions, sorted
+        self._given = set()  # stamps of recorded answers given to a replayed question
 
     @staticmethod
     def recorded_label(proposed_scene, answer, scene_name):
@@ -46,7 +46,7 @@ class RecordedLabels:
         return found
 
     def nearest(self, stamp):
-        """(label, not_label) recorded nearest to stamp within tolerance, or None."""
+        """(label, not_label, its recorded stamp) recorded nearest to stamp within tolerance, or None."""
         if not self._stamps:
             return None
         i = bisect.bisect_left(self._stamps, stamp)
@@ -58,16 +58,13 @@ class RecordedLabels:
                     best = (gap, j)
         if best is None:
             return None
-        return self._labels[best[1]], self._not[best[1]]
-
-    def note_question(self, stamp):
-        """Records that the replayed learner asked about the frame at stamp."""
-        bisect.insort(self._asked, stamp)
+        return self._labels[best[1]], self._not[best[1]], self._stamps[best[1]]
 
     def unasked(self, stamp):
-        """Whether no replayed question so far was about a frame within tolerance of stamp."""
-        i = bisect.bisect_left(self._asked, stamp - self.tolerance_s)
-        return i == len(self._asked) or self._asked[i] > stamp + self.tolerance_s
+        """Whether the recorded answer about stamp has not been given to any replayed question.
+        A replayed question near it that came before the recording's answer arrived (and so got
+        no answer), or that got a nearer recorded answer, leaves it unasked."""
+        return stamp not in self._given
 
     def __len__(self):
         return len(self._stamps)
@@ -77,7 +74,8 @@ class RecordedLabels:
         found = self.nearest(question.stamp)
         if found is None:
             return reply
-        label, negative = found
+        label, negative, recorded_stamp = found
+        self._given.add(recorded_stamp)
         if label is not None:
             if question.proposed_scene == label:
                 reply.answer = YES

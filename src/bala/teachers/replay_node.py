@@ -52,7 +52,7 @@ class ReplayTeacherNode:
                           label, msg.question_id, e)
             return
         log = rospy.loginfo if result.success else rospy.logwarn
-        log("replay_teacher: no replayed question about t=%.1f, so its recorded answer (question %d) was given as "
+        log("replay_teacher: no replayed question got the recorded answer about t=%.1f (question %d), so it was given as "
             "label '%s': %s", stamp, msg.question_id, label, result.message)
 
     def on_question(self, request):
@@ -62,7 +62,6 @@ class ReplayTeacherNode:
         # (the human took time to answer): wait for it briefly.
         deadline = rospy.get_time() + min(self.wait, max(0.0, request.timeout - 0.5))
         with self.lock:
-            self.labels.note_question(question.stamp)
             reply = self.labels.answer(question)
             while reply.answer == 0 and rospy.get_time() < deadline and not rospy.is_shutdown():
                 self.lock.wait(0.1)
