@@ -174,9 +174,9 @@ follow_through: 5.0
 # keeps a first scene, the best of one, from absorbing whatever follows it. Until 2026-12-22 it
 # was novelty_threshold (0.4); with the CNN-scene-head models a learned wipe_table was asked about
 # again live, and a higher ceiling made that rarer in the recorded runs.
-# Tuning clips 0.4 / 0.8 / above 1: Acc22 0.958 at Cost22 2.15 each, novelty AUROC 0.941 / 0.949 /
-# 0.949; recorded live runs: later questions about learned scenes 0.5 / 0.2 / 0.1 a run (README
-# "Asking on a live stream"). Default: 0.7.
+# Tuning clips 0.4 / 0.7 / 0.8 / above 1: Acc22 0.958 at Cost22 2.15 each, novelty AUROC 0.941 /
+# 0.949 / 0.949 / 0.949; recorded live runs: later questions about learned scenes 0.5 / 0.1 / 0.2 /
+# 0.1 a run (README "Asking on a live stream"). Default: 0.7.
 follow_through_novelty: 0.7
 # ask_human calls that may be in flight at once (a teacher that never answers holds one), calls. Default: 2.
 max_pending_calls: 2
