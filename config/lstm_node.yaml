@@ -54,7 +54,9 @@ top_k: 5
 # How candidates are ranked and what their confidences are: "evidence" (the calibrated
 # confidence without the word's prior: what this frame shows more than the average one;
 # README "Candidates") or "probability" (the calibrated probability, which ranks the words of
-# nearly every frame first). Default: evidence.
+# nearly every frame first). The read-out behind both is the verb vocabulary file's: the shipped
+# one votes by the nearest pretraining windows (README "A nearest-window read-out of the verbs").
+# Default: evidence.
 ranking: evidence
 
 # CPU threads for torch and OpenBLAS. Default: 1 (a window costs well under a millisecond).

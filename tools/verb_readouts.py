@@ -63,6 +63,7 @@ def main(argv=None):
     parser.add_argument("--lstm-scene-weight", type=float, default=0.0)
     parser.add_argument("--directions", default="2,4", help="M values for the fitted directions (the shipped M always)")
     parser.add_argument("--k", default="100,400", help="k values for the nearest-neighbour vote")
+    parser.add_argument("--knn-strides", default="1", help="keep every s-th pretraining window as a neighbour (s values)")
     parser.add_argument("--threads", type=int, default=2)
     args = parser.parse_args(argv)
     config = pretrain.PretrainConfig(corpus=args.corpus, heldout=args.heldout, work=args.work, out="",
@@ -96,11 +97,13 @@ def main(argv=None):
     head = torch.nn.Linear(model.hidden, len(words))
     head.load_state_dict(state["head"])
     rows.append(("the LSTM's temporary verb head", top1(torch.sigmoid(head(vectors)).detach(), positives)))
-    reference, queries, votes = unit(train_vectors), unit(vectors), train_positives.float()
-    for k in [int(x) for x in args.k.split(",") if x]:
-        scored = torch.cat([votes[(queries[i:i + 512] @ reference.t()).topk(k, 1).indices].mean(1)
-                            for i in range(0, len(queries), 512)])
-        rows.append(("nearest pretraining windows, k = %d" % k, top1(scored, positives)))
+    queries = unit(vectors)
+    for stride in [int(x) for x in args.knn_strides.split(",") if x]:
+        reference, votes = unit(train_vectors)[::stride], train_positives.float()[::stride]
+        for k in [int(x) for x in args.k.split(",") if x]:
+            scored = torch.cat([votes[(queries[i:i + 512] @ reference.t()).topk(k, 1).indices].mean(1)
+                                for i in range(0, len(queries), 512)])
+            rows.append(("nearest pretraining windows, k = %d, every %d" % (k, stride), top1(scored, positives)))
     scenes = sorted({c.scene for c in p.train.clips})
     rates = torch.zeros(len(scenes), len(words))
     per_scene = collections.Counter(c.scene for c in p.train.clips)

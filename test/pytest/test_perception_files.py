@@ -203,3 +203,43 @@ def test_vocabulary_with_fitted_directions(model_set, tmp_path):
     torch.save(data, path)
     with pytest.raises(ModelFileError, match="corrupt: directions holds NaN"):
         model_files.load_vocabulary_file(path, "verb", 80)
+
+
+def test_vocabulary_with_a_neighbour_vote(model_set, tmp_path):
+    """A verb vocabulary that reads out by its nearest pretraining windows round-trips bit for bit
+    (its vectors are kept in float16 as stored); an incomplete or inconsistent vote is refused
+    with the file named."""
+    from bala.perception.vocabulary import NeighbourVote, Vocabulary
+    plain = model_files.load_vocabulary_file(os.path.join(model_set, "verbs.pt"), "verb", 80)
+    generator = torch.Generator().manual_seed(2)
+    groups = torch.arange(30) % 6
+    group_words = torch.rand(6, len(plain.words), generator=generator) > 0.5
+    vote = NeighbourVote(torch.randn(30, 80, generator=generator), groups, group_words, 5)
+    voted = Vocabulary("verb", plain.words, plain.prototypes, plain.center, plain.calibration, plain.clip_counts,
+                       neighbours=vote)
+    path = str(tmp_path / "verbs.pt")
+    model_files.save_vocabulary(path, voted)
+    loaded = model_files.load_vocabulary_file(path, "verb", 80)
+    probe = torch.randn(7, 80, generator=generator)
+    assert loaded.readout == "neighbours" and plain.readout == "directions"
+    assert torch.equal(loaded.confidences(probe), voted.confidences(probe))
+    assert torch.equal(loaded.evidence(probe), voted.evidence(probe))
+    good = voted.to_dict()
+
+    def refused(change, message):
+        data = dict(good)
+        change(data)
+        torch.save(data, path)
+        with pytest.raises(ModelFileError, match=r"verbs\.pt: " + message):
+            model_files.load_vocabulary_file(path, "verb", 80)
+
+    refused(lambda d: d.pop("neighbour_k"), "mismatched: a neighbour vote needs")
+    refused(lambda d: d.update(neighbour_vectors=torch.full((30, 80), float("nan"))),
+            "corrupt: neighbour_vectors holds NaN")
+    refused(lambda d: d.update(neighbour_vectors=torch.zeros(30, 40)), r"mismatched: neighbour_vectors must be a \[samples, 80\]")
+    refused(lambda d: d.update(neighbour_groups=torch.full((30,), 6, dtype=torch.int32)),
+            r"corrupt: neighbour_groups index clips outside 0\.\.5")
+    refused(lambda d: d.update(neighbour_groups=groups.float()), "mismatched: neighbour_groups must be 30 integers")
+    refused(lambda d: d.update(neighbour_group_words=group_words[:, :2]),
+            r"mismatched: neighbour_group_words must be a \[clips, 4\] bool tensor")
+    refused(lambda d: d.update(neighbour_k=31), "mismatched: neighbour_k 31 is not an integer in 1..30")

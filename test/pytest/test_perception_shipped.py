@@ -39,14 +39,7 @@ def test_shipped_models_load_and_fit_the_budget(models):
     assert models.manifest["commands"], "the manifest must say how the models were made"
 
 
-# Known gap, kept visible rather than hidden: the shipped set (make pretrain, 2026-12-22) records
-# verb_top1 0.8479 against the 0.85 target (issue 5 is open; README "Perception"). strict: once a
-# retrained model set meets the targets this XPASSes and fails, so the marker must be removed.
-MISSED_TARGETS = pytest.mark.xfail(strict=True, reason="shipped models: held-out verb top-1 0.8479 < 0.85 (issue 5)")
-
-
 @needs_models
-@MISSED_TARGETS
 def test_recorded_heldout_metrics_meet_the_targets(models):
     metrics = models.manifest["metrics"]
     for key, target in TARGETS.items():
@@ -105,10 +98,11 @@ def small_heldout_metrics(models, small_heldout):
 
 @needs_models
 def test_still_above_the_floor_on_a_small_heldout_set(small_heldout_metrics):
-    """The floors under the targets, on the 22 rendered clips (measured 2026-12-22 with the set
-    trained with the CNN scene head: verb top-1 0.9349 over 1183 windows, noun top-1 1.00; the set
-    of 2026-12-21 scored 0.8115 here, that of 2026-12-18 0.8276). The 66-clip held-out set of the
-    manifest scores lower (0.8479, the missed target above): 22 clips are few."""
+    """The floors under the targets, on the 22 rendered clips (measured 2026-12-22 evening with the
+    shipped set, the nearest-window verb read-out: verb top-1 0.8715 over 1183 windows, noun top-1
+    1.00; the same CNN and LSTM with fitted verb directions 0.9349, the set of 2026-12-21 0.8115,
+    that of 2026-12-18 0.8276). The 66-clip held-out set of the manifest records 0.8566 (0.8479
+    with the directions), 154 more held-out clips 0.855 (0.829): 22 clips are few."""
     nouns, verbs = small_heldout_metrics
     assert nouns["noun_top1"] >= FLOORS["noun_top1"], nouns
     assert verbs["verb_top1"] >= FLOORS["verb_top1"], verbs
@@ -118,8 +112,8 @@ def test_still_above_the_floor_on_a_small_heldout_set(small_heldout_metrics):
 def test_small_heldout_set_reproduces_the_recorded_metrics(models, small_heldout_metrics):
     """A regression guard that can fail today: the shipped models, run through today's inference
     code on fresh held-out clips, stay within REGRESSION_MARGIN of the metrics recorded when they
-    were trained (measured 2026-12-22 on the 22 rendered clips: verb top-1 0.9349 against 0.8479
-    recorded, noun top-1 1.00 against 1.00)."""
+    were trained (measured 2026-12-22 evening on the 22 rendered clips: verb top-1 0.8715 against
+    0.8566 recorded, noun top-1 1.00 against 1.00)."""
     nouns, verbs = small_heldout_metrics
     recorded = models.manifest["metrics"]
     for key, measured in (("noun_top1", nouns["noun_top1"]), ("verb_top1", verbs["verb_top1"])):

@@ -1,4 +1,5 @@
 """Vocabularies: lemmatised caption words, prototypes, calibrated top-k candidates; the labels."""
+import pytest
 import torch
 
 from bala.perception import labels
@@ -125,3 +126,42 @@ def test_directions_must_match_the_words():
     with pytest.raises(ValueError, match="directions"):
         Vocabulary("verb", ["wipe", "take"], torch.rand(2, 8), torch.zeros(8), torch.zeros(2, 2),
                    directions=torch.rand(3, 2, 8))
+
+
+def test_neighbour_vote_shares_and_evidence():
+    """conf_w = (count_w + 1/2) / (k + 1) over the k nearest samples; evidence takes the word's
+    share among all the samples out (vocabulary docstring)."""
+    from bala.perception.vocabulary import NeighbourVote
+    vectors = torch.tensor([[1.0, 0.0], [0.9, 0.1], [0.0, 1.0], [0.1, 0.9]])
+    groups = torch.tensor([0, 0, 1, 1])
+    group_words = torch.tensor([[True, True], [False, True]])  # word 1 describes every clip
+    vote = NeighbourVote(vectors, groups, group_words, 2)
+    confidences = vote.confidences(torch.tensor([[1.0, 0.05], [0.05, 1.0]]))
+    assert torch.allclose(confidences, torch.tensor([[2.5 / 3, 2.5 / 3], [0.5 / 3, 2.5 / 3]]))
+    evidence = vote.evidence(torch.tensor([[1.0, 0.05]]))[0]
+    # word 0: half the samples, so its evidence is its confidence; word 1 is in every clip: no evidence
+    assert abs(float(evidence[0]) - 2.5 / 3) < 1e-4 and float(evidence[1]) < 0.01
+    with pytest.raises(ValueError, match="neighbour k must be an integer in"):
+        NeighbourVote(vectors, groups, group_words, 5)
+    with pytest.raises(ValueError, match="neighbour groups must index"):
+        NeighbourVote(vectors, torch.tensor([0, 0, 1, 2]), group_words, 2)
+
+
+def test_build_vocabulary_with_a_neighbour_vote():
+    generator = torch.Generator().manual_seed(3)
+    centres = [torch.rand(16, generator=generator) for _ in range(3)]
+    vectors, truth = clustered(30, centres)
+    positives = torch.zeros(len(truth), 3, dtype=torch.bool)
+    positives[torch.arange(len(truth)), truth] = True
+    clips = torch.arange(len(truth)) // 10  # ten samples a clip, one word a clip
+    vocabulary = build_vocabulary("verb", ["sit", "wave", "wipe"], vectors, positives, neighbour_k=7,
+                                  neighbour_stride=2, groups=clips)
+    assert vocabulary.readout == "neighbours" and vocabulary.neighbours.vectors.shape == (45, 16)
+    assert (vocabulary.confidences(vectors).argmax(1) == truth).float().mean() > 0.95
+    assert vocabulary.neighbours.vectors.dtype == torch.float32  # float16 values, computed in float32
+    assert torch.equal(vocabulary.neighbours.vectors, vocabulary.neighbours.vectors.half().float())
+    # a small corpus: k is capped at the samples of 4 clips (of 9 here, 10 samples each: 40)
+    small = build_vocabulary("verb", ["sit", "wave", "wipe"], vectors, positives, neighbour_k=100, groups=clips)
+    assert small.neighbours.k == 40 and (small.confidences(vectors).argmax(1) == truth).float().mean() > 0.95
+    with pytest.raises(ValueError, match="needs the clip of each sample"):
+        build_vocabulary("verb", ["sit"], vectors, positives[:, :1], neighbour_k=3)

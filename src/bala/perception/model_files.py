@@ -23,7 +23,7 @@ import torch
 from bala.perception import cnn as cnn_module
 from bala.perception import lstm as lstm_module
 from bala.perception.vocabulary import FORMAT as VOCABULARY_FORMAT
-from bala.perception.vocabulary import Vocabulary
+from bala.perception.vocabulary import NEIGHBOUR_KEYS, NeighbourVote, Vocabulary
 
 MANIFEST = "manifest.json"
 MANIFEST_FORMAT = "bala-models/1"
@@ -192,7 +192,34 @@ def load_vocabulary_file(path, kind, dim):
         expected["directions"] = (len(words), per_word, dim)
     tensors = _check_state(path, {k: data.get(k) for k in expected}, expected)
     return Vocabulary(kind, words, tensors["prototypes"], tensors["center"], tensors["calibration"],
-                      data.get("clip_counts"), tensors.get("directions"))
+                      data.get("clip_counts"), tensors.get("directions"), _neighbour_vote(path, data, len(words), dim))
+
+
+def _neighbour_vote(path, data, words, dim):
+    """The file's NeighbourVote, checked (None for a file without one: those read out by directions)."""
+    present = [key for key in NEIGHBOUR_KEYS if key in data]
+    if not present:
+        return None
+    if len(present) != len(NEIGHBOUR_KEYS):
+        raise ModelFileError(path, "mismatched: a neighbour vote needs %s, the file has only %s"
+                             % (", ".join(NEIGHBOUR_KEYS), ", ".join(present)))
+    vectors, groups, group_words, k = (data[key] for key in NEIGHBOUR_KEYS)
+    if not isinstance(vectors, torch.Tensor) or not vectors.is_floating_point() or vectors.ndim != 2 \
+            or vectors.shape[1] != dim or vectors.shape[0] < 1:
+        raise ModelFileError(path, "mismatched: neighbour_vectors must be a [samples, %d] floating-point tensor" % dim)
+    if not torch.isfinite(vectors).all():
+        raise ModelFileError(path, "corrupt: neighbour_vectors holds NaN or infinite values")
+    if not isinstance(groups, torch.Tensor) or groups.is_floating_point() or groups.dtype == torch.bool \
+            or tuple(groups.shape) != (vectors.shape[0],):
+        raise ModelFileError(path, "mismatched: neighbour_groups must be %d integers" % vectors.shape[0])
+    if not isinstance(group_words, torch.Tensor) or group_words.dtype != torch.bool or group_words.ndim != 2 \
+            or group_words.shape[1] != words:
+        raise ModelFileError(path, "mismatched: neighbour_group_words must be a [clips, %d] bool tensor" % words)
+    if int(groups.min()) < 0 or int(groups.max()) >= group_words.shape[0]:
+        raise ModelFileError(path, "corrupt: neighbour_groups index clips outside 0..%d" % (group_words.shape[0] - 1))
+    if isinstance(k, bool) or not isinstance(k, int) or not 1 <= k <= vectors.shape[0]:
+        raise ModelFileError(path, "mismatched: neighbour_k %r is not an integer in 1..%d" % (k, vectors.shape[0]))
+    return NeighbourVote(vectors.float(), groups, group_words, k, normalised=True)
 
 
 # ------------------------------------------------------------------ manifest

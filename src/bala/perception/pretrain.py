@@ -130,6 +130,15 @@ class PretrainConfig:
     # (held-out verb top-1 per window): means 0.681; one, two, four fitted directions 0.740, 0.729, 0.748.
     verb_directions: int = 2
     noun_directions: int = 0
+    # The verb vocabulary reads out by the vote of the k nearest pretraining windows (cosine; the
+    # share whose clip's captions use the verb, bala.perception.vocabulary.NeighbourVote) among
+    # every `verb_neighbour_stride`-th window; 0 = by the fitted directions. Chosen on 2026-12-22
+    # on held-out clips the manifest does not report (seeds 100066-100219 and the tuning clips
+    # 250000-250065; tools/verb_readouts.py): directions 0.829 / 0.849; the vote, every 4th window,
+    # k = 50: 0.851 / 0.878, k = 100: 0.856 / 0.874, k = 200: 0.842 / 0.876; every window,
+    # k = 400: 0.858 / 0.877 (four times the file: 72k windows). 18k windows x 80 in float16: 2.9 MB.
+    verb_neighbours: int = 100
+    verb_neighbour_stride: int = 4
     min_word_clips: int = 2  # a caption word needs this many clips to become a class / vocabulary word
     vocab_frame_stride: int = 2  # noun prototypes from every n-th frame
     store_dtype: str = "float32"
@@ -249,6 +258,9 @@ class Pretrainer:
             raise PretrainError("%s: the captions give %d noun classes and %d verbs (min_word_clips=%d); need both"
                                 % (self.train.index_path, len(self.noun_classes), len(self.verb_words),
                                    config.min_word_clips))
+        if config.verb_neighbours < 0 or config.verb_neighbour_stride < 1:
+            raise PretrainError("--verb-neighbours must be >= 0 and --verb-neighbour-stride >= 1, got %d and %d"
+                                % (config.verb_neighbours, config.verb_neighbour_stride))
         shortest = min(c.frames for c in self.train.clips + self.heldout.clips)
         if shortest < config.lstm_window:
             raise PretrainError("the shortest clip has %d frames, fewer than the LSTM window %d (--window)"
@@ -641,9 +653,11 @@ class Pretrainer:
         vectors, positives = self._noun_samples(self.train_labels, features["train"], cfg.vocab_frame_stride)
         nouns = build_vocabulary("noun", self.noun_words, vectors, positives, self.noun_counts, seed=cfg.seed,
                                  directions_per_word=cfg.noun_directions)
-        verb_vectors, verb_positive, _ = self.vocabulary_verb_samples(features, lstm_module.VerbRecurrence(lstm))
+        verb_vectors, verb_positive, verb_clips = self.vocabulary_verb_samples(features,
+                                                                               lstm_module.VerbRecurrence(lstm))
         verbs = build_vocabulary("verb", self.verb_words, verb_vectors, verb_positive, self.verb_counts, seed=cfg.seed,
-                                 directions_per_word=cfg.verb_directions)
+                                 directions_per_word=cfg.verb_directions, neighbour_k=cfg.verb_neighbours,
+                                 neighbour_stride=cfg.verb_neighbour_stride, groups=verb_clips)
         majority = {"noun": nouns.words[int(torch.argmax(positives[:, [self.noun_words.index(w) for w in nouns.words]]
                                                          .sum(0)))],
                     "verb": verbs.words[int(torch.argmax(verb_positive[:, [self.verb_words.index(w) for w in verbs.words]]
@@ -672,6 +686,10 @@ class Pretrainer:
             if not suffix:
                 metrics["verb_top1_by_scene"] = top1_by_scene(
                     confidences, verb_positive, [self.heldout.clips[c].scene for c in clip_of], verbs.words)
+                if verbs.readout == "neighbours":  # what the fitted directions alone would score
+                    metrics["verb_top1_directions"] = top1_metrics(
+                        "verb", verbs.direction_confidences(verb_vectors), verb_positive,
+                        verbs.words.index(majority["verb"]))["verb_top1"]
             metrics.update({k.replace("verb_", "verb%s_" % suffix, 1) if suffix else k: v for k, v in result.items()})
         metrics["noun_majority_word"] = majority["noun"]
         metrics["verb_majority_word"] = majority["verb"]
@@ -712,7 +730,9 @@ class Pretrainer:
                                + (" (each step: the noun vector and its change since the previous frame)"
                                   if cfg.lstm_motion else ""),
                      "training_classes": self.verb_words},
-            "vocabularies": {"nouns": len(nouns), "verbs": len(verbs)},
+            "vocabularies": {"nouns": len(nouns), "verbs": len(verbs), "noun_readout": nouns.readout,
+                             "verb_readout": verbs.readout + (" (k = %d of %d pretraining windows)" % (
+                                 verbs.neighbours.k, verbs.neighbours.vectors.shape[0]) if verbs.neighbours else "")},
             "data": {"pretraining": _corpus_record(self.train), "heldout": _corpus_record(self.heldout),
                      "cnn": _corpus_record(self.cnn_corpus) if self.separate_cnn_corpus else None,
                      "seed_ranges": {"pretraining": list(PRETRAIN_SEEDS), "heldout": list(HELDOUT_SEEDS)}},
@@ -871,6 +891,11 @@ def parse_args(argv=None):
                              "prototype; default %(default)s)")
     parser.add_argument("--noun-directions", type=int, default=defaults.noun_directions,
                         help="the same for nouns (default %(default)s)")
+    parser.add_argument("--verb-neighbours", type=int, default=defaults.verb_neighbours,
+                        help="read verbs out by the vote of this many nearest pretraining windows (0: by the "
+                             "fitted directions; default %(default)s)")
+    parser.add_argument("--verb-neighbour-stride", type=int, default=defaults.verb_neighbour_stride,
+                        help="every n-th pretraining window votes (default %(default)s)")
     parser.add_argument("--min-word-clips", type=int, default=defaults.min_word_clips)
     parser.add_argument("--store-dtype", default=defaults.store_dtype, choices=["float32", "float16"])
     parser.add_argument("--record-command", action="append", default=[],
@@ -892,6 +917,7 @@ def parse_args(argv=None):
                           lstm_stream_starts=not args.no_lstm_stream_starts,
                           lstm_scene_weight=args.lstm_scene_weight,
                           verb_directions=args.verb_directions, noun_directions=args.noun_directions,
+                          verb_neighbours=args.verb_neighbours, verb_neighbour_stride=args.verb_neighbour_stride,
                           lstm_input_dropout=args.lstm_input_dropout, min_word_clips=args.min_word_clips,
                           store_dtype=args.store_dtype,
                           commands=tuple(args.record_command))

@@ -30,6 +30,23 @@ the same candidates and the bag of words could not tell scenes apart (measured o
 test clips of the paper's four scenes: top-3 nouns door/table/floor in every clip); the evidence
 ranks first what this frame shows more than the average frame does (paper Eq. 1 keeps the
 candidates of high confidence: here, high evidence).
+
+A vocabulary can instead read a vector out by its *nearest reference samples* (NeighbourVote; the
+shipped verb vocabulary does, README "The shipped model set"): the confidence of a word is the
+share of the k reference samples most similar to v (cosine) whose clip's captions use it,
+smoothed by half a vote so that it is never 0 or 1,
+    conf_w(v) = (count_w + 1/2) / (k + 1),
+and its evidence is that probability with the log-odds of the word's share p_w among all the
+reference samples taken out, as above,
+    evidence_w(v) = sigmoid(logit(conf_w(v)) - logit(p_w)).
+(Smoothing towards p_w instead, (count_w + p_w) / (k + 1), breaks the many ties between the
+verbs of one scene's captions in favour of the common ones and lost 0.012-0.016 of held-out verb
+top-1 on seeds 100066-100219 and the tuning clips.)
+The directions fitted to the pretraining windows tell those windows' verbs apart better than the
+vote does (leave-clips-out on them: 0.898 against 0.883), but the LSTM was trained on the same
+windows, and on clips it never saw the vote generalises better: held-out verb top-1 per window
+0.829 -> 0.856 (154 clips) and 0.849 -> 0.874 (66 tuning clips), measured with
+tools/verb_readouts.py on the model set of 2026-12-22.
 """
 import torch
 
@@ -42,8 +59,72 @@ def unit(vectors):
     return vectors / torch.clamp(vectors.norm(dim=-1, keepdim=True), min=1e-12)
 
 
+class NeighbourVote:
+    """The k-nearest-reference-samples read-out (module docstring).
+
+    vectors: [R, D] reference samples (unit-normalised here); groups: [R] integer, the clip of each
+    sample; group_words: [G, V] bool, which words each clip's captions use; k: neighbours voting.
+    The vectors are kept as float16 values, as they are stored, so that a vote read from its file
+    is the vote that was measured; `normalised` (a file's vectors) skips normalising them again."""
+
+    def __init__(self, vectors, groups, group_words, k, normalised=False):
+        vectors = torch.as_tensor(vectors, dtype=torch.float32)
+        groups = torch.as_tensor(groups)
+        group_words = torch.as_tensor(group_words)
+        if vectors.ndim != 2 or vectors.shape[0] < 1:
+            raise ValueError("neighbour vectors must be a non-empty [samples, dim] tensor, got %s" % (tuple(vectors.shape),))
+        if groups.shape != (vectors.shape[0],) or groups.is_floating_point() or group_words.ndim != 2:
+            raise ValueError("neighbour groups %s / group words %s do not match %d samples" % (
+                tuple(groups.shape), tuple(group_words.shape), vectors.shape[0]))
+        if int(groups.min()) < 0 or int(groups.max()) >= group_words.shape[0]:
+            raise ValueError("neighbour groups must index the %d groups, got %d..%d" % (
+                group_words.shape[0], int(groups.min()), int(groups.max())))
+        if isinstance(k, bool) or int(k) != k or not 1 <= int(k) <= vectors.shape[0]:
+            raise ValueError("neighbour k must be an integer in [1, %d], got %r" % (vectors.shape[0], k))
+        self.vectors = (vectors if normalised else unit(vectors)).half().float()
+        self.groups = groups.long()
+        self.group_words = group_words.bool()
+        self.k = int(k)
+        self.prior = self.group_words[self.groups].float().mean(0).clamp(1e-4, 1 - 1e-4)
+
+    @property
+    def words(self):
+        return self.group_words.shape[1]
+
+    def confidences(self, vectors, chunk=512):
+        """[N, D] -> [N, V] smoothed vote shares of the k nearest samples."""
+        queries = unit(torch.as_tensor(vectors, dtype=torch.float32))
+        rows = []
+        for start in range(0, queries.shape[0], chunk):
+            nearest = (queries[start:start + chunk] @ self.vectors.t()).topk(self.k, 1).indices
+            counts = self.group_words[self.groups[nearest]].sum(1, dtype=torch.float32)
+            rows.append((counts + 0.5) / (self.k + 1))
+        return torch.cat(rows) if rows else torch.zeros(0, self.words)
+
+    def evidence(self, vectors):
+        """[N, D] -> [N, V] the confidence without the word's prior log-odds."""
+        return torch.sigmoid(torch.logit(self.confidences(vectors)) - torch.logit(self.prior))
+
+    def to_dict(self):
+        return {"neighbour_vectors": self.vectors.half(), "neighbour_groups": self.groups.int(),
+                "neighbour_group_words": self.group_words, "neighbour_k": self.k}
+
+    @classmethod
+    def from_dict(cls, data):
+        return cls(data["neighbour_vectors"].float(), data["neighbour_groups"], data["neighbour_group_words"],
+                   data["neighbour_k"], normalised=True)
+
+
+# k is capped at the reference samples of this many clips on average (the shipped vote, k = 100 of
+# 18,232 windows from 660 clips, is 3.6 clips' worth, under the cap of 110).
+NEIGHBOUR_CLIPS = 4
+
+NEIGHBOUR_KEYS = ("neighbour_vectors", "neighbour_groups", "neighbour_group_words", "neighbour_k")
+
+
 class Vocabulary:
-    def __init__(self, kind, words, prototypes, center, calibration, clip_counts=None, directions=None):
+    def __init__(self, kind, words, prototypes, center, calibration, clip_counts=None, directions=None,
+                 neighbours=None):
         if kind not in KINDS:
             raise ValueError("vocabulary kind must be one of %s, got %r" % (KINDS, kind))
         prototypes = torch.as_tensor(prototypes, dtype=torch.float32)
@@ -71,6 +152,15 @@ class Vocabulary:
                     tuple(directions.shape), len(words), prototypes.shape[1]))
             self.fitted_directions = unit(directions)
         self._directions = self.fitted_directions if directions is not None else unit(prototypes - center)[:, None]
+        if neighbours is not None and (neighbours.words != len(words) or neighbours.vectors.shape[1] != prototypes.shape[1]):
+            raise ValueError("neighbour vote over %d words of dimension %d does not match %d words of dimension %d" % (
+                neighbours.words, neighbours.vectors.shape[1], len(words), prototypes.shape[1]))
+        self.neighbours = neighbours
+
+    @property
+    def readout(self):
+        """How confidences are read out: "neighbours" (NeighbourVote) or "directions"."""
+        return "neighbours" if self.neighbours is not None else "directions"
 
     @property
     def dim(self):
@@ -89,11 +179,19 @@ class Vocabulary:
         return direction_scores(unit(unit(vectors) - self.center), self._directions)
 
     def confidences(self, vectors):
-        """[N, D] -> [N, V] calibrated confidences in [0, 1]."""
+        """[N, D] -> [N, V] confidences in [0, 1]: the neighbour vote's, or the calibrated direction scores'."""
+        if self.neighbours is not None:
+            return self.neighbours.confidences(vectors)
+        return self.direction_confidences(vectors)
+
+    def direction_confidences(self, vectors):
+        """[N, D] -> [N, V] the calibrated direction scores (the read-out without a neighbour vote)."""
         return torch.sigmoid(self.scores(vectors) * self.calibration[:, 0] + self.calibration[:, 1])
 
     def evidence(self, vectors):
         """[N, D] -> [N, V] evidence in [0, 1]: the confidence without the word's prior (module docstring)."""
+        if self.neighbours is not None:
+            return self.neighbours.evidence(vectors)
         return torch.sigmoid(self.scores(vectors) * self.calibration[:, 0])
 
     def ranked(self, vectors, ranking="evidence"):
@@ -117,14 +215,17 @@ class Vocabulary:
                 "calibration": self.calibration, "clip_counts": [int(c) for c in self.clip_counts]}
         if self.fitted_directions is not None:
             data["directions"] = self.fitted_directions.to(dtype)
+        if self.neighbours is not None:  # float16 vectors whatever dtype: NeighbourVote keeps them so
+            data.update(self.neighbours.to_dict())
         return data
 
     @classmethod
     def from_dict(cls, data):
         directions = data.get("directions")
+        neighbours = NeighbourVote.from_dict(data) if "neighbour_k" in data else None
         return cls(data["kind"], data["words"], data["prototypes"].float(), data["center"].float(),
                    data["calibration"].float(), data.get("clip_counts"),
-                   directions.float() if directions is not None else None)
+                   directions.float() if directions is not None else None, neighbours)
 
 
 def direction_scores(centred, directions):
@@ -192,13 +293,16 @@ def fit_calibration(scores, labels, iterations=60, ridge=1e-3):
 
 
 def build_vocabulary(kind, words, vectors, positives, clip_counts=None, calibration_samples=20000, seed=0,
-                     directions_per_word=0):
+                     directions_per_word=0, neighbour_k=0, neighbour_stride=1, groups=None):
     """words: V lemmas; vectors: [N, D]; positives: [N, V] bool, which words describe each sample.
 
     Words with no positive sample are dropped (they have no prototype). directions_per_word 0
     scores by the prototypes; M >= 1 fits M directions per word (fit_directions, on at most
     `calibration_samples` samples). The calibration is fitted on at most `calibration_samples`
-    samples (a seeded random subset), which bounds its memory."""
+    samples (a seeded random subset), which bounds its memory. neighbour_k >= 1 reads out by a
+    NeighbourVote of every `neighbour_stride`-th sample (its vectors rounded to float16, as stored)
+    instead (k at most the picked samples of NEIGHBOUR_CLIPS clips on average); `groups` [N]
+    gives each sample's clip (samples of one clip share their positives)."""
     vectors = unit(torch.as_tensor(vectors, dtype=torch.float32))
     positives = torch.as_tensor(positives, dtype=torch.bool)
     keep = positives.any(0)
@@ -206,6 +310,21 @@ def build_vocabulary(kind, words, vectors, positives, clip_counts=None, calibrat
     words = [words[i] for i in kept]
     positives = positives[:, kept]
     counts = [clip_counts[i] for i in kept] if clip_counts is not None else None
+    neighbours = None
+    if neighbour_k:
+        if groups is None:
+            raise ValueError("a neighbour vote needs the clip of each sample (groups)")
+        groups = torch.as_tensor(groups, dtype=torch.long)
+        if groups.shape != (vectors.shape[0],):
+            raise ValueError("groups %s do not match %d samples" % (tuple(groups.shape), vectors.shape[0]))
+        clips, inverse = torch.unique(groups, return_inverse=True)
+        group_words = torch.zeros(len(clips), len(words), dtype=torch.bool)
+        group_words[inverse] = positives
+        picked = torch.arange(0, vectors.shape[0], int(neighbour_stride))
+        # At most the samples of NEIGHBOUR_CLIPS clips on average vote: a small corpus would
+        # otherwise let every sample vote and name its most common word for every vector.
+        k = max(1, min(int(neighbour_k), round(NEIGHBOUR_CLIPS * len(picked) / len(clips))))
+        neighbours = NeighbourVote(vectors[picked], inverse[picked], group_words, k)
     center = vectors.mean(0)
     weights = positives.float()
     prototypes = (weights.t() @ vectors) / weights.sum(0)[:, None]
@@ -215,7 +334,7 @@ def build_vocabulary(kind, words, vectors, positives, clip_counts=None, calibrat
     if directions_per_word:
         directions, calibration = fit_directions(unit(vectors - center), weights, prototypes - center,
                                                  int(directions_per_word), seed=seed)
-        return Vocabulary(kind, words, prototypes, center, calibration, counts, directions)
+        return Vocabulary(kind, words, prototypes, center, calibration, counts, directions, neighbours)
     draft = Vocabulary(kind, words, prototypes, center, torch.zeros(len(words), 2), counts)
     calibration = fit_calibration(draft.scores(vectors), weights)
-    return Vocabulary(kind, words, prototypes, center, calibration, counts)
+    return Vocabulary(kind, words, prototypes, center, calibration, counts, neighbours=neighbours)
