@@ -41,12 +41,17 @@ def clustered(n_per, centres, seed=0):
     return torch.cat(rows).abs(), torch.tensor(truth)
 
 
-def test_build_vocabulary_prototypes_and_top_k():
-    generator = torch.Generator().manual_seed(1)
-    centres = [torch.rand(32, generator=generator) for _ in range(3)]
-    vectors, truth = clustered(40, centres)
-    positives = torch.zeros(len(truth), 4, dtype=torch.bool)
+def three_labelled_clusters(n_per, dim, seed, words):
+    """clustered() around three seeded centres; positives [N, words]: word i describes cluster i."""
+    generator = torch.Generator().manual_seed(seed)
+    vectors, truth = clustered(n_per, [torch.rand(dim, generator=generator) for _ in range(3)])
+    positives = torch.zeros(len(truth), words, dtype=torch.bool)
     positives[torch.arange(len(truth)), truth] = True
+    return vectors, truth, positives
+
+
+def test_build_vocabulary_prototypes_and_top_k():
+    vectors, truth, positives = three_labelled_clusters(40, 32, seed=1, words=4)
     positives[:, 3] = True  # a word that describes every sample ("person")
     vocabulary = build_vocabulary("noun", ["ball", "box", "cup", "person"], vectors, positives, [5, 5, 5, 15])
     assert vocabulary.words == ["ball", "box", "cup", "person"] and vocabulary.dim == 32
@@ -148,11 +153,7 @@ def test_neighbour_vote_shares_and_evidence():
 
 
 def test_build_vocabulary_with_a_neighbour_vote():
-    generator = torch.Generator().manual_seed(3)
-    centres = [torch.rand(16, generator=generator) for _ in range(3)]
-    vectors, truth = clustered(30, centres)
-    positives = torch.zeros(len(truth), 3, dtype=torch.bool)
-    positives[torch.arange(len(truth)), truth] = True
+    vectors, truth, positives = three_labelled_clusters(30, 16, seed=3, words=3)
     clips = torch.arange(len(truth)) // 10  # ten samples a clip, one word a clip
     vocabulary = build_vocabulary("verb", ["sit", "wave", "wipe"], vectors, positives, neighbour_k=7,
                                   neighbour_stride=2, groups=clips)

@@ -86,6 +86,7 @@ class NeighbourVote:
         self.group_words = group_words.bool()
         self.k = int(k)
         self.prior = self.group_words[self.groups].float().mean(0).clamp(1e-4, 1 - 1e-4)
+        self._prior_log_odds = torch.logit(self.prior)  # evidence() takes it out on every frame
 
     @property
     def words(self):
@@ -103,7 +104,7 @@ class NeighbourVote:
 
     def evidence(self, vectors):
         """[N, D] -> [N, V] the confidence without the word's prior log-odds."""
-        return torch.sigmoid(torch.logit(self.confidences(vectors)) - torch.logit(self.prior))
+        return torch.sigmoid(torch.logit(self.confidences(vectors)) - self._prior_log_odds)
 
     def to_dict(self):
         return {"neighbour_vectors": self.vectors.half(), "neighbour_groups": self.groups.int(),
