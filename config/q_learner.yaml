@@ -37,6 +37,12 @@ evidence_frames: 5
 # knowledge_node's one-frame window this is where evidence is integrated over time
 # (README "Per-frame words, averaged scores"), frames. Default: 20.
 score_frames: 20
+# A frame whose window has no activation shows nothing, which is no evidence of any score: it is
+# not averaged in, and the average so far is what it publishes. This many such frames in a row are
+# a gap in the stream (no verbs yet after the LSTM restarted, a broken camera): what came before
+# is not the next scene's evidence, so the average starts over. 0: such frames are averaged in as
+# zeros, the rule until 2026-12-23 (README "Gaps in the evidence"). Frames. Default: 5.
+gap_frames: 5
 
 # --- scores and update rule (include/bala/q_learner/q_learner_core.h, README "q_learner")
 # true: a scene's score is the cosine between the window's activations and its Q column, and a

@@ -63,6 +63,7 @@ NoveltyParts NoveltyMonitor::update(const QMatrix& q, const std::vector<ActiveSt
   parts.low_score = 1.0f - std::clamp(best, 0.0f, 1.0f);
   parts.instability = instability();
   parts.far_from_memory = farFromMemory(memory_distance);
+  parts.memory_distance = parts.far_from_memory >= 0.0f ? memory_distance : -1.0f;
   const float w_memory = parts.far_from_memory >= 0.0f ? settings_.weight_memory : 0.0f;
   const float total = settings_.weight_unknown + settings_.weight_low_score + settings_.weight_unstable + w_memory;
   if (total > 0.0f) {

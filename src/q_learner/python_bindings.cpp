@@ -70,6 +70,8 @@ class PyQLearner {
     d["unknown_mass"] = decision.novelty.unknown_mass;
     d["instability"] = decision.novelty.instability;
     d["far_from_memory"] = decision.novelty.far_from_memory;
+    d["memory_distance"] = decision.novelty.memory_distance;
+    d["evidence"] = decision.evidence;
     d["verb_vector_mismatch"] = decision.verb_vector_mismatch;
     d["waiting"] = static_cast<int>(decision.waiting);
     d["trigger"] = questionKindName(decision.trigger);

@@ -317,7 +317,21 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   tick(now_s);
   std::vector<ActiveState> window = buildWindow(frame);
   for (const ActiveState& s : window) q_.ensureRow(s.id);  // rows are allocated the first time an id is seen
-  const std::vector<float> scores = smoothScores(q_.scores(window, settings_.cosine_scores));
+  double mass = 0.0;
+  for (const ActiveState& s : window) mass += s.activation;
+  // A window without activation shows nothing, which is no evidence of any score: it is not
+  // averaged in (the average so far stands). gap_frames of them in a row are a gap in the stream
+  // (no verbs yet after the LSTM restarted, a broken camera): what came before is not this
+  // scene's evidence, so the average starts over.
+  const std::vector<float> raw_scores = q_.scores(window, settings_.cosine_scores);
+  std::vector<float> scores;
+  if (mass <= 0.0 && settings_.gap_frames > 0) {
+    if (++empty_run_ >= settings_.gap_frames) clearScoreHistory();
+    scores = heldScores(raw_scores);
+  } else {
+    empty_run_ = 0;
+    scores = smoothScores(raw_scores);
+  }
   const EpisodicMemory::Vector unit = unitVerbVector(frame);
   float memory_distance = -1.0f;
   if (!unit.empty() && episodes_.size() > 0) memory_distance = std::max(0.0f, 1.0f - episodes_.nearest(unit));
@@ -326,6 +340,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
 
   *out = FrameDecision();
   out->novelty = novelty;
+  out->evidence = mass > 0.0;
   out->verb_vector_mismatch = !frame.verb_vector.empty() && settings_.exemplars_per_scene > 0 && episodes_.dim() != 0 &&
                               episodes_.dim() != frame.verb_vector.size();
   out->confidences = scores;
@@ -366,8 +381,6 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
     }
   }
 
-  double mass = 0.0;
-  for (const ActiveState& s : window) mass += s.activation;
   PolicyFrame policy_frame;
   policy_frame.now_s = now_s;
   policy_frame.window_ready = mass > 0.0 && frame.window_end_s - frame.window_start_s >= ask.min_window_s;
@@ -402,6 +415,11 @@ std::vector<float> QLearnerCore::smoothScores(const std::vector<float>& raw) {
   score_history_.push_back(raw);
   while (static_cast<int>(score_history_.size()) > std::max(1, settings_.score_frames)) score_history_.pop_front();
   if (score_history_.size() == 1) return raw;
+  return heldScores(raw);
+}
+
+std::vector<float> QLearnerCore::heldScores(const std::vector<float>& raw) const {
+  if (score_history_.empty() || score_history_.back().size() != raw.size()) return raw;
   std::vector<float> mean(raw.size(), 0.0f);
   for (const std::vector<float>& frame : score_history_)
     for (std::size_t c = 0; c < raw.size(); ++c) mean[c] += frame[c];

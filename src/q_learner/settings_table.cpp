@@ -35,6 +35,7 @@ const std::map<std::string, Entry>& table() {
       {"associated_factor", field(&QLearnerSettings::associated_factor, 0.0)},
       {"evidence_frames", field(&QLearnerSettings::evidence_frames, 1.0)},
       {"score_frames", field(&QLearnerSettings::score_frames, 1.0)},
+      {"gap_frames", field(&QLearnerSettings::gap_frames, 0.0)},
       {"learning_rate", field(&QLearnerSettings::learning_rate, 0.0)},
       {"negative_learning_rate", field(&QLearnerSettings::negative_learning_rate, 0.0)},
       {"new_scene_learning_rate", field(&QLearnerSettings::new_scene_learning_rate, 0.0)},

@@ -557,6 +557,45 @@ TEST_F(CosineRule, ScoresAreAveragedOverScoreFramesAndStartAfreshAfterAnUpdate) 
   for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(d.confidences[c], after[c], 1e-6);
 }
 
+TEST_F(CosineRule, WindowsWithoutActivationAreNotAveragedInAndAGapStartsTheAverageAfresh) {
+  const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
+  const WordsFrame b = frameOf({{3, kKindNoun, 1.0f}, {2, kKindNoun, 0.5f}});
+  const WordsFrame empty = frameOf({});
+  show(a);
+  ASSERT_TRUE(core.label("scene_a", {}, now).ok);
+  show(b);
+  ASSERT_TRUE(core.label("scene_b", {}, now).ok);
+  settings.score_frames = 5;
+  settings.gap_frames = 3;
+  settings.asking.ask_after_frames = 1000;  // no questions: this is about the scores
+  core.configure(settings);
+  const std::vector<float> raw_a = core.matrix().scores({{1, 1.0f}, {2, 1.0f}}, true);
+  const std::vector<float> raw_b = core.matrix().scores({{3, 1.0f}, {2, 0.5f}}, true);
+  auto expectScores = [&](const FrameDecision& d, float share_a, const char* what) {
+    for (std::size_t c = 0; c < 2; ++c)
+      EXPECT_NEAR(d.confidences[c], share_a * raw_a[c] + (1.0f - share_a) * raw_b[c], 1e-6) << what << ", column " << c;
+  };
+  feed(&core, a, 5, &now);
+  FrameDecision d = feed(&core, empty, 2, &now);  // shorter than a gap: the average so far stands
+  EXPECT_FALSE(d.evidence) << "nothing seen: no evidence";
+  expectScores(d, 1.0f, "held through two empty windows");
+  d = feed(&core, b, 1, &now);
+  EXPECT_TRUE(d.evidence);
+  expectScores(d, 0.8f, "b's frame with four of a's, no zeros");
+  feed(&core, a, 5, &now);
+  d = feed(&core, empty, 3, &now);  // a gap
+  d = feed(&core, b, 1, &now);
+  expectScores(d, 0.0f, "after a gap, b's frame is judged on its own");
+  EXPECT_EQ(d.decision, "scene_b");
+
+  settings.gap_frames = 0;  // the rule until 2026-12-23: empty windows are averaged in as zeros
+  core.configure(settings);
+  feed(&core, a, 5, &now);
+  feed(&core, empty, 3, &now);
+  d = feed(&core, b, 1, &now);
+  for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(d.confidences[c], (raw_a[c] + raw_b[c]) / 5.0f, 1e-6);
+}
+
 TEST_F(CosineRule, FollowThroughLearnsTheFramesAfterALabelWhileTheSceneStaysBest) {
   const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
   const WordsFrame b = frameOf({{3, kKindNoun, 1.0f}, {4, kKindNoun, 1.0f}});
@@ -1481,6 +1520,9 @@ TEST(EpisodicMemory, ALabelRemembersItsFramesVectorsAndOnlyUnfamiliarVectorsLook
   EXPECT_FLOAT_EQ(same.novelty.far_from_memory, 0.0f);   // cosine distance 0.005 < memory_near
   EXPECT_FLOAT_EQ(other.novelty.far_from_memory, 1.0f);  // orthogonal: distance 1 > memory_far
   EXPECT_LT(none.novelty.far_from_memory, 0.0f) << "no vector: the signal is left out";
+  EXPECT_NEAR(same.novelty.memory_distance, 0.005f, 0.002f) << "the raw distance is reported too";
+  EXPECT_NEAR(other.novelty.memory_distance, 1.0f, 1e-5f);
+  EXPECT_LT(none.novelty.memory_distance, 0.0f);
   // The same words: the other three signals agree, so the memory alone moves the score.
   EXPECT_GT(other.novelty.score, same.novelty.score + 0.2f);
   const NoveltySettings& n = core.settings().novelty;

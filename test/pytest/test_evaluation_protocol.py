@@ -97,3 +97,22 @@ def test_a_continuous_stream_plays_the_verbs_its_lstm_gives(tmp_path):
     assert len(recorders) == 1 and len(recorders[0].played) >= 2 * (len(order) + 1)
     assert continuous.accuracy_rows == clips.accuracy_rows
     assert [s.interactions for s in continuous.steps] == [s.interactions for s in clips.steps]
+
+
+def test_frames_without_evidence_are_left_out_of_the_novelty_measurement(tmp_path):
+    """The first frames of a clip before its LSTM window fills show the learner nothing (no verbs,
+    and nouns weigh 0): a tie for any detector. The novelty lists keep the frames with evidence;
+    the _all_frames lists keep every frame after skip_s."""
+    order = ["do_nothing", "wipe_table"]
+    late = 40  # verbs from frame 39 on (synthetic_clip's window); the protocol scores frames from 30 (skip_s 3 s)
+    interactive = {s: [synthetic_clip(s, 200000 + i, window=late) for i in range(6)] for s in order}
+    test = {s: [synthetic_clip(s, 300000 + i, window=late) for i in range(2)] for s in order}
+    run = run_order(lambda: BalaLearner(None, str(tmp_path), {"cooldown": 1.0, "ask_after_frames": 10}, SYNTHETIC_WORDS),
+                    order, interactive, test, ProtocolParams(seed=1))
+    assert all(step.stable for step in run.steps), run.steps
+    negative_plays, positive_plays = 2 + 4, 2  # after step 1: do_nothing's; after step 2: both; positives: wipe_table's
+    scored = len(run.novelty_positive_all_frames) // positive_plays  # frames per clip after skip_s (float stamps: 30 or 31)
+    assert scored in (30, 31) and len(run.novelty_negative_all_frames) == negative_plays * scored
+    assert len(run.novelty_positive) == positive_plays * (60 - late + 1)
+    assert len(run.novelty_negative) == negative_plays * (60 - late + 1)
+    assert auroc(run.novelty_positive, run.novelty_negative) > 0.8

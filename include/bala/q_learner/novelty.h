@@ -46,6 +46,7 @@ struct NoveltyParts {
   float low_score = 0.0f;
   float instability = 0.0f;
   float far_from_memory = -1.0f;  // in [0, 1]; -1: no verb vector or nothing remembered
+  float memory_distance = -1.0f;  // the cosine distance it maps (-1: none), for tools and logs
   float score = 0.0f;  // the weighted mean of the signals present
 };
 

@@ -10,7 +10,9 @@
 // that is high on the shared words score high on every such window; the cosine does not
 // (README "Cosine scores", measured on the tuning clips).
 // The scores a frame reports, decides, asks and judges novelty by are the mean of the last
-// score_frames frames' scores (cleared whenever the Q matrix changes): with one frame of words per
+// score_frames frames' scores (cleared whenever the Q matrix changes, and at a gap of gap_frames
+// windows without activation, which are never averaged in: nothing seen is no evidence of a score
+// of 0; README "Gaps in the evidence", tuning clips): with one frame of words per
 // window (knowledge_node's default), the mean of the frames' cosines keeps each frame's sharp
 // pattern and still decides on seconds of evidence, which beat the cosine of one blurred 3-s
 // window on the tuning clips (README "Per-frame words, averaged scores").
@@ -76,6 +78,7 @@ struct QLearnerSettings {
   float associated_factor = 0.0f;  // reached through the knowledge graph, not seen (README)
   int evidence_frames = 5;         // windows averaged into the evidence an answer or label rewards
   int score_frames = 20;           // frames whose scene scores are averaged (decision, questions, novelty)
+  int gap_frames = 5;  // windows without activation in a row that make a gap, which clears that average (0: never)
   // Update rule.
   float learning_rate = 0.3f;             // share of the error (or the step to the pattern) a YES corrects
   float negative_learning_rate = 0.2f;    // share a NO (or a competitor push-down) corrects
@@ -113,6 +116,7 @@ struct FrameDecision {
   std::string decision;             // "" when none is confident
   float decision_confidence = 0.0f;
   NoveltyParts novelty;
+  bool evidence = false;  // the window had activation; false: a gap, nothing seen to judge (scores 0)
   bool verb_vector_mismatch = false;  // the frame's verb vector is not the remembered vectors' length: not used
   Waiting waiting = Waiting::kNothing;
   QuestionKind trigger = QuestionKind::kNone;
@@ -223,7 +227,9 @@ class QLearnerCore {
   void resolveQuestion(double now_s, bool answered = true);
   // The mean of the last score_frames frames' scores, raw appended (history cleared when the columns changed).
   std::vector<float> smoothScores(const std::vector<float>& raw);
-  // After the Q matrix changed: old scores no longer compare.
+  // The mean of the scores in the history (raw when it is empty or the columns changed).
+  std::vector<float> heldScores(const std::vector<float>& raw) const;
+  // After the Q matrix changed (old scores no longer compare) or a gap in the stream.
   void clearScoreHistory();
   void finishDemonstration(double now_s);
   // Learns the frames gathered since the answer as the confirmed scene (prototype step at learning_rate).
@@ -247,6 +253,7 @@ class QLearnerCore {
   std::deque<EpisodicMemory::Vector> recent_vectors_;  // unit verb vectors of the last max(evidence_frames, memory_frames) frames (empty: none)
   EpisodicMemory episodes_;
   std::deque<std::vector<float>> score_history_;  // the last score_frames frames' raw scores
+  int empty_run_ = 0;  // windows without activation in a row (gap_frames)
   std::string last_decision_;
   std::vector<SceneChange> events_;
 };

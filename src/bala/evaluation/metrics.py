@@ -19,7 +19,9 @@ Definitions (documented here once, used by the harness, the report and the tests
   max_{k < N} A[k, j] - A[N, j]; 0 means nothing learned was lost.
 * Novelty detection: windows of not-yet-learned scenes are positives, windows of learned
   scenes negatives, the learner's novelty score the detector; AUROC and the false-positive
-  rate at 95 % true-positive rate.
+  rate at 95 % true-positive rate, over the frames on which the learner had evidence (a
+  window with activation; protocol.py). ``novelty_auroc_all_frames`` counts every frame
+  after skip_s, as the AUROC did until 2026-12-23.
 """
 import math
 

@@ -15,7 +15,10 @@ is then recorded as not stable). The step's cost is every question asked during 
 After each step, learning is frozen (questions are not answered) and every learned scene's
 test clips are played: their clip decisions give row k of the accuracy matrix; the test
 clips of the next, not yet learned scene give the positive windows of novelty detection,
-those of learned scenes the negatives (per-frame novelty scores after ``skip_s``).
+those of learned scenes the negatives (per-frame novelty scores after ``skip_s``, of the frames on
+which the learner had evidence: a frame whose window has no activation, such as the first frames
+of a clip before the LSTM's window fills, is a tie for any detector and is left out; the scores
+of all frames are kept too, as the ``_all_frames`` lists).
 """
 import random
 from dataclasses import dataclass, field
@@ -58,6 +61,16 @@ class RunResult:
     novelty_negative: list
     confidence_trace: list         # (t, truth, {scene: confidence}, novelty, asked) for plots
     final_decisions: list          # (truth, decision) of the last test pass
+    novelty_positive_all_frames: list = field(default_factory=list)  # with the frames without evidence
+    novelty_negative_all_frames: list = field(default_factory=list)
+
+
+class NoveltyTrace(list):
+    """A clip's novelty scores on frames with evidence; all_frames: of every frame after skip_s."""
+
+    def __init__(self, with_evidence=(), all_frames=None):
+        super().__init__(with_evidence)
+        self.all_frames = list(with_evidence) if all_frames is None else list(all_frames)
 
 
 def teacher_question(q):
@@ -91,7 +104,7 @@ class StreamPlayer:
         """Plays one clip; returns (decision, asked questions, per-frame novelty after skip)."""
         dt = 1.0 / self.params.rate_hz
         start = self.t
-        scenes_rows, novelty, asked = [], [], []
+        scenes_rows, novelty, all_novelty, asked = [], [], [], []
         if self.verbs is not None:
             verbs, vectors = self.verbs.clip_with_vectors(clip)
         else:
@@ -112,13 +125,15 @@ class StreamPlayer:
                                        belief["novelty"], q is not None))
                 if self.t - start >= self.params.skip_s:
                     scenes_rows.append(dict(zip(belief["scenes"], belief["confidences"])))
-                    novelty.append(belief["novelty"])
+                    all_novelty.append(belief["novelty"])
+                    if belief.get("evidence", True):
+                        novelty.append(belief["novelty"])
         self.t = start + clip["frames"] * dt + self.params.gap_s
         self._deliver(learning, flush=True)
         names = sorted({s for row in scenes_rows for s in row})
         matrix = np.array([[row.get(s, np.nan) for s in names] for row in scenes_rows], float) \
             if names else np.zeros((0, 0))
-        return clip_decision(names, matrix) if names else None, asked, novelty
+        return clip_decision(names, matrix) if names else None, asked, NoveltyTrace(novelty, all_novelty)
 
     def _deliver(self, learning, flush=False):
         keep = []
@@ -162,7 +177,7 @@ def run_protocol(player, order, interactive, test, params, trace=None, test_ever
     the stand-in and the ROS nodes. test_every_step=False tests only after the last step
     (the accuracy matrix then has that row only; novelty positives are not measured)."""
     rng = random.Random(params.seed)
-    steps, rows, positives, negatives = [], [], [], []
+    steps, rows, positives, negatives, positives_all, negatives_all = [], [], [], [], [], []
     cursor = {s: 0 for s in order}
     final = []
 
@@ -201,6 +216,7 @@ def run_protocol(player, order, interactive, test, params, trace=None, test_ever
                 decision, _, novelty = player.play(clip, learning=False)
                 correct += decision == learned
                 negatives.extend(novelty)
+                negatives_all.extend(getattr(novelty, "all_frames", novelty))
                 final.append((learned, decision))
             row[learned] = correct / float(len(test[learned]))
         rows.append(row)
@@ -208,4 +224,6 @@ def run_protocol(player, order, interactive, test, params, trace=None, test_ever
             for clip in test[order[k + 1]]:
                 _, _, novelty = player.play(clip, learning=False)
                 positives.extend(novelty)
-    return RunResult(list(order), steps, rows, positives, negatives, trace if trace is not None else [], final)
+                positives_all.extend(getattr(novelty, "all_frames", novelty))
+    return RunResult(list(order), steps, rows, positives, negatives, trace if trace is not None else [], final,
+                     positives_all, negatives_all)

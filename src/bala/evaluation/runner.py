@@ -146,7 +146,7 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
     results["scene_orders"] = orders_list
     bala_runs = []
     if "bala" in methods:
-        acc, cost, forget, aurocs, fprs, stable = [], [], [], [], [], []
+        acc, cost, forget, aurocs, fprs, stable, aurocs_all = [], [], [], [], [], [], []
         for i, order in enumerate(orders_list):
             progress("bala: order %d/%d" % (i + 1, orders))
             run = run_order(make_learner, order, interactive, test, ProtocolParams(**{**vars(params), "seed": seed + i}),
@@ -159,9 +159,11 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
             forget.append(m.forgetting(matrix))
             aurocs.append(m.auroc(run.novelty_positive, run.novelty_negative))
             fprs.append(m.fpr_at_tpr(run.novelty_positive, run.novelty_negative))
+            aurocs_all.append(m.auroc(run.novelty_positive_all_frames, run.novelty_negative_all_frames))
         entry = {"acc%d" % n: m.mean_std(acc), "cost%d" % n: m.mean_std(cost), "forgetting": m.mean_std(forget),
                  "acc_per_order": [float(a) for a in acc], "cost_per_order": [float(c) for c in cost],
                  "novelty_auroc": m.mean_std(aurocs), "novelty_fpr95": m.mean_std(fprs),
+                 "novelty_auroc_all_frames": m.mean_std(aurocs_all),
                  "stable_fraction": m.mean_std(stable)}
         for rate in noise:
             noisy = []
@@ -247,7 +249,7 @@ def markdown_table(results):
     bala = results["methods"].get("bala")
     if bala:
         lines += ["", "| BALA, more than the paper measured | value |", "|---|---|"]
-        for key in ("forgetting", "novelty_auroc", "novelty_fpr95", "stable_fraction") + tuple(
+        for key in ("forgetting", "novelty_auroc", "novelty_auroc_all_frames", "novelty_fpr95", "stable_fraction") + tuple(
                 k for k in sorted(bala) if "_noise" in k):
             if key in bala:
                 lines.append("| %s | %.4f ± %.4f |" % (key, bala[key][0], bala[key][1]))
