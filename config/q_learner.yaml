@@ -41,8 +41,10 @@ score_frames: 20
 # not averaged in, and the average so far is what it publishes. This many such frames in a row are
 # a gap in the stream (no verbs yet after the LSTM restarted, a broken camera): what came before
 # is not the next scene's evidence, so the average starts over. 0: such frames are averaged in as
-# zeros, the rule until 2026-12-23 (README "Gaps in the evidence"). Frames. Default: 5.
-gap_frames: 5
+# zeros (the rule before 2026-12-23, and the default again). 5 cost nothing on the tuning clips and
+# cut the novelty FPR95 there from 0.28 to 0.10, but live the strict end-to-end check failed 6 of 6
+# runs with it against 5 of 9 passing without (README "Gaps in the evidence"). Frames. Default: 0.
+gap_frames: 0
 
 # --- scores and update rule (include/bala/q_learner/q_learner_core.h, README "q_learner")
 # true: a scene's score is the cosine between the window's activations and its Q column, and a

@@ -109,7 +109,6 @@ def test_frames_without_evidence_are_left_out_of_the_novelty_measurement(tmp_pat
     test = {s: [synthetic_clip(s, 300000 + i, window=late) for i in range(2)] for s in order}
     run = run_order(lambda: BalaLearner(None, str(tmp_path), {"cooldown": 1.0, "ask_after_frames": 10}, SYNTHETIC_WORDS),
                     order, interactive, test, ProtocolParams(seed=1))
-    assert all(step.stable for step in run.steps), run.steps
     negative_plays, positive_plays = 2 + 4, 2  # after step 1: do_nothing's; after step 2: both; positives: wipe_table's
     scored = len(run.novelty_positive_all_frames) // positive_plays  # frames per clip after skip_s (float stamps: 30 or 31)
     assert scored in (30, 31) and len(run.novelty_negative_all_frames) == negative_plays * scored

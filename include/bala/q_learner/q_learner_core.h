@@ -10,9 +10,9 @@
 // that is high on the shared words score high on every such window; the cosine does not
 // (README "Cosine scores", measured on the tuning clips).
 // The scores a frame reports, decides, asks and judges novelty by are the mean of the last
-// score_frames frames' scores (cleared whenever the Q matrix changes, and at a gap of gap_frames
-// windows without activation, which are never averaged in: nothing seen is no evidence of a score
-// of 0; README "Gaps in the evidence", tuning clips): with one frame of words per
+// score_frames frames' scores (cleared whenever the Q matrix changes; with gap_frames > 0, windows
+// without activation are not averaged in and gap_frames of them in a row clear it: nothing seen is
+// no evidence of a score of 0; README "Gaps in the evidence"): with one frame of words per
 // window (knowledge_node's default), the mean of the frames' cosines keeps each frame's sharp
 // pattern and still decides on seconds of evidence, which beat the cosine of one blurred 3-s
 // window on the tuning clips (README "Per-frame words, averaged scores").
@@ -78,7 +78,7 @@ struct QLearnerSettings {
   float associated_factor = 0.0f;  // reached through the knowledge graph, not seen (README)
   int evidence_frames = 5;         // windows averaged into the evidence an answer or label rewards
   int score_frames = 20;           // frames whose scene scores are averaged (decision, questions, novelty)
-  int gap_frames = 5;  // windows without activation in a row that make a gap, which clears that average (0: never)
+  int gap_frames = 0;  // > 0: windows without activation are not averaged in, and this many in a row clear the average
   // Update rule.
   float learning_rate = 0.3f;             // share of the error (or the step to the pattern) a YES corrects
   float negative_learning_rate = 0.2f;    // share a NO (or a competitor push-down) corrects
