@@ -13,7 +13,8 @@ novelty AUROC. The second form (or the first, after the run) rescores those fram
 weights, memory mappings and smoothing windows and prints each variant's AUROC (mean over the
 orders, as scripts/evaluate reports it, on the frames with evidence; --grid searches a grid).
 The learning itself is the shipped one; a variant that changes the score also changes when the
-learner asks, so a variant worth keeping must be rerun through scripts/evaluate. Use the tuning corpus (seeds 250000-), never the test clips, to choose."""
+learner asks, so a variant worth keeping must be rerun through scripts/evaluate. Use the tuning
+corpus (seeds 250000-), never the test clips, to choose."""
 import argparse
 import itertools
 import pickle
@@ -90,17 +91,6 @@ class _Proxy:
         return getattr(self.target, name)
 
 
-def fast_auroc(pos, neg):
-    """metrics.auroc (Mann-Whitney U, ties one half), vectorised."""
-    pos, neg = np.asarray(pos, float), np.asarray(neg, float)
-    scores = np.concatenate([pos, neg])
-    _, inverse, counts = np.unique(scores, return_inverse=True, return_counts=True)
-    first = np.cumsum(counts) - counts
-    ranks = (first + (counts - 1) / 2.0 + 1.0)[inverse]
-    u = ranks[:pos.size].sum() - pos.size * (pos.size + 1) / 2.0
-    return float(u / (pos.size * neg.size))
-
-
 class Frames:
     """Every recorded frame, flat, with each frame's play start (smoothing stays within a play)."""
 
@@ -144,7 +134,7 @@ class Frames:
     def auroc(self, values, evidence_only=True):
         """Mean over the orders; evidence_only: the protocol's frames (those with evidence)."""
         keep = self.evidence if evidence_only else np.ones(len(values), bool)
-        return float(np.mean([fast_auroc(values[pos[keep[pos]]], values[neg[keep[neg]]]) for pos, neg in self.runs]))
+        return float(np.mean([metrics.auroc(values[pos[keep[pos]]], values[neg[keep[neg]]]) for pos, neg in self.runs]))
 
 
 SHIPPED = dict(w_unknown=0.5, w_low=0.25, w_unstable=0.25, w_memory=1.0, near=0.1, far=0.3, smooth_memory=1,
@@ -153,9 +143,8 @@ SHIPPED = dict(w_unknown=0.5, w_low=0.25, w_unstable=0.25, w_memory=1.0, near=0.
 
 def report(data, grid=False):
     frames = Frames(data)
-    print("recorded novelty: AUROC %.4f on frames with evidence, %.4f on all frames (metrics.auroc, all frames "
-          "of order 0: %.4f)" % (frames.auroc(frames.recorded), frames.auroc(frames.recorded, evidence_only=False),
-                                 metrics.auroc(frames.recorded[frames.runs[0][0]], frames.recorded[frames.runs[0][1]])))
+    print("recorded novelty: AUROC %.4f on frames with evidence, %.4f on all frames" % (
+        frames.auroc(frames.recorded), frames.auroc(frames.recorded, evidence_only=False)))
     print("shipped rescored: AUROC %.4f" % frames.auroc(frames.scores(**SHIPPED)))
     singles = {"unknown only": dict(w_low=0, w_unstable=0, w_memory=0),
                "low score only": dict(w_unknown=0, w_unstable=0, w_memory=0),
@@ -183,12 +172,13 @@ def report(data, grid=False):
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
-    own, _, rest = (argv[:argv.index("--")], None, argv[argv.index("--") + 1:]) if "--" in argv else (argv, None, [])
+    split = argv.index("--") if "--" in argv else len(argv)
+    own, rest = argv[:split], argv[split + 1:]
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--dump", default="", help="run scripts/evaluate with the arguments after -- and save here")
     p.add_argument("--load", default="", help="rescore a saved recording")
-    p.add_argument("--grid", action="store_true", help="also search weights, memory mappings and smoothing "
-                   "(4860 variants, about 20 min)")
+    p.add_argument("--grid", action="store_true", help="also search 4860 combinations of weights, memory "
+                   "mappings and smoothing windows")
     args = p.parse_args(own)
     if args.dump:
         data = record(rest)

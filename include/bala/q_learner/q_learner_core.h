@@ -116,7 +116,7 @@ struct FrameDecision {
   std::string decision;             // "" when none is confident
   float decision_confidence = 0.0f;
   NoveltyParts novelty;
-  bool evidence = false;  // the window had activation; false: a gap, nothing seen to judge (scores 0)
+  bool evidence = false;  // the window had activation; false: nothing seen to judge
   bool verb_vector_mismatch = false;  // the frame's verb vector is not the remembered vectors' length: not used
   Waiting waiting = Waiting::kNothing;
   QuestionKind trigger = QuestionKind::kNone;
