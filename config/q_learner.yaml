@@ -77,6 +77,14 @@ associate_wait: 0.2
 # --- decision
 # The best scene must score at least this to be the decision, in [0, 1]. Default: 0.5.
 decision_threshold: 0.5
+# ... or only this (when lower) when the frame's LSTM verb vector lies within memory_near of one of
+# that scene's remembered vectors (episodic memory): a scene of several looks (do_nothing: a person
+# idling, then the empty room) has one Q column that matches no single look fully, and the memory
+# shows which scene this look is. Also the bar below which such a scene is "uncertain" and asked
+# about. Tuning clips: no change at all (Acc22 0.964, the same questions); live, the stand-in's empty
+# room scored a stable do_nothing 0.48-0.49 for seconds and was asked about in 2 of 3 failed strict
+# e2e runs (README "Remembered looks"). At or above decision_threshold: off. In [0, 1]. Default: 0.4.
+remembered_decision_threshold: 0.4
 # ... and lead the second-best by at least this, in [0, 1]. Default: 0.15.
 decision_margin: 0.15
 

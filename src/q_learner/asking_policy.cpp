@@ -1,5 +1,7 @@
 #include "bala/q_learner/asking_policy.h"
 
+#include <algorithm>
+
 namespace bala {
 
 const char* questionKindName(QuestionKind kind) {
@@ -12,10 +14,15 @@ const char* questionKindName(QuestionKind kind) {
   return "none";
 }
 
+float AskingPolicy::decisionThreshold(bool top_remembered) const {
+  return top_remembered ? std::min(settings_.decision_threshold, settings_.remembered_decision_threshold)
+                        : settings_.decision_threshold;
+}
+
 QuestionKind AskingPolicy::trigger(const PolicyFrame& frame) const {
   if (frame.novelty >= settings_.novelty_threshold) return QuestionKind::kNovel;
   if (frame.top < 0) return QuestionKind::kNone;  // no scenes and not novel: nothing to ask
-  if (frame.top_score < settings_.decision_threshold || frame.margin < settings_.decision_margin)
+  if (frame.top_score < decisionThreshold(frame.top_remembered) || frame.margin < settings_.decision_margin)
     return QuestionKind::kUncertain;
   if (!frame.top_stable) return QuestionKind::kConfirm;
   return QuestionKind::kNone;

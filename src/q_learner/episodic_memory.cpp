@@ -43,11 +43,17 @@ std::size_t EpisodicMemory::size() const {
   return n;
 }
 
-float EpisodicMemory::nearest(const Vector& unit) const {
+float EpisodicMemory::nearest(const Vector& unit, std::size_t* column) const {
   float best = -2.0f;
-  for (const auto& scene : scenes_)
-    for (const Vector& e : scene)
-      if (e.size() == unit.size()) best = std::max(best, dot(e, unit));
+  for (std::size_t c = 0; c < scenes_.size(); ++c)
+    for (const Vector& e : scenes_[c]) {
+      if (e.size() != unit.size()) continue;
+      const float similarity = dot(e, unit);
+      if (similarity > best) {
+        best = similarity;
+        if (column) *column = c;
+      }
+    }
   return best;
 }
 

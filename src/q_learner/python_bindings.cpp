@@ -72,6 +72,7 @@ class PyQLearner {
     d["far_from_memory"] = decision.novelty.far_from_memory;
     d["memory_distance"] = decision.novelty.memory_distance;
     d["evidence"] = decision.evidence;
+    d["top_remembered"] = decision.top_remembered;
     d["verb_vector_mismatch"] = decision.verb_vector_mismatch;
     d["waiting"] = static_cast<int>(decision.waiting);
     d["trigger"] = questionKindName(decision.trigger);

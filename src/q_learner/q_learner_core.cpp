@@ -334,7 +334,9 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   }
   const EpisodicMemory::Vector unit = unitVerbVector(frame);
   float memory_distance = -1.0f;
-  if (!unit.empty() && episodes_.size() > 0) memory_distance = std::max(0.0f, 1.0f - episodes_.nearest(unit));
+  std::size_t memory_column = EpisodicMemory::kNotStored;
+  if (!unit.empty() && episodes_.size() > 0)
+    memory_distance = std::max(0.0f, 1.0f - episodes_.nearest(unit, &memory_column));
   const NoveltyParts novelty = novelty_.update(q_, window, scores, memory_distance);
   const std::vector<std::size_t> order = ranking(scores);
 
@@ -352,7 +354,11 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   const float top_score = top >= 0 ? scores[order[0]] : 0.0f;
   const float margin = order.size() >= 2 ? top_score - scores[order[1]] : top_score;
   const AskingSettings& ask = settings_.asking;
-  if (top >= 0 && top_score >= ask.decision_threshold && margin >= ask.decision_margin &&
+  // The nearest remembered vector, close enough to count as familiar, is one of the best scene's.
+  const bool top_remembered = top >= 0 && memory_distance >= 0.0f && memory_column == order[0] &&
+                              memory_distance <= settings_.novelty.memory_near;
+  out->top_remembered = top_remembered;
+  if (top >= 0 && top_score >= policy_.decisionThreshold(top_remembered) && margin >= ask.decision_margin &&
       novelty.score < ask.novelty_threshold) {
     out->decision = scenes_[order[0]].name;
     out->decision_confidence = top_score;
@@ -391,6 +397,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   policy_frame.top_score = top_score;
   policy_frame.margin = margin;
   policy_frame.top_stable = top >= 0 && scenes_[order[0]].stable;
+  policy_frame.top_remembered = top_remembered;
   const PolicyDecision decision = policy_.step(policy_frame);
   out->waiting = decision.waiting;
   out->trigger = decision.trigger;

@@ -62,6 +62,7 @@ const std::map<std::string, Entry>& table() {
       {"novelty_weight_unstable", nested(&QLearnerSettings::novelty, &NoveltySettings::weight_unstable, 0.0)},
       {"novelty_unknown_top_weight", nested(&QLearnerSettings::novelty, &NoveltySettings::unknown_top_weight, 0.0)},
       {"decision_threshold", nested(&QLearnerSettings::asking, &AskingSettings::decision_threshold, 0.0)},
+      {"remembered_decision_threshold", nested(&QLearnerSettings::asking, &AskingSettings::remembered_decision_threshold, 0.0)},
       {"decision_margin", nested(&QLearnerSettings::asking, &AskingSettings::decision_margin, 0.0)},
       {"novelty_threshold", nested(&QLearnerSettings::asking, &AskingSettings::novelty_threshold, 0.0)},
       {"ask_after_frames", nested(&QLearnerSettings::asking, &AskingSettings::ask_after_frames, 1.0)},

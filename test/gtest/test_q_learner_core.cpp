@@ -1039,14 +1039,20 @@ TEST(AskingPolicy, AnUnansweredQuestionCoolsDownLonger) {
   EXPECT_NEAR(first_ask_after(10.0), 6.0, 0.1 + 1e-9) << "not answered: unanswered_cooldown_s";
 }
 
-TEST(AskingPolicy, TriggersFollowTheThresholds) {
-  AskingPolicy policy;
+// A frame ready for a question whose best scene (column 0) scores top_score with this margin.
+PolicyFrame readyFrame(float top_score, float margin, bool top_stable) {
   PolicyFrame f;
   f.window_ready = true;
   f.top = 0;
-  f.top_score = 0.8f;
-  f.margin = 0.5f;
-  f.top_stable = true;
+  f.top_score = top_score;
+  f.margin = margin;
+  f.top_stable = top_stable;
+  return f;
+}
+
+TEST(AskingPolicy, TriggersFollowTheThresholds) {
+  AskingPolicy policy;
+  PolicyFrame f = readyFrame(0.8f, 0.5f, true);
   EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "confident and stable: stop asking";
   f.top_stable = false;
   EXPECT_EQ(policy.trigger(f), QuestionKind::kConfirm);
@@ -1604,6 +1610,62 @@ TEST(EpisodicMemory, NamingTheClosestSceneOfANoveltyQuestionCountsAsAYesWhenItSc
     ASSERT_TRUE(core.answer(teacherAnswer(*d.question, "wipe_table"), {}, now).ok);
     EXPECT_EQ(core.scenes().at(0).stable, counts);
   }
+}
+
+// A frame whose verb vector lies within memory_near of one of the best scene's remembered vectors
+// needs only remembered_decision_threshold to be decided; near another scene's vectors, or far from
+// all of them, the decision_threshold holds.
+TEST(EpisodicMemory, AFrameRememberedAsTheBestSceneIsDecidedAtTheLowerThreshold) {
+  QLearnerSettings s = memorySettings();
+  s.asking.decision_threshold = 1.01f;  // no decision from the score alone
+  s.asking.remembered_decision_threshold = 0.5f;
+  QLearnerCore core(s);
+  openOrFail(&core, "");
+  double now = 0.0;
+  feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
+  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  feed(&core, frameWithVector("do_nothing", axis(8, 1)), kEvidence, &now);
+  ASSERT_TRUE(core.label("do_nothing", {}, now).ok);
+
+  const FrameDecision remembered = feed(&core, frameWithVector("wipe_table", axis(8, 0, 0.1f)), 20, &now);
+  ASSERT_GE(remembered.confidences.at(0), 0.5f);
+  EXPECT_TRUE(remembered.top_remembered);
+  EXPECT_EQ(remembered.decision, "wipe_table");
+  // The same words, the vector near do_nothing's: the memory does not vouch for wipe_table.
+  const FrameDecision other = feed(&core, frameWithVector("wipe_table", axis(8, 1, 0.1f)), 20, &now);
+  ASSERT_GE(other.confidences.at(0), 0.5f);
+  EXPECT_FALSE(other.top_remembered);
+  EXPECT_EQ(other.decision, "");
+  EXPECT_EQ(other.trigger, QuestionKind::kUncertain);
+  // Far from every remembered vector.
+  const FrameDecision far = feed(&core, frameWithVector("wipe_table", axis(8, 5)), 20, &now);
+  EXPECT_FALSE(far.top_remembered);
+  EXPECT_EQ(far.decision, "");
+  // Without a vector.
+  const FrameDecision none = feed(&core, frameOf(kScenes.at("wipe_table")), 20, &now);
+  EXPECT_FALSE(none.top_remembered);
+  EXPECT_EQ(none.decision, "");
+}
+
+TEST(AskingPolicy, ARememberedBestSceneIsDoubtedOnlyBelowTheRememberedThreshold) {
+  AskingSettings settings;
+  settings.remembered_decision_threshold = 0.4f;
+  AskingPolicy policy(settings);
+  PolicyFrame f = readyFrame(0.45f, 0.3f, true);
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kUncertain) << "not remembered: decision_threshold 0.5 holds";
+  f.top_remembered = true;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "remembered as the best scene: 0.4 is enough";
+  f.top_score = 0.35f;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kUncertain);
+  f.top_score = 0.45f;
+  f.margin = 0.1f;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kUncertain) << "the margin still holds";
+  settings.remembered_decision_threshold = 0.7f;
+  policy.configure(settings);
+  f.margin = 0.3f;
+  f.top_score = 0.6f;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "a higher remembered threshold never raises the bar";
+  EXPECT_FLOAT_EQ(policy.decisionThreshold(true), 0.5f);
 }
 
 TEST(Validation, BadVerbVectorsAreRefusedAndChangeNothing) {

@@ -3,6 +3,8 @@
 //    ask when the best scene is not clearly ahead (its score below decision_threshold, or its
 //    margin over the second below decision_margin); ask to confirm a confident decision only
 //    until the scene is stable (stable_after_yes confident YES answers in a row), then stop;
+//    a frame the episodic memory remembers as the best scene (within memory_near of one of its
+//    vectors) is doubted only below remembered_decision_threshold (README "Remembered looks");
 //  * open-set recognition: ask "what is this?" when the novelty score passes its threshold,
 //    instead of forcing the window onto a known scene.
 // Questions stay few: some trigger must hold for ask_after_frames frames in a row with the same
@@ -40,6 +42,10 @@ const char* questionKindName(QuestionKind kind);
 
 struct AskingSettings {
   float decision_threshold = 0.5f;  // the best scene must score at least this to be decided
+  // ... or only this (when lower) when the frame's verb vector lies within memory_near of one of
+  // that scene's remembered vectors: a scene of several looks (a person idling, then the empty
+  // room) has one Q column that matches no single look fully, and the memory shows which it is
+  float remembered_decision_threshold = 0.4f;
   float decision_margin = 0.15f;    // ... and lead the second by at least this
   float novelty_threshold = 0.4f;   // novelty at or above this: "none of the scenes I know"
   int ask_after_frames = 30;        // a trigger must hold this many frames in a row (3 s at 10 Hz)
@@ -70,6 +76,7 @@ struct PolicyFrame {
   float top_score = 0.0f;
   float margin = 0.0f;     // top score - second score (the top score when there is one scene)
   bool top_stable = false;
+  bool top_remembered = false;  // the frame's verb vector is within memory_near of one of the best scene's exemplars
 };
 
 struct PolicyDecision {
@@ -85,6 +92,9 @@ class AskingPolicy {
   void configure(const AskingSettings& settings) { settings_ = settings; }
   const AskingSettings& settings() const { return settings_; }
 
+  // The score the best scene needs to be decided on this frame (decision_threshold, or
+  // remembered_decision_threshold when lower and the frame is remembered as that scene).
+  float decisionThreshold(bool top_remembered) const;
   // The trigger this frame would raise, ignoring streaks and cool-down.
   QuestionKind trigger(const PolicyFrame& frame) const;
   // Advances the policy by one frame.

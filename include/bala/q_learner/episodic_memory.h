@@ -41,7 +41,8 @@ class EpisodicMemory {
 
   // The highest cosine of unit vector v to a stored exemplar (of any scene), or -2 when there is
   // none of v's length.
-  float nearest(const Vector& unit) const;
+  // column (when not null) gets the scene of that exemplar (unchanged when there is none).
+  float nearest(const Vector& unit, std::size_t* column = nullptr) const;
 
   // Adds unit vector v to list (one scene's exemplars): appended while under capacity, else it
   // replaces the exemplar it is nearest to. Returns the slot written (kNotStored: capacity 0).

@@ -17,7 +17,9 @@
 // pattern and still decides on seconds of evidence, which beat the cosine of one blurred 3-s
 // window on the tuning clips (README "Per-frame words, averaged scores").
 // The decision is the best scene when its score >= decision_threshold, it leads the second by
-// >= decision_margin and the novelty is below novelty_threshold; otherwise none ("").
+// >= decision_margin and the novelty is below novelty_threshold; otherwise none (""). When the
+// frame's verb vector lies within memory_near of one of the best scene's remembered vectors, the
+// score needs only remembered_decision_threshold (when lower; README "Remembered looks").
 //
 // Update (Rescorla-Wagner / reward-prediction-error, the basal-ganglia reading of the paper):
 // a reward r in {0, 1} for column c on window a moves every active state's value by
@@ -117,6 +119,7 @@ struct FrameDecision {
   float decision_confidence = 0.0f;
   NoveltyParts novelty;
   bool evidence = false;  // the window had activation; false: nothing seen to judge
+  bool top_remembered = false;  // the verb vector is within memory_near of one of the best scene's exemplars
   bool verb_vector_mismatch = false;  // the frame's verb vector is not the remembered vectors' length: not used
   Waiting waiting = Waiting::kNothing;
   QuestionKind trigger = QuestionKind::kNone;
