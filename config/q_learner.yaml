@@ -87,6 +87,16 @@ decision_threshold: 0.5
 remembered_decision_threshold: 0.4
 # ... and lead the second-best by at least this, in [0, 1]. Default: 0.15.
 decision_margin: 0.15
+# true: a frame whose LSTM verb vector lies within memory_near of a remembered vector of another,
+# stable scene (the nearest remembered vector) raises no "Is this X?" (uncertain or confirm) about
+# the best scene X: the human confirmed this look as the other scene, and the scores, averaged over
+# score_frames, still carry the last seconds (live, the person walking out past the door scored
+# open_door about 0.5 while its frames lay within memory_near of a remembered vector (far from
+# memory 0.00-0.02) and do_nothing took over a second or two later; asked about in 2
+# of 16 strict e2e runs). "This looks new" is still asked, and the decision is the scores'.
+# Tuning and test clips: the same accuracy, one question fewer in 110 steps (README "Remembered
+# looks"). false: the rule before 2026-12-24. Default: true.
+memory_vetoes_proposal: true
 
 # --- novelty (weighted mean of unknown mass, 1 - best score, instability, far from memory)
 # A state whose best Q value reaches this counts as known, in (0, 1]. Default: 0.25.

@@ -22,6 +22,7 @@ float AskingPolicy::decisionThreshold(bool top_remembered) const {
 QuestionKind AskingPolicy::trigger(const PolicyFrame& frame) const {
   if (frame.novelty >= settings_.novelty_threshold) return QuestionKind::kNovel;
   if (frame.top < 0) return QuestionKind::kNone;  // no scenes and not novel: nothing to ask
+  if (settings_.memory_vetoes_proposal && frame.other_remembered) return QuestionKind::kNone;  // remembered as another
   if (frame.top_score < decisionThreshold(frame.top_remembered) || frame.margin < settings_.decision_margin)
     return QuestionKind::kUncertain;
   if (!frame.top_stable) return QuestionKind::kConfirm;

@@ -73,6 +73,7 @@ class PyQLearner {
     d["memory_distance"] = decision.novelty.memory_distance;
     d["evidence"] = decision.evidence;
     d["top_remembered"] = decision.top_remembered;
+    d["other_remembered"] = decision.other_remembered;
     d["verb_vector_mismatch"] = decision.verb_vector_mismatch;
     d["waiting"] = static_cast<int>(decision.waiting);
     d["trigger"] = questionKindName(decision.trigger);

@@ -358,6 +358,9 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   const bool top_remembered = top >= 0 && memory_distance >= 0.0f && memory_column == order[0] &&
                               memory_distance <= settings_.novelty.memory_near;
   out->top_remembered = top_remembered;
+  out->other_remembered = top >= 0 && memory_distance >= 0.0f && memory_column < scenes_.size() &&
+                          memory_column != order[0] && scenes_[memory_column].stable &&
+                          memory_distance <= settings_.novelty.memory_near;
   if (top >= 0 && top_score >= policy_.decisionThreshold(top_remembered) && margin >= ask.decision_margin &&
       novelty.score < ask.novelty_threshold) {
     out->decision = scenes_[order[0]].name;
@@ -398,6 +401,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   policy_frame.margin = margin;
   policy_frame.top_stable = top >= 0 && scenes_[order[0]].stable;
   policy_frame.top_remembered = top_remembered;
+  policy_frame.other_remembered = out->other_remembered;
   const PolicyDecision decision = policy_.step(policy_frame);
   out->waiting = decision.waiting;
   out->trigger = decision.trigger;

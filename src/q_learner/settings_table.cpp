@@ -75,6 +75,7 @@ const std::map<std::string, Entry>& table() {
       {"repeat_cooldown_novel", nested(&QLearnerSettings::asking, &AskingSettings::repeat_cooldown_novel, 0.0)},
       {"miss_needs_confident_proposal", nested(&QLearnerSettings::asking, &AskingSettings::miss_needs_confident_proposal, 0.0)},
       {"named_counts_as_yes", nested(&QLearnerSettings::asking, &AskingSettings::named_counts_as_yes, 0.0)},
+      {"memory_vetoes_proposal", nested(&QLearnerSettings::asking, &AskingSettings::memory_vetoes_proposal, 0.0)},
       {"min_window", nested(&QLearnerSettings::asking, &AskingSettings::min_window_s, 0.0)},
   };
   return entries;

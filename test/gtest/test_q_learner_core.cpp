@@ -1635,11 +1635,13 @@ TEST(EpisodicMemory, AFrameRememberedAsTheBestSceneIsDecidedAtTheLowerThreshold)
   const FrameDecision other = feed(&core, frameWithVector("wipe_table", axis(8, 1, 0.1f)), 20, &now);
   ASSERT_GE(other.confidences.at(0), 0.5f);
   EXPECT_FALSE(other.top_remembered);
+  EXPECT_FALSE(other.other_remembered) << "do_nothing is not stable: its memory vetoes nothing yet";
   EXPECT_EQ(other.decision, "");
   EXPECT_EQ(other.trigger, QuestionKind::kUncertain);
   // Far from every remembered vector.
   const FrameDecision far = feed(&core, frameWithVector("wipe_table", axis(8, 5)), 20, &now);
   EXPECT_FALSE(far.top_remembered);
+  EXPECT_FALSE(far.other_remembered);
   EXPECT_EQ(far.decision, "");
   // Without a vector.
   const FrameDecision none = feed(&core, frameOf(kScenes.at("wipe_table")), 20, &now);
@@ -1666,6 +1668,76 @@ TEST(AskingPolicy, ARememberedBestSceneIsDoubtedOnlyBelowTheRememberedThreshold)
   f.top_score = 0.6f;
   EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "a higher remembered threshold never raises the bar";
   EXPECT_FLOAT_EQ(policy.decisionThreshold(true), 0.5f);
+}
+
+// A frame remembered as a stable scene other than the best one raises no "Is this <best>?"
+// (memory_vetoes_proposal); off, the confirmation is asked.
+TEST(EpisodicMemory, AFrameRememberedAsAnotherStableSceneIsNotAskedAbout) {
+  for (bool veto : {true, false}) {
+    SCOPED_TRACE(veto ? "veto on" : "veto off");
+    QLearnerSettings s = memorySettings();
+    s.asking.ask_after_frames = kEvidence + 3;  // the frames before a label ask nothing
+    s.asking.cooldown_s = 0.0;
+    s.asking.memory_vetoes_proposal = veto;
+    QLearnerCore core(s);
+    openOrFail(&core, "");
+    double now = 0.0;
+    feed(&core, frameWithVector("do_nothing", axis(8, 1)), kEvidence, &now);
+    ASSERT_TRUE(core.label("do_nothing", {}, now).ok);
+    now += 20.0;  // past the repeat cool-down the label starts
+    const FrameDecision confirm = feed(&core, frameWithVector("do_nothing", axis(8, 1)), 20, &now);
+    ASSERT_TRUE(confirm.question.has_value());
+    ASSERT_EQ(confirm.question->kind, QuestionKind::kConfirm);
+    ASSERT_TRUE(core.answer(teacherAnswer(*confirm.question, "do_nothing"), {}, now).ok);
+    ASSERT_TRUE(core.scenes().at(0).stable);
+    feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
+    ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+    ASSERT_FALSE(core.scenes().at(1).stable);
+    now += 20.0;  // past every cool-down
+    // wipe_table's words, decided wipe_table, but the vector is do_nothing's remembered one.
+    const FrameDecision d = feed(&core, frameWithVector("wipe_table", axis(8, 1, 0.1f)), 20, &now);
+    EXPECT_EQ(d.decision, "wipe_table") << "the decision is still the scores'";
+    if (veto) {
+      EXPECT_TRUE(d.other_remembered);
+      EXPECT_FALSE(d.question.has_value()) << "remembered as the stable do_nothing: no \"Is this wipe_table?\"";
+      // Its own look: wipe_table is confirmed as before.
+      const FrameDecision own = feed(&core, frameWithVector("wipe_table", axis(8, 0, 0.1f)), 20, &now);
+      EXPECT_FALSE(own.other_remembered);
+      ASSERT_TRUE(own.question.has_value());
+      EXPECT_EQ(own.question->kind, QuestionKind::kConfirm);
+    } else {
+      ASSERT_TRUE(d.question.has_value());
+      EXPECT_EQ(d.question->kind, QuestionKind::kConfirm);
+    }
+  }
+}
+
+// A frame the episodic memory remembers as another scene than the best one proposes nothing:
+// no "Is this X?", uncertain or confirm; "this looks new" is still asked, and the rule can be off.
+TEST(AskingPolicy, AFrameRememberedAsAnotherSceneProposesNothing) {
+  AskingSettings settings;
+  AskingPolicy policy(settings);
+  PolicyFrame f = readyFrame(0.45f, 0.3f, true);
+  ASSERT_EQ(policy.trigger(f), QuestionKind::kUncertain);
+  f.other_remembered = true;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "the memory contradicts the proposal";
+  f.top_score = 0.8f;
+  f.top_stable = false;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "no confirmation either";
+  f.novelty = 0.9f;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kNovel) << "a novel frame is still asked about";
+  f.novelty = 0.0f;
+  settings.memory_vetoes_proposal = false;
+  policy.configure(settings);
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kConfirm) << "off: the rule before";
+  // A streak of such frames never asks.
+  settings.memory_vetoes_proposal = true;
+  settings.ask_after_frames = 3;
+  policy.configure(settings);
+  for (int i = 0; i < 10; ++i) {
+    f.now_s = 0.1 * i;
+    EXPECT_FALSE(policy.step(f).ask);
+  }
 }
 
 TEST(Validation, BadVerbVectorsAreRefusedAndChangeNothing) {

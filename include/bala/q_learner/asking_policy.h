@@ -4,7 +4,9 @@
 //    margin over the second below decision_margin); ask to confirm a confident decision only
 //    until the scene is stable (stable_after_yes confident YES answers in a row), then stop;
 //    a frame the episodic memory remembers as the best scene (within memory_near of one of its
-//    vectors) is doubted only below remembered_decision_threshold (README "Remembered looks");
+//    vectors) is doubted only below remembered_decision_threshold, and a frame it remembers as
+//    another, stable scene raises no "Is this X?" at all: the memory contradicts the proposal,
+//    which comes from scores averaged over the last seconds (README "Remembered looks");
 //  * open-set recognition: ask "what is this?" when the novelty score passes its threshold,
 //    instead of forcing the window onto a known scene.
 // Questions stay few: some trigger must hold for ask_after_frames frames in a row with the same
@@ -63,6 +65,11 @@ struct AskingSettings {
   // true: an answer naming a learned scene X that was not a miss counts as a YES for X's run when
   // X scored >= stable_confidence when asked (the human confirmed X; the learner had it high)
   bool named_counts_as_yes = true;
+  // true: a frame whose verb vector lies within memory_near of another, stable scene's exemplar
+  // (the nearest one) raises no "Is this X?" (uncertain or confirm) about the best scene X: the
+  // human confirmed this look as the other scene, and the averaged scores still carry the last
+  // seconds (live: the person walking out past the door, scored open_door, the room then empty)
+  bool memory_vetoes_proposal = true;
 };
 
 // One frame as the policy sees it.
@@ -77,6 +84,7 @@ struct PolicyFrame {
   float margin = 0.0f;     // top score - second score (the top score when there is one scene)
   bool top_stable = false;
   bool top_remembered = false;  // the frame's verb vector is within memory_near of one of the best scene's exemplars
+  bool other_remembered = false;  // ... of another, stable scene's exemplar (the nearest one), not the best scene's
 };
 
 struct PolicyDecision {

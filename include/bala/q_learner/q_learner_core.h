@@ -120,6 +120,7 @@ struct FrameDecision {
   NoveltyParts novelty;
   bool evidence = false;  // the window had activation; false: nothing seen to judge
   bool top_remembered = false;  // the verb vector is within memory_near of one of the best scene's exemplars
+  bool other_remembered = false;  // ... of another, stable scene's exemplar, the nearest one (memory_vetoes_proposal)
   bool verb_vector_mismatch = false;  // the frame's verb vector is not the remembered vectors' length: not used
   Waiting waiting = Waiting::kNothing;
   QuestionKind trigger = QuestionKind::kNone;
