@@ -1487,6 +1487,13 @@ std::vector<float> axis(std::size_t dim, std::size_t i, float tilt = 0.0f) {
   return v;
 }
 
+// Shows a scene's words with this verb vector for an answer's evidence, then labels it (the
+// memory remembers the vector as the scene).
+void labelLook(QLearnerCore* core, const std::string& scene, const std::vector<float>& vector, double* now) {
+  feed(core, frameWithVector(scene, vector), kEvidence, now);
+  ASSERT_TRUE(core->label(scene, {}, *now).ok);
+}
+
 QLearnerSettings memorySettings() {
   QLearnerSettings s = testSettings();
   s.novelty.weight_memory = 1.0f;
@@ -1597,8 +1604,7 @@ TEST(EpisodicMemory, NamingTheClosestSceneOfANoveltyQuestionCountsAsAYesWhenItSc
     QLearnerCore core(s);
     openOrFail(&core, "");
     double now = 0.0;
-    feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
-    ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+    labelLook(&core, "wipe_table", axis(8, 0), &now);
     now += 15.0;
     core.tick(now);
     now += 10.0;
@@ -1622,10 +1628,8 @@ TEST(EpisodicMemory, AFrameRememberedAsTheBestSceneIsDecidedAtTheLowerThreshold)
   QLearnerCore core(s);
   openOrFail(&core, "");
   double now = 0.0;
-  feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
-  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
-  feed(&core, frameWithVector("do_nothing", axis(8, 1)), kEvidence, &now);
-  ASSERT_TRUE(core.label("do_nothing", {}, now).ok);
+  labelLook(&core, "wipe_table", axis(8, 0), &now);
+  labelLook(&core, "do_nothing", axis(8, 1), &now);
 
   const FrameDecision remembered = feed(&core, frameWithVector("wipe_table", axis(8, 0, 0.1f)), 20, &now);
   ASSERT_GE(remembered.confidences.at(0), 0.5f);
@@ -1682,16 +1686,14 @@ TEST(EpisodicMemory, AFrameRememberedAsAnotherStableSceneIsNotAskedAbout) {
     QLearnerCore core(s);
     openOrFail(&core, "");
     double now = 0.0;
-    feed(&core, frameWithVector("do_nothing", axis(8, 1)), kEvidence, &now);
-    ASSERT_TRUE(core.label("do_nothing", {}, now).ok);
+    labelLook(&core, "do_nothing", axis(8, 1), &now);
     now += 20.0;  // past the repeat cool-down the label starts
     const FrameDecision confirm = feed(&core, frameWithVector("do_nothing", axis(8, 1)), 20, &now);
     ASSERT_TRUE(confirm.question.has_value());
     ASSERT_EQ(confirm.question->kind, QuestionKind::kConfirm);
     ASSERT_TRUE(core.answer(teacherAnswer(*confirm.question, "do_nothing"), {}, now).ok);
     ASSERT_TRUE(core.scenes().at(0).stable);
-    feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
-    ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+    labelLook(&core, "wipe_table", axis(8, 0), &now);
     ASSERT_FALSE(core.scenes().at(1).stable);
     now += 20.0;  // past every cool-down
     // wipe_table's words, decided wipe_table, but the vector is do_nothing's remembered one.
@@ -1762,10 +1764,8 @@ TEST(Persistence, RememberedVectorsSurviveARestartAndGoWithAForgottenScene) {
     QLearnerCore core(memorySettings());
     openOrFail(&core, path);
     double now = 0.0;
-    feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
-    ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
-    feed(&core, frameWithVector("do_nothing", axis(8, 4)), kEvidence, &now);
-    ASSERT_TRUE(core.label("do_nothing", {}, now).ok);
+    labelLook(&core, "wipe_table", axis(8, 0), &now);
+    labelLook(&core, "do_nothing", axis(8, 4), &now);
     far_before = feed(&core, frameWithVector("wipe_table", axis(8, 2, 1.0f)), 1, &now).novelty.far_from_memory;
   }
   QLearnerCore core(memorySettings());
@@ -1816,8 +1816,7 @@ TEST(Persistence, AMalformedRememberedVectorMovesTheMemoryAside) {
       QLearnerCore core(memorySettings());
       openOrFail(&core, path);
       double now = 0.0;
-      feed(&core, frameWithVector("wipe_table", axis(8, 0)), kEvidence, &now);
-      ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+      labelLook(&core, "wipe_table", axis(8, 0), &now);
     }
     execSql(path, sql);
     QLearnerCore core;
