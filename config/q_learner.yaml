@@ -94,9 +94,11 @@ decision_margin: 0.15
 # open_door about 0.5 while its frames lay within memory_near of a remembered vector (far from
 # memory 0.00-0.02) and do_nothing took over a second or two later; asked about in 2
 # of 16 strict e2e runs). "This looks new" is still asked, and the decision is the scores'.
-# Tuning and test clips: the same accuracy, one question fewer in 110 steps (README "Remembered
-# looks"). false: the rule before 2026-12-24. Default: true.
-memory_vetoes_proposal: true
+# Tuning and test clips: the same accuracy, one question fewer in 110 steps. Off: live (12 runs)
+# it removed those questions but once silenced a lasting confusion (an empty room scored open_door
+# 0.50 against do_nothing 0.40 for 10 s, remembered as another stable scene, never asked, the clip
+# decided wrong; README "Remembered looks"). Default: false.
+memory_vetoes_proposal: false
 
 # --- novelty (weighted mean of unknown mass, 1 - best score, instability, far from memory)
 # A state whose best Q value reaches this counts as known, in (0, 1]. Default: 0.25.

@@ -1718,6 +1718,7 @@ TEST(EpisodicMemory, AFrameRememberedAsAnotherStableSceneIsNotAskedAbout) {
 // no "Is this X?", uncertain or confirm; "this looks new" is still asked, and the rule can be off.
 TEST(AskingPolicy, AFrameRememberedAsAnotherSceneProposesNothing) {
   AskingSettings settings;
+  settings.memory_vetoes_proposal = true;
   AskingPolicy policy(settings);
   PolicyFrame f = readyFrame(0.45f, 0.3f, true);
   ASSERT_EQ(policy.trigger(f), QuestionKind::kUncertain);

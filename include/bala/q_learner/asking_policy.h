@@ -68,8 +68,9 @@ struct AskingSettings {
   // true: a frame whose verb vector lies within memory_near of another, stable scene's exemplar
   // (the nearest one) raises no "Is this X?" (uncertain or confirm) about the best scene X: the
   // human confirmed this look as the other scene, and the averaged scores still carry the last
-  // seconds (live: the person walking out past the door, scored open_door, the room then empty)
-  bool memory_vetoes_proposal = true;
+  // seconds (live: the person walking out past the door, scored open_door, the room then empty).
+  // Off by default: live it also silenced a lasting confusion (README "Remembered looks")
+  bool memory_vetoes_proposal = false;
 };
 
 // One frame as the policy sees it.
