@@ -354,13 +354,13 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   const float top_score = top >= 0 ? scores[order[0]] : 0.0f;
   const float margin = order.size() >= 2 ? top_score - scores[order[1]] : top_score;
   const AskingSettings& ask = settings_.asking;
-  // The nearest remembered vector, close enough to count as familiar, is one of the best scene's.
-  const bool top_remembered = top >= 0 && memory_distance >= 0.0f && memory_column == order[0] &&
-                              memory_distance <= settings_.novelty.memory_near;
-  out->top_remembered = top_remembered;
-  out->other_remembered = top >= 0 && memory_distance >= 0.0f && memory_column < scenes_.size() &&
-                          memory_column != order[0] && scenes_[memory_column].stable &&
+  // The nearest remembered vector is close enough to count as familiar: it is one of the best
+  // scene's, or one of another, stable scene's.
+  const bool remembered = top >= 0 && memory_distance >= 0.0f && memory_column < scenes_.size() &&
                           memory_distance <= settings_.novelty.memory_near;
+  const bool top_remembered = remembered && memory_column == order[0];
+  out->top_remembered = top_remembered;
+  out->other_remembered = remembered && memory_column != order[0] && scenes_[memory_column].stable;
   if (top >= 0 && top_score >= policy_.decisionThreshold(top_remembered) && margin >= ask.decision_margin &&
       novelty.score < ask.novelty_threshold) {
     out->decision = scenes_[order[0]].name;

@@ -13,7 +13,6 @@ the cooperator and the figures only, never the learner.
 
 The stream is the recorded one: scenes come when the recording's story showed them, whatever
 this learner learns."""
-import bisect
 import collections
 import hashlib
 import json
@@ -168,15 +167,17 @@ def walk_looks(streams, first_seconds):
     verbs = collections.defaultdict(lambda: [0, collections.Counter()])
     distances = collections.defaultdict(list)
     for data in streams:
-        truth = data["truth"]
-        stamps = [t[0] for t in truth]
+        history = GroundTruthHistory(horizon_s=1e6)
+        for row in data["truth"]:
+            history.add(*row)
         t0 = data["frames"][0][0]
         first = collections.defaultdict(list)
+        first_matrix = {}  # key -> np.stack(first[key]), built once the first phase is over
         for stamp, _, candidates, vector in data["frames"]:
-            i = bisect.bisect_right(stamps, stamp) - 1
-            if candidates is None or vector is None or i < 0:
+            state = history.at(stamp)
+            if candidates is None or vector is None or state is None:
                 continue
-            scene, phase = truth[i][1], truth[i][3]
+            scene, _, phase = state
             walking = phase in WALK_PHASES
             entry = verbs[phase if walking else scene]
             entry[0] += 1
@@ -187,6 +188,8 @@ def walk_looks(streams, first_seconds):
             if stamp - t0 < first_seconds:
                 first[key].append(unit)
             elif first[key]:
-                distances[key].append(1.0 - float((np.stack(first[key]) @ unit).max()))
+                if key not in first_matrix:
+                    first_matrix[key] = np.stack(first[key])
+                distances[key].append(1.0 - float((first_matrix[key] @ unit).max()))
     return ({g: (n, words) for g, (n, words) in verbs.items()},
             {k: np.asarray(d) for k, d in distances.items()})
