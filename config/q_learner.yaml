@@ -145,6 +145,17 @@ ask_after_frames: 30
 same_top_streak: true
 # Seconds after a question is resolved (answered, refused, expired) before the next one, s. Default: 3.0.
 cooldown: 3.0
+# "This looks new" is asked only while the look holds still: the cosine distance (1 - cos) between
+# the frame's LSTM verb vector and the one look_drift_frames frames earlier must be at most this.
+# A look that keeps changing is a person on the move (recorded live runs: a median of 0.41 over
+# 1 s while walking between scenes, 0.10-0.30 in the hand phases); a question then is one the
+# human cannot answer, or is about a walk that looks like another scene's approach. Tuning clips:
+# Acc22 0.9636 either way, Cost22 2.17 -> 2.11; recorded live runs (tools/live_replay.py, 41
+# bags): questions per run 15.9 -> 8.6, during walks 5.5 -> 0 (README "Looks that hold still").
+# In [0, 2]; 2: off. Default: 0.3.
+max_look_drift: 0.3
+# Frames over which that drift is measured, frames (1 s at 10 Hz). Default: 10.
+look_drift_frames: 10
 # Seconds after a question the human could not answer (UNKNOWN, or expired unanswered) before the
 # next one, s. Live, such questions come while the person walks between scenes, and the next
 # seconds are more of the walk (tools/live_replay.py on recorded demo runs; README "Asking on a

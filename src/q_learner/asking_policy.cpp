@@ -20,7 +20,8 @@ float AskingPolicy::decisionThreshold(bool top_remembered) const {
 }
 
 QuestionKind AskingPolicy::trigger(const PolicyFrame& frame) const {
-  if (frame.novelty >= settings_.novelty_threshold) return QuestionKind::kNovel;
+  if (frame.novelty >= settings_.novelty_threshold)  // new, and asked about once it holds still
+    return frame.look_drift > settings_.max_look_drift ? QuestionKind::kNone : QuestionKind::kNovel;
   if (frame.top < 0) return QuestionKind::kNone;  // no scenes and not novel: nothing to ask
   if (settings_.memory_vetoes_proposal && frame.other_remembered) return QuestionKind::kNone;  // remembered as another
   if (frame.top_score < decisionThreshold(frame.top_remembered) || frame.margin < settings_.decision_margin)

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <map>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -211,6 +211,7 @@ bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string
   follow_.reset();
   recent_.clear();
   recent_vectors_.clear();
+  drift_vectors_.clear();
   episodes_.clear();
   clearScoreHistory();
   policy_.scenesChanged();
@@ -390,6 +391,15 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
     }
   }
 
+  // How much the look changed over the last look_drift_frames frames (the asking policy's
+  // "holds still"): the cosine distance to the verb vector that many frames ago, when both exist.
+  drift_vectors_.push_back(unit);
+  while (static_cast<int>(drift_vectors_.size()) > std::max(1, ask.look_drift_frames) + 1) drift_vectors_.pop_front();
+  float look_drift = -1.0f;
+  if (static_cast<int>(drift_vectors_.size()) == std::max(1, ask.look_drift_frames) + 1 && !unit.empty() &&
+      drift_vectors_.front().size() == unit.size())
+    look_drift = std::max(0.0f, 1.0f - std::inner_product(unit.begin(), unit.end(), drift_vectors_.front().begin(), 0.0f));
+
   PolicyFrame policy_frame;
   policy_frame.now_s = now_s;
   policy_frame.window_ready = mass > 0.0 && frame.window_end_s - frame.window_start_s >= ask.min_window_s;
@@ -402,6 +412,8 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   policy_frame.top_stable = top >= 0 && scenes_[order[0]].stable;
   policy_frame.top_remembered = top_remembered;
   policy_frame.other_remembered = out->other_remembered;
+  policy_frame.look_drift = look_drift;
+  out->look_drift = look_drift;
   const PolicyDecision decision = policy_.step(policy_frame);
   out->waiting = decision.waiting;
   out->trigger = decision.trigger;

@@ -76,6 +76,8 @@ const std::map<std::string, Entry>& table() {
       {"miss_needs_confident_proposal", nested(&QLearnerSettings::asking, &AskingSettings::miss_needs_confident_proposal, 0.0)},
       {"named_counts_as_yes", nested(&QLearnerSettings::asking, &AskingSettings::named_counts_as_yes, 0.0)},
       {"memory_vetoes_proposal", nested(&QLearnerSettings::asking, &AskingSettings::memory_vetoes_proposal, 0.0)},
+      {"max_look_drift", nested(&QLearnerSettings::asking, &AskingSettings::max_look_drift, 0.0)},
+      {"look_drift_frames", nested(&QLearnerSettings::asking, &AskingSettings::look_drift_frames, 1.0)},
       {"min_window", nested(&QLearnerSettings::asking, &AskingSettings::min_window_s, 0.0)},
   };
   return entries;

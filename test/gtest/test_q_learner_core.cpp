@@ -1743,6 +1743,62 @@ TEST(AskingPolicy, AFrameRememberedAsAnotherSceneProposesNothing) {
   }
 }
 
+// "This looks new" waits while the look keeps changing (max_look_drift): a new scene is asked
+// about once its verb vector holds still; proposals and the rule off are as before.
+TEST(AskingPolicy, ANovelLookIsAskedAboutOnceItHoldsStill) {
+  AskingSettings settings;
+  settings.max_look_drift = 0.3f;
+  AskingPolicy policy(settings);
+  PolicyFrame f = readyFrame(0.2f, 0.1f, false);
+  f.novelty = 0.9f;
+  f.look_drift = 0.5f;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "new but changing: a person moving between scenes";
+  f.look_drift = 0.3f;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kNovel) << "at the limit: holds still";
+  f.look_drift = -1.0f;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kNovel) << "no drift measured (no verb vectors): asked as before";
+  f.novelty = 0.0f;
+  f.look_drift = 0.9f;
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kUncertain) << "only \"this looks new\" waits";
+  f.novelty = 0.9f;
+  settings.max_look_drift = 2.0f;
+  policy.configure(settings);
+  EXPECT_EQ(policy.trigger(f), QuestionKind::kNovel) << "off: the rule before";
+}
+
+// In the core: a new scene whose verb vector turns every frame is not asked about; once the
+// vector holds still for look_drift_frames, it is, after ask_after_frames.
+TEST(EpisodicMemory, ANewSceneIsAskedAboutOnceItsVerbVectorHoldsStill) {
+  QLearnerSettings s = memorySettings();
+  s.asking.ask_after_frames = kEvidence + 3;  // the frames before the label ask nothing
+  s.asking.max_look_drift = 0.3f;
+  s.asking.look_drift_frames = 3;
+  s.asking.cooldown_s = 0.0;
+  QLearnerCore core(s);
+  openOrFail(&core, "");
+  double now = 0.0;
+  labelLook(&core, "wipe_table", axis(8, 0), &now);
+  now += 20.0;
+  FrameDecision d;
+  std::string reason;
+  for (int i = 0; i < 56; ++i) {  // take_phone's words, the vector on another axis each frame (the last: axis 7)
+    now += 0.1;
+    ASSERT_TRUE(core.observe(frameWithVector("take_phone", axis(8, 1 + i % 7)), now, &d, &reason)) << reason;
+    ASSERT_GE(d.novelty.score, s.asking.novelty_threshold);
+    EXPECT_NEAR(d.look_drift, 1.0f, 1e-5f) << "frame " << i << ": orthogonal to the vector 3 frames ago";
+    EXPECT_FALSE(d.question.has_value()) << "frame " << i << ": the look keeps changing";
+  }
+  int frames = 0;
+  for (; frames < 20 && !d.question; ++frames) {
+    now += 0.1;
+    ASSERT_TRUE(core.observe(frameWithVector("take_phone", axis(8, 4)), now, &d, &reason)) << reason;
+  }
+  ASSERT_TRUE(d.question.has_value()) << "a still look is asked about";
+  EXPECT_EQ(d.question->kind, QuestionKind::kNovel);
+  EXPECT_EQ(frames, s.asking.look_drift_frames + s.asking.ask_after_frames)
+      << "once the vector of look_drift_frames ago is the same look, the streak starts";
+}
+
 TEST(Validation, BadVerbVectorsAreRefusedAndChangeNothing) {
   QLearnerCore core(memorySettings());
   openOrFail(&core, "");

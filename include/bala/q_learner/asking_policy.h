@@ -8,7 +8,9 @@
 //    another, stable scene raises no "Is this X?" at all: the memory contradicts the proposal,
 //    which comes from scores averaged over the last seconds (README "Remembered looks");
 //  * open-set recognition: ask "what is this?" when the novelty score passes its threshold,
-//    instead of forcing the window onto a known scene.
+//    instead of forcing the window onto a known scene, once the look holds still (the verb
+//    vector's drift over look_drift_frames at most max_look_drift): a person on the move is not
+//    yet showing a scene, and nobody can name a walk.
 // Questions stay few: some trigger must hold for ask_after_frames frames in a row with the same
 // best scene (a sliding window between two known scenes is briefly uncertain, and a stream whose
 // best scene keeps changing is moving between scenes, not showing one: same_top_streak; the
@@ -71,6 +73,13 @@ struct AskingSettings {
   // seconds (live: the person walking out past the door, scored open_door, the room then empty).
   // Off by default: live it also silenced a lasting confusion (README "Remembered looks")
   bool memory_vetoes_proposal = false;
+  // A novel look is asked about only while it holds still: the cosine distance between the
+  // frame's LSTM verb vector and the one look_drift_frames frames earlier must be at most
+  // max_look_drift. A look that keeps changing is a person on the move (recorded live: a median
+  // of 0.41 over 1 s in walks between scenes, 0.10-0.30 in the hand phases): "what is this?"
+  // waits for what they do when they stop (README "Looks that hold still"). 2: off
+  float max_look_drift = 0.3f;
+  int look_drift_frames = 10;
 };
 
 // One frame as the policy sees it.
@@ -86,6 +95,7 @@ struct PolicyFrame {
   bool top_stable = false;
   bool top_remembered = false;  // the frame's verb vector is within memory_near of one of the best scene's exemplars
   bool other_remembered = false;  // ... of another, stable scene's exemplar (the nearest one), not the best scene's
+  float look_drift = -1.0f;  // cosine distance of the verb vector to the one look_drift_frames frames earlier (-1: none)
 };
 
 struct PolicyDecision {

@@ -121,6 +121,7 @@ struct FrameDecision {
   bool evidence = false;  // the window had activation; false: nothing seen to judge
   bool top_remembered = false;  // the verb vector is within memory_near of one of the best scene's exemplars
   bool other_remembered = false;  // ... of another, stable scene's exemplar, the nearest one (memory_vetoes_proposal)
+  float look_drift = -1.0f;  // cosine distance of the verb vector to the one look_drift_frames frames earlier (-1: none; max_look_drift)
   bool verb_vector_mismatch = false;  // the frame's verb vector is not the remembered vectors' length: not used
   Waiting waiting = Waiting::kNothing;
   QuestionKind trigger = QuestionKind::kNone;
@@ -256,6 +257,7 @@ class QLearnerCore {
   std::deque<std::vector<ActiveState>> recent_;  // the last evidence_frames windows
   std::deque<EpisodicMemory::Vector> recent_vectors_;  // unit verb vectors of the last max(evidence_frames, memory_frames) frames (empty: none)
   EpisodicMemory episodes_;
+  std::deque<EpisodicMemory::Vector> drift_vectors_;  // unit verb vectors of the last look_drift_frames + 1 frames (empty: none)
   std::deque<std::vector<float>> score_history_;  // the last score_frames frames' raw scores
   int empty_run_ = 0;  // windows without activation in a row (gap_frames)
   std::string last_decision_;
