@@ -143,6 +143,14 @@ ask_after_frames: 30
 # again): a window whose best scene keeps changing is between scenes, not showing one. Chosen on
 # the tuning clips and recorded live runs (README "Asking on a live stream"). Default: true.
 same_top_streak: true
+# true: with same_top_streak, a run of "this looks new" frames restarts too when the closest known
+# scene changes. false: it does not (the question proposes no scene). Made for make e2e run 32,
+# where a new scene's best guess changed once while its look held still, its first clip went
+# unasked and the phase ran out of time. false, measured: recorded live runs (tools/live_replay.py,
+# 41 bags) asked about every first meeting in its first clip (5 of 123 in the second with true);
+# but tuning clips Acc22 0.9636 -> 0.9545, Cost22 2.11 -> 2.15, test clips Acc22 0.933 -> 0.931,
+# Cost22 2.11 -> 2.15, so it stays true (README "Looks that hold still"). Default: true.
+same_top_streak_novel: true
 # Seconds after a question is resolved (answered, refused, expired) before the next one, s. Default: 3.0.
 cooldown: 3.0
 # "This looks new" is asked only while the look holds still: the cosine distance (1 - cos) between

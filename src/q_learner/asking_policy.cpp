@@ -44,8 +44,11 @@ PolicyDecision AskingPolicy::step(const PolicyFrame& frame) {
        (settings_.repeat_cooldown_novel && out.trigger == QuestionKind::kNovel)) &&
       frame.top == confirmed_column_ && frame.now_s < confirmed_until_)
     out.trigger = QuestionKind::kNone;  // just confirmed by the human: not a doubt
-  if (settings_.same_top_streak && frame.top != streak_top_) streak_ = 0;
+  const bool novel_run = out.trigger == QuestionKind::kNovel && streak_trigger_ == QuestionKind::kNovel;
+  if (settings_.same_top_streak && frame.top != streak_top_ && (settings_.same_top_streak_novel || !novel_run))
+    streak_ = 0;
   streak_top_ = frame.top;
+  streak_trigger_ = out.trigger;
   streak_ = out.trigger == QuestionKind::kNone ? 0 : streak_ + 1;
   out.streak = streak_;
   if (frame.now_s < cooldown_until_) {

@@ -72,6 +72,7 @@ const std::map<std::string, Entry>& table() {
       {"stable_after_yes", nested(&QLearnerSettings::asking, &AskingSettings::stable_after_yes, 1.0)},
       {"stable_confidence", nested(&QLearnerSettings::asking, &AskingSettings::stable_confidence, 0.0)},
       {"same_top_streak", nested(&QLearnerSettings::asking, &AskingSettings::same_top_streak, 0.0)},
+      {"same_top_streak_novel", nested(&QLearnerSettings::asking, &AskingSettings::same_top_streak_novel, 0.0)},
       {"repeat_cooldown_novel", nested(&QLearnerSettings::asking, &AskingSettings::repeat_cooldown_novel, 0.0)},
       {"miss_needs_confident_proposal", nested(&QLearnerSettings::asking, &AskingSettings::miss_needs_confident_proposal, 0.0)},
       {"named_counts_as_yes", nested(&QLearnerSettings::asking, &AskingSettings::named_counts_as_yes, 0.0)},

@@ -1766,6 +1766,41 @@ TEST(AskingPolicy, ANovelLookIsAskedAboutOnceItHoldsStill) {
   EXPECT_EQ(policy.trigger(f), QuestionKind::kNovel) << "off: the rule before";
 }
 
+// A run of "this looks new" frames is not restarted when the closest known scene changes
+// (same_top_streak_novel false): the question proposes no scene. A run of doubts about a best
+// scene that keeps changing still is, and so is the novel run with same_top_streak_novel.
+TEST(AskingPolicy, ARunOfNovelFramesSurvivesAChangeOfTheClosestScene) {
+  for (const bool novel_too : {false, true}) {
+    SCOPED_TRACE(novel_too ? "same_top_streak_novel" : "default");
+    AskingSettings settings;
+    settings.ask_after_frames = 4;
+    settings.same_top_streak_novel = novel_too;
+    AskingPolicy policy(settings);
+    PolicyFrame f = readyFrame(0.2f, 0.1f, false);
+    f.novelty = 0.9f;
+    bool asked = false;
+    int frames = 0;
+    for (; frames < 12 && !asked; ++frames) {
+      f.now_s = 0.1 * frames;
+      f.top = frames % 2;  // the closest scene alternates
+      asked = policy.step(f).ask;
+    }
+    if (novel_too) {
+      EXPECT_FALSE(asked);
+    } else {
+      EXPECT_TRUE(asked);
+      EXPECT_EQ(frames, settings.ask_after_frames);
+    }
+  }
+  AskingPolicy policy;  // uncertain frames whose best scene alternates never ask
+  PolicyFrame f = readyFrame(0.45f, 0.05f, false);
+  for (int i = 0; i < 100; ++i) {
+    f.now_s = 0.1 * i;
+    f.top = i % 2;
+    EXPECT_FALSE(policy.step(f).ask) << i;
+  }
+}
+
 // In the core: a new scene whose verb vector turns every frame is not asked about; once the
 // vector holds still for look_drift_frames, it is, after ask_after_frames.
 TEST(EpisodicMemory, ANewSceneIsAskedAboutOnceItsVerbVectorHoldsStill) {

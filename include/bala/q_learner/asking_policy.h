@@ -60,6 +60,11 @@ struct AskingSettings {
   double min_window_s = 0.0;        // the bag-of-words window must span at least this (seconds; 0: any)
   double repeat_cooldown_s = 10.0;  // no "Is this X?" within this of a YES about X while X is on top
   bool same_top_streak = true;      // the streak restarts when the best scene changes
+  // false: ... except within a run of "this looks new" frames, which proposes no scene: the
+  // closest known one may change while the look holds still (live: a new scene's best guess
+  // wavered once and its first clip went unasked). Measured, not shipped: it cost the tuning
+  // and test clips a little (README "Looks that hold still")
+  bool same_top_streak_novel = true;
   bool repeat_cooldown_novel = false;  // the repeat cool-down also holds back "this looks new (closest: X)", and starts when the human names X
   // true: an answer naming a known X breaks X's run only when the question confidently proposed
   // another scene (score >= stable_confidence); false: whenever X is named as a correction
@@ -122,7 +127,10 @@ class AskingPolicy {
   // (unanswered_cooldown_s when answered == false: the human could not tell, or was not there).
   void questionResolved(double now_s, bool answered = true);
   // Drops the run of triggering frames (a question was resolved, or the policy waited).
-  void clearStreak() { streak_ = 0; }
+  void clearStreak() {
+    streak_ = 0;
+    streak_trigger_ = QuestionKind::kNone;
+  }
   // Starts over after the scenes changed under the policy: no streak, no recent confirmation.
   void scenesChanged() {
     clearStreak();
@@ -152,6 +160,7 @@ class AskingPolicy {
   AskingSettings settings_;
   int streak_ = 0;
   int streak_top_ = -1;
+  QuestionKind streak_trigger_ = QuestionKind::kNone;  // the last frame's trigger
   double cooldown_until_ = -1e300;
   int confirmed_column_ = -1;
   double confirmed_until_ = -1e300;
