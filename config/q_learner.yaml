@@ -159,8 +159,8 @@ cooldown: 3.0
 # 1 s while walking between scenes, 0.10-0.30 in the hand phases); a question then is one the
 # human cannot answer, or is about a walk that looks like another scene's approach. Tuning clips:
 # Acc22 0.9636 either way, Cost22 2.17 -> 2.11; recorded live runs (tools/live_replay.py, 41
-# bags): questions per run 15.9 -> 8.6, during walks 5.5 -> 0; live (make e2e, 8 runs): the
-# strict check passed 7 of 8, against 15 of 28 before (README "Looks that hold still").
+# bags): questions per run 15.9 -> 8.6, during walks 5.5 -> 0; live (make e2e, 12 runs): the
+# strict check passed 11 of 12, against 15 of 28 before (README "Looks that hold still").
 # In [0, 2]; 2: off. Default: 0.3.
 max_look_drift: 0.3
 # Frames over which that drift is measured, frames (1 s at 10 Hz). Default: 10.
