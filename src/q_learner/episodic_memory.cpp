@@ -5,15 +5,11 @@
 
 namespace bala {
 
-namespace {
-
-float dot(const EpisodicMemory::Vector& a, const EpisodicMemory::Vector& b) {
+float EpisodicMemory::dot(const Vector& a, const Vector& b) {
   double sum = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) sum += static_cast<double>(a[i]) * b[i];
   return static_cast<float>(sum);
 }
-
-}  // namespace
 
 bool EpisodicMemory::normalise(Vector* v) {
   double norm2 = 0.0;

@@ -211,7 +211,6 @@ bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string
   follow_.reset();
   recent_.clear();
   recent_vectors_.clear();
-  drift_vectors_.clear();
   episodes_.clear();
   clearScoreHistory();
   policy_.scenesChanged();
@@ -371,7 +370,9 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   recent_.push_back(window);
   recent_vectors_.push_back(unit);
   while (static_cast<int>(recent_.size()) > std::max(1, settings_.evidence_frames)) recent_.pop_front();
-  while (static_cast<int>(recent_vectors_.size()) > std::max({1, settings_.evidence_frames, settings_.memory_frames}))
+  const int drift_frames = std::max(1, ask.look_drift_frames);
+  while (static_cast<int>(recent_vectors_.size()) >
+         std::max({1, settings_.evidence_frames, settings_.memory_frames, drift_frames + 1}))
     recent_vectors_.pop_front();
 
   if (demonstration_) {
@@ -393,12 +394,11 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
 
   // How much the look changed over the last look_drift_frames frames (the asking policy's
   // "holds still"): the cosine distance to the verb vector that many frames ago, when both exist.
-  drift_vectors_.push_back(unit);
-  while (static_cast<int>(drift_vectors_.size()) > std::max(1, ask.look_drift_frames) + 1) drift_vectors_.pop_front();
   float look_drift = -1.0f;
-  if (static_cast<int>(drift_vectors_.size()) == std::max(1, ask.look_drift_frames) + 1 && !unit.empty() &&
-      drift_vectors_.front().size() == unit.size())
-    look_drift = std::max(0.0f, 1.0f - std::inner_product(unit.begin(), unit.end(), drift_vectors_.front().begin(), 0.0f));
+  if (static_cast<int>(recent_vectors_.size()) > drift_frames && !unit.empty()) {
+    const EpisodicMemory::Vector& before = recent_vectors_[recent_vectors_.size() - 1 - drift_frames];
+    if (before.size() == unit.size()) look_drift = std::max(0.0f, 1.0f - EpisodicMemory::dot(unit, before));
+  }
 
   PolicyFrame policy_frame;
   policy_frame.now_s = now_s;

@@ -27,6 +27,8 @@ class EpisodicMemory {
 
   // Scales v to unit length; false (v unchanged) when it is empty, not finite or zero.
   static bool normalise(Vector* v);
+  // a . b, summed in double (a and b of one length): the cosine of two unit vectors.
+  static float dot(const Vector& a, const Vector& b);
 
   std::size_t columns() const { return scenes_.size(); }
   void addColumn() { scenes_.emplace_back(); }

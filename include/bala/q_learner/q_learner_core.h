@@ -255,9 +255,9 @@ class QLearnerCore {
   std::optional<GatheredFrames> demonstration_;
   std::optional<GatheredFrames> follow_;  // frames after a YES or a named answer, gathered while the scene stays best
   std::deque<std::vector<ActiveState>> recent_;  // the last evidence_frames windows
-  std::deque<EpisodicMemory::Vector> recent_vectors_;  // unit verb vectors of the last max(evidence_frames, memory_frames) frames (empty: none)
+  // unit verb vectors of the last max(evidence_frames, memory_frames, look_drift_frames + 1) frames (empty: none)
+  std::deque<EpisodicMemory::Vector> recent_vectors_;
   EpisodicMemory episodes_;
-  std::deque<EpisodicMemory::Vector> drift_vectors_;  // unit verb vectors of the last look_drift_frames + 1 frames (empty: none)
   std::deque<std::vector<float>> score_history_;  // the last score_frames frames' raw scores
   int empty_run_ = 0;  // windows without activation in a row (gap_frames)
   std::string last_decision_;
