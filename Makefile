@@ -117,31 +117,56 @@ pretrain-train: setup
 	$(call PRETRAIN_PY,$(CORPUS),$(HELDOUT)) --record-command "make pretrain-train CORPUS=$(CORPUS) HELDOUT=$(HELDOUT)"
 
 # ---------------------------------------------------------------- evaluation (the paper's Table 1)
-# `make eval`: the 4-scene protocol (the paper's four scenes), every method, 5 scene orders.
-# `make eval-full`: all 22 scenes. Both export their interactive and test corpora once
-# (interactive seeds 200,000-, test seeds 300,000-; disjoint from pretraining) and write
-# results/eval.json, results/table.md and the plots. VARIATIONS=FILE renders the corpora
-# under other variation ranges (into their own folders); ORDERS=N, METHODS=bala,cnn,..., NOISE=the
-# wrong-answer rates of BALA's robustness runs (default 0.05,0.10; NOISE= runs none).
-EVAL_INTERACTIVE_SEEDS ?= 200000 200005
-EVAL_TEST_SEEDS ?= 300000 300004
+# `make eval`: the 4-scene protocol (the paper's four scenes), every method, 5 scene orders, on
+# the test split; results/eval.json, table.md and the plots. `make eval-full`: all 22 scenes;
+# results/eval_full.json, table_full.md. Both take the shipped settings only (doc/evaluation.md):
+# one continuous stream, opaque names, costs in human acts. Their corpora are exported once:
+# interactive seeds 400,000-, test seeds 450,000- (fresh: never used while choosing anything).
+# `make eval-tuning` (SCENES=paper4|all, TUNING_ARGS="--q-setting NAME=VALUE ...") runs the same
+# protocol on the tuning split (interactive seeds 200,000-, test 250,000-) into results/tuning/,
+# the only run that may change settings; `make eval-budget` is the baselines' budget sweep there.
+# EVAL_ARGS adds options a test run may take, e.g. "--names words --suffix _words" (names with
+# words, beside the opaque headline) or "--stream clips --suffix _clips" (the true segmentation).
+# VARIATIONS=FILE renders every corpus under other variation ranges (into folders of their own)
+# and writes into results/shift-<file>/; ORDERS=N, METHODS=bala,cnn,..., NOISE=the wrong-answer
+# rates of BALA's robustness runs (default 0.05,0.10; NOISE= runs none).
+# Each seed pair is FIRST and FIRST + clips per scene - 1 (the exporter numbers the clips on).
+EVAL_INTERACTIVE_SEEDS ?= 400000 400007
+EVAL_TEST_SEEDS ?= 450000 450004
+TUNING_INTERACTIVE_SEEDS ?= 200000 200007
+TUNING_TEST_SEEDS ?= 250000 250004
 VARIATIONS ?=
 EVAL_TAG := $(if $(VARIATIONS),-$(notdir $(basename $(VARIATIONS))),)
-EVAL_INTERACTIVE ?= data/corpus/interactive$(EVAL_TAG)
-EVAL_TEST ?= data/corpus/test$(EVAL_TAG)
+EVAL_INTERACTIVE ?= data/corpus/eval-interactive$(EVAL_TAG)
+EVAL_TEST ?= data/corpus/eval-test$(EVAL_TAG)
+TUNING_INTERACTIVE ?= data/corpus/tuning-interactive$(EVAL_TAG)
+TUNING_TEST ?= data/corpus/tuning-test$(EVAL_TAG)
 ORDERS ?= 5
 METHODS ?= bala,cnn,rnn,cnn_rnn,dqn
 NOISE ?= 0.05,0.10
-EVAL_OUT ?= results
-EVALUATE = source $(DEVEL_SETUP) && $(PYTHON) scripts/evaluate --models $(MODELS) --interactive $(EVAL_INTERACTIVE) \
-  --test $(EVAL_TEST) --orders $(ORDERS) --methods $(METHODS) --noise "$(NOISE)" --out $(EVAL_OUT) $(if $(VARIATIONS),--variations $(VARIATIONS))
+EVAL_OUT ?= results$(if $(VARIATIONS),/shift$(EVAL_TAG))
+TUNING_OUT ?= results/tuning$(EVAL_TAG)
+SCENES ?= paper4
+TUNING_ARGS ?=
+BUDGET_SWEEP ?= 50,100,200,400,600,1000,1600
+EVALUATE = source $(DEVEL_SETUP) && $(PYTHON) scripts/evaluate --models $(MODELS) --orders $(ORDERS) --methods $(METHODS) \
+  --noise "$(NOISE)" $(if $(VARIATIONS),--variations $(VARIATIONS))
+EVAL_ARGS ?=
+EVALUATE_TEST = $(EVALUATE) --interactive $(EVAL_INTERACTIVE) --test $(EVAL_TEST) --out $(EVAL_OUT) $(EVAL_ARGS)
+EVALUATE_TUNING = $(EVALUATE) --tuning --interactive $(TUNING_INTERACTIVE) --test $(TUNING_TEST) --out $(TUNING_OUT)
 
-.PHONY: eval eval-full
+.PHONY: eval eval-full eval-tuning eval-budget
 eval: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
-	$(EVALUATE) --scenes paper4
+	$(EVALUATE_TEST) --scenes paper4
 
 eval-full: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
-	$(EVALUATE) --scenes all
+	$(EVALUATE_TEST) --scenes all
+
+eval-tuning: build $(TUNING_INTERACTIVE)/index.json $(TUNING_TEST)/index.json
+	$(EVALUATE_TUNING) --scenes $(SCENES) $(TUNING_ARGS)
+
+eval-budget: build $(TUNING_INTERACTIVE)/index.json $(TUNING_TEST)/index.json
+	$(EVALUATE_TUNING) --scenes $(SCENES) --methods cnn,rnn,cnn_rnn --noise "" --budget-sweep $(BUDGET_SWEEP) $(TUNING_ARGS)
 
 # `make eval-online`: the 4-scene protocol live through ROS (stand-in + nodes + simulated
 # cooperator) on the same clips, one order (ONLINE_ORDER, default 0, of the offline orders),
@@ -159,6 +184,12 @@ $(EVAL_INTERACTIVE)/index.json: | build
 
 $(EVAL_TEST)/index.json: | build
 	$(call EXPORT_CMD,$(word 1,$(EVAL_TEST_SEEDS)),$(word 2,$(EVAL_TEST_SEEDS)),$(EVAL_TEST))
+
+$(TUNING_INTERACTIVE)/index.json: | build
+	$(call EXPORT_CMD,$(word 1,$(TUNING_INTERACTIVE_SEEDS)),$(word 2,$(TUNING_INTERACTIVE_SEEDS)),$(TUNING_INTERACTIVE))
+
+$(TUNING_TEST)/index.json: | build
+	$(call EXPORT_CMD,$(word 1,$(TUNING_TEST_SEEDS)),$(word 2,$(TUNING_TEST_SEEDS)),$(TUNING_TEST))
 
 # ---------------------------------------------------------------- demo
 # `make demo`: the paper's story live on the stand-in (launch_xml/demo.launch), headless;

@@ -8,6 +8,7 @@ person performing the scene in its own Bullet world, filmed by the robot's head 
 variations file. No ROS master is needed.
 """
 import argparse
+import hashlib
 import json
 import multiprocessing
 import os
@@ -140,6 +141,7 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
     index = {
         "format": FORMAT, "source": "standin", "rate_hz": float(rate_hz), "width": int(size),
         "height": int(size), "variations": _variations_record(variations),
+        "variations_sha256": _variations_sha256(variations),  # the ranges' content: a file name alone can be edited
         "seed_range": [first_seed, last_seed], "scenes": scenes,
         "appearance": "shared" if shared_appearance else "per clip",
         "clips": [{k: c[k] for k in ("id", "scene", "seed", "appearance_seed", "path", "frames", "captions")}
@@ -175,10 +177,17 @@ def _corpus_to_extend(out, rate_hz, size, variations, shared_appearance):
     for key, value in expected.items():
         if index.get(key, "per clip" if key == "appearance" else None) != value:
             raise ExportError("--append: %s has %s %r, this export %r" % (path, key, index.get(key), value))
-    if index.get("variations") != _variations_record(variations):
+    if index.get("variations") != _variations_record(variations) or \
+            index.get("variations_sha256", _variations_sha256(variations)) != _variations_sha256(variations):
         raise ExportError("--append: %s was rendered with variations %s, this export with %s"
                           % (path, index.get("variations"), _variations_record(variations)))
     return index
+
+
+def _variations_sha256(variations):
+    """The variations file's content hash (the feature cache and the results tell corpora apart by it)."""
+    with open(variations, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
 
 
 def _variations_record(variations):

@@ -16,24 +16,34 @@ def blobs(n_per, scenes, dim, seed, spread=1.0):
 SCENES = ["a", "b", "c", "d"]
 
 
-def test_supervised_baseline_learns_separable_scenes_and_reports_epochs():
+def test_supervised_baseline_learns_separable_scenes_in_its_fixed_budget():
     x, y = blobs(60, SCENES, 80, seed=1)
-    vx, vy = blobs(20, SCENES, 80, seed=2)
     tx, ty = blobs(30, SCENES, 80, seed=3)
-    model = SupervisedBaseline("rnn", 80, SCENES, seed=0, max_epochs=50, patience=5)
-    epochs = model.fit(x, y, vx, vy)
-    assert 1 <= epochs <= 50
+    seen = []
+    model = SupervisedBaseline("rnn", 80, SCENES, seed=0, steps=120, batch=32)
+    model.fit(x, y, checkpoints=(1, 60), on_checkpoint=seen.append)
+    assert seen == [1, 60]  # the budget sweep's checkpoints, in order
     decisions = [SCENES[i] for i in model.predict_proba(tx).argmax(1)]
     assert mean_accuracy(ty, decisions) > 0.95
 
 
+def test_supervised_baseline_trains_exactly_its_steps_whatever_the_data_size():
+    # a budget in steps: one labelled clip or eight get the same number of updates
+    for n_per in (3, 300):
+        x, y = blobs(n_per, SCENES, 10, seed=1)
+        model = SupervisedBaseline("rnn", 10, SCENES, seed=0, steps=7, batch=16)
+        optimizer_steps = []
+        model.fit(x, y, checkpoints=range(1, 100), on_checkpoint=optimizer_steps.append)
+        assert optimizer_steps == list(range(1, 8))
+
+
 def test_supervised_baseline_is_deterministic_under_a_seed():
     x, y = blobs(30, SCENES, 20, seed=1, spread=3.0)
-    vx, vy = blobs(10, SCENES, 20, seed=2, spread=3.0)
+    vx, _ = blobs(10, SCENES, 20, seed=2, spread=3.0)
     runs = []
     for _ in range(2):
-        model = SupervisedBaseline("rnn", 20, SCENES, seed=5, max_epochs=10, patience=3)
-        model.fit(x, y, vx, vy)
+        model = SupervisedBaseline("rnn", 20, SCENES, seed=5, steps=30)
+        model.fit(x, y)
         runs.append(model.predict_proba(vx))
     assert np.allclose(runs[0], runs[1])
 

@@ -45,27 +45,75 @@ def corpus_of(seeds):
 
 
 def test_seed_ranges_are_checked_per_role():
-    assert cli.check_seeds("interactive", corpus_of([250000, 250065])) == [250000, 250065]
-    with pytest.raises(SystemExit, match="outside 300000-399999"):
+    assert cli.check_seeds("interactive", corpus_of([400000, 400175])) == [400000, 400175]
+    assert cli.check_seeds("tuning_test", corpus_of([250000, 250109])) == [250000, 250109]
+    with pytest.raises(SystemExit, match="outside 450000-499999"):
         cli.check_seeds("test", corpus_of([250000]))  # a tuning corpus is not a test corpus
+    with pytest.raises(SystemExit, match="outside 200000-249999"):
+        cli.check_seeds("tuning_interactive", corpus_of([400000]))  # nor a test-run corpus a tuning one
+    with pytest.raises(SystemExit, match="retired range 300000-399999"):
+        cli.check_seeds("test", corpus_of([300004]))  # the test clips the rules were chosen with in view
 
 
-def test_online_agreement_reads_the_run_with_the_same_scene_count(tmp_path):
+def test_the_seed_ranges_of_the_uses_are_disjoint():
+    ranges = sorted(cli.SEED_RANGES.values()) + [cli.RETIRED_SEEDS]
+    ranges.sort()
+    assert all(a[1] < b[0] for a, b in zip(ranges, ranges[1:]))
+
+
+@pytest.mark.parametrize("option", [["--q-setting", "cooldown=2"], ["--words-setting", "window=1"],
+                                    ["--top-k", "3"], ["--settle-still", "0"], ["--budget-steps", "100"],
+                                    ["--budget-sweep", "50,100"]])
+def test_a_test_run_refuses_what_only_a_tuning_run_may_set(option):
+    base = ["--interactive", "i", "--test", "t"]
+    with pytest.raises(SystemExit, match="only a tuning run may"):
+        cli.check_tuning_only(cli.parse_args(base + option))
+    cli.check_tuning_only(cli.parse_args(base + option + ["--tuning"]))  # a tuning run may
+
+
+def test_the_headline_protocol_is_the_default():
+    args = cli.parse_args(["--interactive", "i", "--test", "t"])
+    assert (args.stream, args.names, args.tuning) == ("continuous", "opaque", False)
+    cli.check_tuning_only(args)
+
+
+def test_opaque_names_carry_no_words():
+    names = cli.opaque_names(["wipe_table", "do_nothing", "take_phone"])
+    assert names == {"do_nothing": "scene_01", "take_phone": "scene_02", "wipe_table": "scene_03"}
+    clips = cli.renamed({"wipe_table": [{"scene": "wipe_table", "clip_id": "wipe_table-1"}]}, names)
+    assert clips == {"scene_03": [{"scene": "scene_03", "clip_id": "wipe_table-1"}]}
+
+
+def test_online_agreement_reads_a_run_with_the_same_scene_count(tmp_path):
     from bala.evaluation import online
 
     def run(n, accs):
         return {"scenes": ["s%d" % i for i in range(n)],
                 "methods": {"bala": {"acc_per_order": accs, "cost_per_order": [5.0] * len(accs),
                                      "acc%d" % n: [sum(accs) / len(accs), 0.0]}}}
-    # make eval then make eval-full: the top level is the 22-scene run, runs holds both
-    evaluation = dict(run(22, [0.66, 0.58]), runs={"4": run(4, [1.0, 0.9]), "22": run(22, [0.66, 0.58])})
     path = tmp_path / "eval.json"
-    path.write_text(json.dumps(evaluation))
+    path.write_text(json.dumps(run(4, [1.0, 0.9])))
     result = online.compare_with_offline({"acc4": 0.95}, str(path), 4, 1)
     assert result["offline"]["acc4"] == 0.9
     assert result["agreement"] == {"acc_difference": 0.05, "within_0.05": True}
     result = online.compare_with_offline({"acc4": 0.85}, str(path), 4, 0)
     assert result["agreement"]["within_0.05"] is False
     path.write_text(json.dumps(run(22, [0.66])))
-    with pytest.raises(ValueError, match="no 4-scene run"):
+    with pytest.raises(ValueError, match="not a 4-scene run"):
         online.compare_with_offline({"acc4": 0.85}, str(path), 4, 0)
+
+
+def test_provenance_names_the_commit_and_the_files(tmp_path):
+    from bala.evaluation import provenance
+    state = provenance.git_state()
+    if state["commit"] is not None:  # a git checkout (CI's clean clone is one)
+        assert len(state["commit"]) == 40 and isinstance(state["dirty"], bool)
+    assert provenance.git_state(str(tmp_path)) == {"commit": None, "dirty": None}
+    path = tmp_path / "ranges.yaml"
+    path.write_text("camera: {}\n")
+    first = provenance.variations_identity(str(path))
+    assert first["file"] == str(path) and len(first["sha256"]) == 64
+    path.write_text("camera: {x_m: [0, 0]}\n")
+    assert provenance.variations_identity(str(path))["sha256"] != first["sha256"]
+    assert provenance.variations_identity("") is None
+    assert provenance.variations_identity("config/variations.yaml")["sha256"] is not None  # read from the package

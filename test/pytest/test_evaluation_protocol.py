@@ -48,7 +48,7 @@ def run(tmp_path_factory):
     test = {s: [synthetic_clip(s, 300000 + i) for i in range(3)] for s in order}
     workdir = str(tmp_path_factory.mktemp("bala"))
     return run_order(lambda: BalaLearner(None, workdir, {"cooldown": 1.0}, SYNTHETIC_WORDS), order, interactive, test,
-                     ProtocolParams(seed=1))
+                     ProtocolParams(seed=1, stream="clips"))
 
 
 def test_every_scene_is_learned_stably_with_few_interactions(run):
@@ -93,7 +93,7 @@ def test_a_continuous_stream_plays_the_verbs_its_lstm_gives(tmp_path):
         return recorders[-1]
     learner = lambda: BalaLearner(None, str(tmp_path), {"cooldown": 1.0})
     continuous = run_order(learner, order, interactive, test, ProtocolParams(seed=1, stream="continuous"), make_verbs)
-    clips = run_order(learner, order, interactive, test, ProtocolParams(seed=1))
+    clips = run_order(learner, order, interactive, test, ProtocolParams(seed=1, stream="clips"))
     assert len(recorders) == 1 and len(recorders[0].played) >= 2 * (len(order) + 1)
     assert continuous.accuracy_rows == clips.accuracy_rows
     assert [s.interactions for s in continuous.steps] == [s.interactions for s in clips.steps]
@@ -108,10 +108,31 @@ def test_frames_without_evidence_are_left_out_of_the_novelty_measurement(tmp_pat
     interactive = {s: [synthetic_clip(s, 200000 + i, window=late) for i in range(6)] for s in order}
     test = {s: [synthetic_clip(s, 300000 + i, window=late) for i in range(2)] for s in order}
     run = run_order(lambda: BalaLearner(None, str(tmp_path), {"cooldown": 1.0, "ask_after_frames": 10}, SYNTHETIC_WORDS),
-                    order, interactive, test, ProtocolParams(seed=1))
+                    order, interactive, test, ProtocolParams(seed=1, stream="clips"))
     negative_plays, positive_plays = 2 + 4, 2  # after step 1: do_nothing's; after step 2: both; positives: wipe_table's
     scored = len(run.novelty_positive_all_frames) // positive_plays  # frames per clip after skip_s (float stamps: 30 or 31)
     assert scored in (30, 31) and len(run.novelty_negative_all_frames) == negative_plays * scored
     assert len(run.novelty_positive) == positive_plays * (60 - late + 1)
     assert len(run.novelty_negative) == negative_plays * (60 - late + 1)
     assert auroc(run.novelty_positive, run.novelty_negative) > 0.8
+
+
+def test_a_human_act_is_an_answer_a_name_or_a_demonstration():
+    from bala.evaluation.protocol import human_acts
+    from bala.teachers.answers import NO, UNKNOWN, YES, Answer
+
+    def reply(answer, name="", demonstrate=False):
+        a = Answer(1)
+        a.answer, a.scene_name, a.will_demonstrate = answer, name, demonstrate
+        return a
+    assert human_acts(reply(UNKNOWN)) == 0
+    assert human_acts(reply(YES)) == 1
+    assert human_acts(reply(NO)) == 1
+    assert human_acts(reply(NO, "wipe_table")) == 2
+    assert human_acts(reply(NO, "wipe_table", True)) == 3
+
+
+def test_a_step_costs_every_answer_given_during_it(run):
+    for step in run.steps:
+        assert step.acts >= step.interactions  # every question was answered, names cost one act more
+    assert sum(s.acts for s in run.steps) > sum(s.interactions for s in run.steps)  # a new scene is named

@@ -24,16 +24,34 @@ def with_vectors(clip, index):
     return clip
 
 
-@pytest.fixture(scope="module")
-def results(tmp_path_factory):
+class OwnVerbs:
+    """A stand-in for features.ContinuousVerbs on synthetic clips: each clip's own verbs, but
+    through the continuous stream's code path (no gap, no flush at a clip's end)."""
+    made = 0
+
+    def __init__(self):
+        OwnVerbs.made += 1
+
+    def clip_with_vectors(self, clip):
+        return clip["verbs"], [None if np.isnan(r).any() else r for r in clip["lstm"]]
+
+
+def synthetic_split():
     interactive = {s: [with_vectors(synthetic_clip(s, 200000 + i), k) for i in range(5)] for k, s in enumerate(SCENES)}
     test = {s: [with_vectors(synthetic_clip(s, 300000 + i), k) for i in range(3)] for k, s in enumerate(SCENES)}
+    return interactive, test
+
+
+@pytest.fixture(scope="module")
+def results(tmp_path_factory):
+    interactive, test = synthetic_split()
     workdir = str(tmp_path_factory.mktemp("eval"))
-    return evaluate(interactive, test, lambda: BalaLearner(None, workdir, {"cooldown": 1.0}, SYNTHETIC_WORDS), SCENES, orders=2,
-                    noise=(0.1,), params=ProtocolParams(), progress=lambda m: None)
+    return evaluate(interactive, test, lambda: BalaLearner(None, workdir, {"cooldown": 1.0}, SYNTHETIC_WORDS), SCENES,
+                    orders=2, noise=(0.1,), params=ProtocolParams(stream="clips"), progress=lambda m: None,
+                    budget={"steps": 200})
 
 
-def test_every_method_reports_acc_and_cost(results):
+def test_every_method_reports_acc_and_cost_in_human_acts(results):
     for method in ("bala", "cnn", "rnn", "cnn_rnn", "dqn"):
         entry = results["methods"][method]
         acc, cost = entry["acc4"], entry["cost4"]
@@ -41,47 +59,83 @@ def test_every_method_reports_acc_and_cost(results):
         assert cost[0] > 0, method
     bala = results["methods"]["bala"]
     assert bala["acc4"][0] >= 0.9 and bala["cost4"][0] <= 10
+    # a question answered NO with a name costs two acts: acts >= questions, and more when names were given
+    assert bala["cost4"][0] > bala["questions4"][0] >= 1
     assert bala["forgetting"][0] <= 0.1
-    assert bala["novelty_auroc"][0] > 0.8
+    assert bala["novelty_auroc"][0] > 0.8 and "novelty_auroc_with_evidence" in bala
     assert "acc4_noise10" in bala
+    assert len(bala["curve"]["acts"]) == 4
+
+
+def test_supervised_baselines_cost_their_labelled_clips(results):
+    # 5 interactive clips per scene: the curve's points k = 1, 2, 4 (8 needs more clips)
+    for kind in ("cnn", "rnn", "cnn_rnn"):
+        assert [point[0] for point in results["curves"][kind]] == [1.0, 2.0, 4.0], kind
+        assert results["methods"][kind]["cost4"][0] == 4.0
     assert results["methods"]["cnn"]["acc4"][0] >= 0.9  # separable vectors: the classifier learns them
-    assert len(bala["curve"]["interactions"]) == 4
+    assert results["curves"]["bala"] == [[results["methods"]["bala"]["cost4"][0], results["methods"]["bala"]["acc4"][0]]]
+    comparison = results["comparison"]
+    assert set(comparison) == {"cnn", "rnn", "cnn_rnn", "dqn"}
+    for kind in ("cnn", "rnn", "cnn_rnn"):
+        assert 0.0 <= comparison[kind]["acc_at_bala_cost"] <= 1.0
 
 
-def test_outputs_are_written(results, tmp_path):
+def test_the_continuous_stream_reads_one_verb_stream_per_pass(tmp_path):
+    interactive, test = synthetic_split()
+    OwnVerbs.made = 0
+    results = evaluate(interactive, test, lambda: BalaLearner(None, str(tmp_path), {"cooldown": 1.0}, SYNTHETIC_WORDS),
+                       SCENES, orders=1, methods=("bala", "rnn", "dqn"), noise=(), params=ProtocolParams(),
+                       progress=lambda m: None, make_verbs=OwnVerbs, budget={"steps": 50})
+    # BALA's run, the baselines' training and test streams (the DQN's normaliser reads the training one), the DQN's
+    assert OwnVerbs.made == 4
+    assert results["methods"]["bala"]["acc4"][0] >= 0.75
+    with pytest.raises(ValueError, match="needs make_verbs"):
+        evaluate(interactive, test, None, SCENES, params=ProtocolParams(stream="continuous"))
+
+
+def test_outputs_are_one_run_each(results, tmp_path):
     table = markdown_table(results)
-    assert "| BALA |" in table and "| CNN+RNN |" in table and "0.9418" in table
-    data = write_outputs(dict(results), str(tmp_path), {"seed_ranges": {"interactive": [200000, 200004]}})
+    assert "| BALA |" in table and "| CNN+RNN (4 clips per scene) |" in table and "0.9418" in table
+    assert "human acts per scene" in table and "k = 4" in table
+    data = write_outputs(dict(results), str(tmp_path), {"protocol": {"stream": "clips", "commit": "abc"}})
     stored = json.load(open(os.path.join(str(tmp_path), "eval.json")))
     assert stored["methods"]["bala"]["acc4"] == pytest.approx(data["methods"]["bala"]["acc4"])
+    assert stored["protocol"]["commit"] == "abc"
     for name in ("table.md", "fig8_learning.png", "fig9_unlearned.png", "accuracy_matrix.png",
-                 "cost_accuracy_vs_scenes.png"):
+                 "cost_accuracy_vs_scenes.png", "label_efficiency.png"):
         assert os.path.getsize(os.path.join(str(tmp_path), name)) > 100, name
+    write_outputs(_fake_run(22, 0.90, 4.0, 0.95), str(tmp_path), suffix="_full")
+    assert json.load(open(os.path.join(str(tmp_path), "eval.json"))) == stored  # nothing merged into it
+    assert "| Acc22 |" in open(os.path.join(str(tmp_path), "table_full.md")).read()
 
 
 def _fake_run(n, bala_acc, bala_cost, cnn_acc):
     return {"scenes": ["s%d" % i for i in range(n)], "orders": 5,
             "methods": {"bala": {"acc%d" % n: [bala_acc, 0.0], "cost%d" % n: [bala_cost, 0.0],
                                  "forgetting": [0.01 * n, 0.0], "novelty_auroc": [0.96, 0.0]},
-                        "cnn": {"acc%d" % n: [cnn_acc, 0.0], "cost%d" % n: [100.0, 0.0]}}}
-
-
-def test_runs_of_4_and_22_scenes_merge_into_one_eval_json(tmp_path):
-    write_outputs(_fake_run(4, 0.98, 6.0, 0.8), str(tmp_path))
-    merged = write_outputs(_fake_run(22, 0.90, 8.0, 0.95), str(tmp_path))
-    bala = merged["methods"]["bala"]
-    assert bala["acc4"] == [0.98, 0.0] and bala["acc22"] == [0.90, 0.0]
-    assert bala["forgetting"] == [0.22, 0.0]  # scene-count-free keys: the largest run's
-    assert sorted(merged["runs"]) == ["22", "4"]
-    table = open(os.path.join(str(tmp_path), "table.md")).read()
-    assert "| Acc4 |" in table and "| Acc22 |" in table
+                        "cnn": {"acc%d" % n: [cnn_acc, 0.0], "cost%d" % n: [8.0, 0.0]}},
+            "curves": {"bala": [[bala_cost, bala_acc]], "cnn": [[1.0, cnn_acc - 0.3], [8.0, cnn_acc]]}}
 
 
 def test_missed_targets_are_marked_in_the_table():
     from bala.evaluation.runner import target_checks
-    checks = {what: met for what, _, _, met in target_checks(22, _fake_run(22, 0.90, 8.0, 0.95)["methods"])}
-    assert checks["acc22 >= 0.92"] is False and checks["cost22 <= 10"] is True
-    assert checks["forgetting <= 0.02"] is False and checks["novelty_auroc >= 0.95"] is True
+    checks = {what: met for what, _, _, met in target_checks(22, _fake_run(22, 0.90, 8.0, 0.95))}
+    assert checks["acc22 >= 0.9"] is True and checks["cost22 <= 5"] is False
+    assert checks["forgetting <= 0.02"] is False and checks["novelty_auroc >= 0.9"] is True
     assert [met for what, met in checks.items() if "every baseline" in what] == [False]
     assert "**NO (missed)**" in markdown_table(_fake_run(22, 0.90, 8.0, 0.95))
-    assert "**NO" not in markdown_table(_fake_run(4, 0.98, 6.0, 0.8))
+    four = _fake_run(4, 0.98, 3.0, 0.8)
+    four["methods"]["bala"]["forgetting"] = [0.0, 0.0]
+    assert "**NO" not in markdown_table(four)
+
+
+def test_a_baseline_is_compared_at_bala_s_cost():
+    from bala.evaluation.runner import compare_at_bala_cost
+    run = _fake_run(4, 0.90, 4.5, 0.95)  # cnn: 0.65 at 1 clip, 0.95 at 8: 0.80 at 4.5
+    run["curves"]["dqn"] = [[20.0, 0.85]]
+    comparison = compare_at_bala_cost(4, run)
+    assert comparison["cnn"]["acc_at_bala_cost"] == pytest.approx(0.80)
+    assert comparison["cnn"]["bala_ahead"] is True
+    assert comparison["dqn"] == {"acc_at_bala_cost": 0.85, "bala_cost": 4.5, "bala_ahead": True}
+    run["curves"]["dqn"] = [[2.0, 0.85]]  # cheaper than BALA: not compared at equal cost
+    assert compare_at_bala_cost(4, run)["dqn"]["bala_ahead"] is None

@@ -3,20 +3,20 @@
 * ``cnn``:     4096 -> 100 -> N classifier on CNN noun vectors (per frame);
 * ``rnn``:     80 -> 50 -> N classifier on LSTM verb vectors (per frame);
 * ``cnn_rnn``: both vectors concatenated (4176 -> 50 -> N, the paper's 50-unit hidden layer);
-  these three are trained supervised on every learned scene's training clips; their cost
-  is their best number of training iterations (epochs, chosen on a validation split of
-  the training clips — never the test clips), as in the paper;
+  these three are trained supervised on k labelled clips of every scene (every frame of them),
+  with a training budget fixed beforehand (``TRAINING_BUDGET``, chosen on the tuning split: see
+  ``budget_sweep``); no early stopping, so nothing is chosen on a validation clip. Their cost is
+  k human acts per scene: one labelled clip is one act.
 * ``dqn``:     a Q network over the concatenated vectors (4176 -> 100 -> actions), one action
   per learned scene, trained online by the same interactive rewards as BALA (+1 when the
   proposed scene is right, -1 otherwise). It has no asking policy: each decision it asks
-  about costs one interaction, until it is stable. Contextual bandit (discount 0), epsilon-
-  greedy exploration, experience replay; a new action is added when the human names a new
-  scene.
+  about costs one human act, and naming a new scene one more, until it is stable. Contextual
+  bandit (discount 0), epsilon-greedy exploration, experience replay; a new action is added
+  when the human names a new scene.
 
 All models are ROS-free torch modules; clip decisions use bala.evaluation.metrics.clip_decision
 on their per-frame probabilities.
 """
-import copy
 import random
 
 import numpy as np
@@ -42,57 +42,57 @@ class Standardizer:
         return (np.asarray(features, dtype=np.float32) - self.mean) / self.scale
 
 
-class SupervisedBaseline:
-    """A 3-layer classifier trained supervised; picks its best epoch count on validation."""
+# The supervised baselines' training budget: Adam steps on shuffled batches of frames, whatever
+# the number of labelled clips. Chosen on the tuning split (scripts/evaluate --tuning
+# --budget-sweep, results/tuning/budget_sweep.json): the smallest budget after which the
+# accuracy of every kind at every k stops rising by more than the spread over orders.
+TRAINING_BUDGET = {"steps": 600, "batch": 128, "lr": 1e-3, "weight_decay": 1e-4}
 
-    def __init__(self, kind, in_dim, scenes, seed=0, max_epochs=200, patience=20, lr=1e-3, batch=256):
+
+class SupervisedBaseline:
+    """A 3-layer classifier trained supervised for a fixed number of steps."""
+
+    def __init__(self, kind, in_dim, scenes, seed=0, steps=TRAINING_BUDGET["steps"], batch=TRAINING_BUDGET["batch"],
+                 lr=TRAINING_BUDGET["lr"], weight_decay=TRAINING_BUDGET["weight_decay"]):
         self.kind = kind
         self.scenes = list(scenes)
         self.seed = seed
         self.in_dim = in_dim
-        self.max_epochs = max_epochs
-        self.patience = patience
+        self.steps = int(steps)
         self.lr = lr
+        self.weight_decay = weight_decay
         self.batch = batch
         self.model = None
         self.norm = None
-        self.best_epochs = None
 
-    def fit(self, train_x, train_y, val_x, val_y):
-        """train_y / val_y: scene names. Returns the best epoch count (the method's cost)."""
+    def fit(self, train_x, train_y, checkpoints=(), on_checkpoint=None):
+        """train_y: scene names. Trains for self.steps steps; at each step count in checkpoints,
+        calls on_checkpoint(steps) with the model as trained so far (for the budget sweep)."""
         torch.manual_seed(self.seed)
         rng = np.random.default_rng(self.seed)
         index = {s: i for i, s in enumerate(self.scenes)}
         self.norm = Standardizer(train_x)
         x = torch.from_numpy(self.norm(train_x))
         y = torch.tensor([index[s] for s in train_y])
-        vx = torch.from_numpy(self.norm(val_x))
-        vy = torch.tensor([index[s] for s in val_y])
-        model = _mlp(self.in_dim, HIDDEN[self.kind], len(self.scenes))
-        optimizer = torch.optim.Adam(model.parameters(), lr=self.lr)
+        self.model = _mlp(self.in_dim, HIDDEN[self.kind], len(self.scenes))
+        optimizer = torch.optim.Adam(self.model.parameters(), lr=self.lr, weight_decay=self.weight_decay)
         loss_fn = nn.CrossEntropyLoss()
-        best_acc, best_state, best_epoch, since_best = -1.0, None, 0, 0
-        for epoch in range(1, self.max_epochs + 1):
-            model.train()
-            order = torch.from_numpy(rng.permutation(len(x)))
-            for start in range(0, len(x), self.batch):
-                idx = order[start:start + self.batch]
-                optimizer.zero_grad()
-                loss_fn(model(x[idx]), y[idx]).backward()
-                optimizer.step()
-            model.eval()
-            with torch.no_grad():
-                acc = (model(vx).argmax(1) == vy).float().mean().item()
-            if acc > best_acc + 1e-9:
-                best_acc, best_state, best_epoch, since_best = acc, copy.deepcopy(model.state_dict()), epoch, 0
-            else:
-                since_best += 1
-                if since_best >= self.patience:
-                    break
-        model.load_state_dict(best_state)
-        self.model = model.eval()
-        self.best_epochs = best_epoch
-        return best_epoch
+        checkpoints = set(checkpoints)
+        order, cursor = rng.permutation(len(x)), 0
+        for step in range(1, self.steps + 1):
+            if cursor + self.batch > len(x):
+                order, cursor = rng.permutation(len(x)), 0
+            idx = torch.from_numpy(order[cursor:cursor + self.batch])
+            cursor += self.batch
+            self.model.train()
+            optimizer.zero_grad()
+            loss_fn(self.model(x[idx]), y[idx]).backward()
+            optimizer.step()
+            if step in checkpoints and on_checkpoint is not None:
+                self.model.eval()
+                on_checkpoint(step)
+        self.model.eval()
+        return self
 
     def predict_proba(self, features):
         with torch.no_grad():

@@ -1,9 +1,10 @@
-"""scripts/evaluate: the paper's Table 1 on the stand-in's clips (README, "Evaluation").
+"""scripts/evaluate: the paper's Table 1 on the stand-in's clips (doc/evaluation.md).
 
-    evaluate --models models --graph models/knowledge.db --interactive data/corpus/interactive \\
-             --test data/corpus/test --scenes paper4 --orders 5 --out results
+    evaluate --models models --interactive data/corpus/eval-interactive --test data/corpus/eval-test \\
+             --scenes paper4 --orders 5 --out results
 """
 import argparse
+import json
 import math
 import os
 import shutil
@@ -15,44 +16,80 @@ from bala.evaluation.runner import METHODS, evaluate, write_outputs
 from bala.evaluation.protocol import ProtocolParams
 
 PAPER_SCENES = ["do_nothing", "wipe_table", "open_door", "take_phone"]
-SEED_RANGES = {"pretraining": (0, 99999), "heldout": (100000, 199999), "interactive": (200000, 299999),
-               "test": (300000, 399999)}
+# Seed ranges of the stand-in's clips, one per use, disjoint (doc/evaluation.md, "Splits").
+# 300,000-399,999 held the test clips while the learner's rules were chosen with them in view:
+# retired, no role accepts them.
+SEED_RANGES = {"pretraining": (0, 99999), "heldout": (100000, 199999),
+               "tuning_interactive": (200000, 249999), "tuning_test": (250000, 299999),
+               "interactive": (400000, 449999), "test": (450000, 499999)}
+RETIRED_SEEDS = (300000, 399999)
+# What a test run may not set: the shipped settings make the test figures.
+TUNING_ONLY = ("q_setting", "words_setting", "settle_still", "budget_steps", "budget_sweep")
+DEFAULT_TOP_K = 5
 
 
 def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--models", default="models", help="model set (manifest.json, cnn.pt, ...)")
     p.add_argument("--graph", default="", help="pretrained knowledge graph (default <models>/knowledge.db)")
-    p.add_argument("--interactive", required=True, help="corpus of interactive-learning clips (seeds 200000-299999)")
-    p.add_argument("--test", required=True, help="corpus of test clips (seeds 300000-399999)")
+    p.add_argument("--interactive", required=True,
+                   help="corpus of interactive-learning clips (seeds 400000-449999; with --tuning 200000-249999)")
+    p.add_argument("--test", required=True, help="corpus of test clips (seeds 450000-499999; with --tuning 250000-299999)")
     p.add_argument("--scenes", default="paper4", help="paper4 (the paper's four), all, or a comma-separated list")
     p.add_argument("--orders", type=int, default=5, help="cross-validation scene orders (default 5)")
     p.add_argument("--methods", default=",".join(METHODS), help="comma-separated subset of %s" % ", ".join(METHODS))
     p.add_argument("--noise", default="0.05,0.10", help="wrong-answer rates for the robustness runs")
     p.add_argument("--interactive-clips", type=int, default=0, help="clips per scene to use (0 = all)")
     p.add_argument("--test-clips", type=int, default=0, help="test clips per scene (0 = all)")
-    p.add_argument("--variations", default="", help="variations file of the corpora (recorded in eval.json)")
+    p.add_argument("--variations", default="", help="variations file of the corpora (default: the one their index names)")
     p.add_argument("--cache", default="build/eval_cache", help="cache of per-clip perception outputs")
-    p.add_argument("--out", default="results", help="folder for eval.json, table.md and the plots")
+    p.add_argument("--out", default="results", help="folder for the results file, its table and the plots")
+    p.add_argument("--suffix", default=None,
+                   help="output names eval<SUFFIX>.json, table<SUFFIX>.md, *<SUFFIX>.png (default: '' for paper4, "
+                        "'_full' for all, '_<N>' for N other scenes)")
     p.add_argument("--tuning", action="store_true",
-                   help="--test is a tuning corpus (seeds in the interactive range, none shared with --interactive): "
-                        "for choosing parameters without the test clips")
+                   help="a tuning run: both corpora from the tuning seed ranges (interactive 200000-249999, test "
+                        "250000-299999); only a tuning run may change settings")
+    p.add_argument("--stream", choices=("continuous", "clips"), default="continuous",
+                   help="continuous (default): one LSTM stream over the clips as played, nothing restarted at a clip "
+                        "boundary, as lstm_node sees a camera; clips: the LSTM restarts at every true clip start "
+                        "(the true segmentation, labelled so in the outputs)")
+    p.add_argument("--names", choices=("opaque", "words"), default="opaque",
+                   help="opaque (default): the cooperator names scenes by ids without words (scene_07), so no prior "
+                        "comes from a name's words; words: by their names (wipe_table)")
     p.add_argument("--q-setting", action="append", default=[], metavar="NAME=VALUE",
-                   help="a q_learner setting for BALA (config/q_learner.yaml; true/false for on/off), repeatable")
-    p.add_argument("--top-k", type=int, default=5,
-                   help="noun and verb candidates per frame, as cnn_node's and lstm_node's ~top_k (default 5)")
+                   help="tuning only: a q_learner setting for BALA (config/q_learner.yaml; true/false for on/off), "
+                        "repeatable")
+    p.add_argument("--top-k", type=int, default=DEFAULT_TOP_K,
+                   help="noun and verb candidates per frame, as cnn_node's and lstm_node's ~top_k (default 5; "
+                        "another value in tuning runs only)")
     p.add_argument("--words-setting", action="append", default=[], metavar="NAME=VALUE",
-                   help="a knowledge_node bag-of-words setting for BALA (config/knowledge_node.yaml: window, "
-                        "min_confidence, min_score, max_nouns, max_verbs, max_associated), repeatable")
+                   help="tuning only: a knowledge_node bag-of-words setting for BALA (config/knowledge_node.yaml: "
+                        "window, min_confidence, min_score, max_nouns, max_verbs, max_associated), repeatable")
     p.add_argument("--settle-still", type=float, default=None,
-                   help="with --stream continuous: lstm_node's settle_still (the running baseline starts again "
-                        "when the view settles after motion; 0: never); default: lstm_node's default")
-    p.add_argument("--stream", choices=("clips", "continuous"), default="clips",
-                   help="BALA's LSTM stream: restarted at each clip, or one stream over the clips as played, as "
-                        "lstm_node sees the live stand-in (default clips)")
+                   help="tuning only, continuous stream: lstm_node's settle_still (the running baseline starts "
+                        "again when the view settles after motion; 0: never); default: lstm_node's default")
+    p.add_argument("--budget-steps", type=int, default=None,
+                   help="tuning only: the supervised baselines' training steps (default baselines.TRAINING_BUDGET)")
+    p.add_argument("--budget-sweep", default="",
+                   help="tuning only: comma-separated step counts at which the supervised baselines are also "
+                        "tested (writes budget_sweep<SUFFIX>.json; trains for the largest)")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=0)
     return p.parse_args(argv)
+
+
+def check_tuning_only(args):
+    """A test run takes the shipped settings: refuse what only a tuning run may set."""
+    if args.tuning:
+        return
+    given = [name for name in TUNING_ONLY if getattr(args, name) not in (None, [], "")]
+    if args.top_k != DEFAULT_TOP_K:
+        given.append("top_k")
+    if given:
+        raise SystemExit("evaluate: %s change the learner or the baselines, which only a tuning run may do "
+                         "(--tuning, on the tuning corpora); the test figures come from the shipped settings"
+                         % ", ".join("--" + name.replace("_", "-") for name in given))
 
 
 def check_seeds(name, corpus):
@@ -60,9 +97,22 @@ def check_seeds(name, corpus):
     seeds = [c.seed for c in corpus.clips if c.seed is not None]
     bad = [s for s in seeds if not lo <= s <= hi]
     if bad:
-        raise SystemExit("evaluate: the %s corpus %s has seeds outside %d-%d (e.g. %d): seed ranges must be "
-                         "disjoint from pretraining and from each other" % (name, corpus.root, lo, hi, bad[0]))
+        retired = RETIRED_SEEDS[0] <= bad[0] <= RETIRED_SEEDS[1]
+        raise SystemExit("evaluate: the %s corpus %s has seeds outside %d-%d (e.g. %d%s): seed ranges must be "
+                         "disjoint from pretraining and from each other" % (
+                             name.replace("_", " "), corpus.root, lo, hi, bad[0],
+                             ", in the retired range %d-%d" % RETIRED_SEEDS if retired else ""))
     return [min(seeds), max(seeds)] if seeds else None
+
+
+def opaque_names(scenes):
+    """{scene: id without words}: scene_01, scene_02, ... in the scenes' sorted order."""
+    return {scene: "scene_%02d" % (i + 1) for i, scene in enumerate(sorted(scenes))}
+
+
+def renamed(clips_by_scene, names):
+    """The clips with their scenes renamed (what the cooperator says and the accuracy compares)."""
+    return {names[scene]: [dict(c, scene=names[scene]) for c in clips] for scene, clips in clips_by_scene.items()}
 
 
 def parse_q_settings(items):
@@ -109,10 +159,31 @@ def parse_words_settings(items):
     return settings
 
 
+def effective_settings(q_settings, words_settings, args, params, budget):
+    """Every setting that made the figures, defaults included."""
+    from bala import _q_core
+    from bala.evaluation.baselines import TRAINING_BUDGET
+    from bala.knowledge.scene_words import SceneWordsParams
+    from bala.perception.lstm import SETTLE_DEFAULTS
+
+    words = vars(SceneWordsParams(**words_settings)).copy()
+    words["association"] = vars(words["association"]).copy()
+    settle = dict(SETTLE_DEFAULTS)
+    if args.settle_still is not None:
+        settle["still"] = args.settle_still
+    return {"q_learner": dict(_q_core.default_settings(), **q_settings), "q_learner_overrides": q_settings,
+            "words": words, "words_overrides": words_settings, "top_k": args.top_k,
+            "settle": settle if args.stream == "continuous" else None,
+            "protocol": vars(params).copy(), "baselines": dict(TRAINING_BUDGET, **budget)}
+
+
 def main(argv=None):
-    args = parse_args(sys.argv[1:] if argv is None else argv)
+    argv = sys.argv[1:] if argv is None else argv
+    args = parse_args(argv)
+    check_tuning_only(args)
     from tqdm import tqdm
 
+    from bala.evaluation import provenance
     from bala.evaluation.features import ContinuousVerbs, FeatureExtractor
     from bala.perception.lstm import SettleRestart
     from bala.evaluation.learner import BalaLearner
@@ -130,13 +201,15 @@ def main(argv=None):
     words_settings = parse_words_settings(args.words_setting)
     if args.top_k < 1:
         raise SystemExit("evaluate: --top-k must be at least 1, got %d" % args.top_k)
+    sweep = sorted({int(v) for v in args.budget_sweep.split(",") if v.strip()})
+    budget = {"steps": max(sweep)} if sweep else {}
+    if args.budget_steps is not None:
+        if args.budget_steps < 1:
+            raise SystemExit("evaluate: --budget-steps must be at least 1")
+        budget["steps"] = max(args.budget_steps, budget.get("steps", 0))
     corpora = {"interactive": Corpus(args.interactive), "test": Corpus(args.test)}
-    seed_ranges = {name: check_seeds("interactive" if name == "test" and args.tuning else name, corpus)
-                   for name, corpus in corpora.items()}
-    if args.tuning:
-        shared = {c.seed for c in corpora["test"].clips} & {c.seed for c in corpora["interactive"].clips}
-        if shared:
-            raise SystemExit("evaluate: the tuning corpus shares seeds with the interactive corpus (e.g. %d)" % min(shared))
+    roles = {name: ("tuning_" + name if args.tuning else name) for name in corpora}
+    seed_ranges = {roles[name]: check_seeds(roles[name], corpus) for name, corpus in corpora.items()}
     seed_ranges["pretraining"] = models.manifest.get("data", {}).get("seed_ranges", {}).get("pretraining")
     available = sorted(set(c.scene for c in corpora["test"].clips) & set(c.scene for c in corpora["interactive"].clips))
     if args.scenes == "paper4":
@@ -148,6 +221,8 @@ def main(argv=None):
     missing = [s for s in scenes if s not in available]
     if missing:
         raise SystemExit("evaluate: scenes %s have no clips in both corpora" % ", ".join(missing))
+    suffix = args.suffix if args.suffix is not None else \
+        "" if args.scenes == "paper4" else "_full" if args.scenes == "all" else "_%d" % len(scenes)
 
     extractor = FeatureExtractor(models, top_k=args.top_k, cache_dir=args.cache)
     clips = {}
@@ -159,6 +234,8 @@ def main(argv=None):
             chosen += of_scene[:limit] if limit else of_scene
         features = [extractor.clip(corpus, c) for c in tqdm(chosen, desc="perception (%s clips)" % name)]
         clips[name] = {s: [f for f in features if f["scene"] == s] for s in scenes}
+    names = opaque_names(scenes) if args.names == "opaque" else {s: s for s in scenes}
+    clips = {name: renamed(by_scene, names) for name, by_scene in clips.items()}
 
     # A folder of this run's own: the learner's copy of the knowledge graph changes as it learns, and
     # two evaluations sharing one copy (run side by side on one cache) would learn into each other's.
@@ -175,24 +252,41 @@ def main(argv=None):
     def make_learner():
         return BalaLearner(graph, workdir, q_settings, SceneWordsParams(**words_settings))
 
-    results = evaluate(clips["interactive"], clips["test"], make_learner, scenes,
+    results = evaluate(clips["interactive"], clips["test"], make_learner, [names[s] for s in scenes],
                        orders=args.orders, methods=[m for m in args.methods.split(",") if m], noise=noise,
                        params=params, seed=args.seed, progress=lambda m: bar.set_description_str(m),
-                       make_verbs=lambda: ContinuousVerbs(models, extractor.top_k, extractor.ranking,
-                                                          settle()))
+                       make_verbs=lambda: ContinuousVerbs(models, extractor.top_k, extractor.ranking, settle()),
+                       budget=budget, budget_checkpoints=sweep)
     bar.close()
     shutil.rmtree(workdir, ignore_errors=True)
-    extra = {"seed_ranges": seed_ranges, "variations": args.variations or corpora["test"].index.get("variations"),
-             "models": {part: models.id(part) for part in ("cnn", "lstm", "nouns", "verbs")},
-             "corpora": {name: c.root for name, c in corpora.items()},
-             "command": "evaluate " + " ".join(sys.argv[1:] if argv is None else argv),
-             "test_role": "tuning" if args.tuning else "test", "q_settings": q_settings,
-             "words_settings": words_settings, "top_k": args.top_k,
-             "wall_seconds_total": time.time() - started}
-    write_outputs(results, args.out, extra)
-    with open(os.path.join(args.out, "table.md")) as f:
+    truth_of = {opaque: scene for scene, opaque in names.items()}
+    results["scenes"] = scenes
+    results["scene_orders"] = [[truth_of[s] for s in order] for order in results["scene_orders"]]
+    matrix = results["methods"].get("bala", {}).get("accuracy_matrix")
+    if matrix:
+        matrix["scenes"] = [truth_of[s] for s in matrix["scenes"]]
+    variations = args.variations or corpora["test"].index.get("variations")
+    protocol = dict(provenance.git_state(), stream=args.stream, names=args.names,
+                    segmentation="true clip boundaries (LSTM restarted at each clip)" if args.stream == "clips"
+                    else "none: one stream, nothing restarted at a clip boundary",
+                    role="tuning" if args.tuning else "test",
+                    models={part: models.id(part) for part in ("cnn", "lstm", "nouns", "verbs")},
+                    graph={"file": graph, "sha256": provenance.file_sha256(graph)},
+                    settings=effective_settings(q_settings, words_settings, args, params, budget),
+                    corpora={name: dict(provenance.corpus_identity(c), role=roles[name]) for name, c in corpora.items()},
+                    variations=provenance.variations_identity(variations), seed_ranges=seed_ranges,
+                    names_map=names, command="evaluate " + " ".join(argv))
+    results["protocol"] = protocol
+    results["wall_seconds_total"] = time.time() - started
+    sweeps = {m: e.pop("budget_sweep") for m, e in results["methods"].items() if "budget_sweep" in e}
+    write_outputs(results, args.out, suffix=suffix)
+    if sweeps:
+        with open(os.path.join(args.out, "budget_sweep%s.json" % suffix), "w") as f:
+            json.dump({"protocol": protocol, "steps": sweep, "methods": sweeps}, f, indent=2, default=float)
+            f.write("\n")
+    with open(os.path.join(args.out, "table%s.md" % suffix)) as f:
         print(f.read())
-    print("evaluate: wrote %s/eval.json, table.md and plots" % args.out)
+    print("evaluate: wrote %s/eval%s.json, table%s.md and plots" % (args.out, suffix, suffix))
 
 
 if __name__ == "__main__":

@@ -40,13 +40,24 @@ class FeatureExtractor:
         self.cache_dir = cache_dir
         key = "|".join([models.id("cnn"), models.id("lstm"), models.id("nouns"), models.id("verbs"), str(top_k)] +
                        ([] if ranking == "probability" else [ranking]))
-        self.key = hashlib.sha256(key.encode()).hexdigest()[:16]
+        self.key = hashlib.sha256(key.encode()).hexdigest()[:16]  # what made the features
+        self._corpus_keys = {}
+
+    def corpus_key(self, corpus):
+        """The cache folder of a corpus's features: the models' key and the corpus's identity (the
+        digest of its index.json, which lists every clip with its seeds and names the variations
+        file with its content hash), so that clips of the same id rendered under other variation
+        ranges, or in another corpus, never share features."""
+        if corpus.root not in self._corpus_keys:
+            both = "%s|%s" % (self.key, corpus.sha256())
+            self._corpus_keys[corpus.root] = hashlib.sha256(both.encode()).hexdigest()[:16]
+        return self._corpus_keys[corpus.root]
 
     def _candidates(self, vocabulary, vectors):
         return top_candidates(vocabulary, vectors, self.top_k, self.ranking)
 
     def clip(self, corpus, clip):
-        cached = self._load(clip)
+        cached = self._load(corpus, clip)
         if cached is not None:
             return cached
         frames = corpus.frames(clip)
@@ -60,14 +71,14 @@ class FeatureExtractor:
         features = {"clip_id": clip.id, "scene": clip.scene, "seed": clip.seed, "frames": len(frames),
                     "nouns": self._candidates(self.models.nouns, nouns), "verbs": verb_candidates,
                     "cnn": nouns.numpy().astype(np.float16), "lstm": verb_rows}
-        self._store(clip, features)
+        self._store(corpus, clip, features)
         return features
 
-    def _path(self, clip):
-        return os.path.join(self.cache_dir, self.key, clip.id) if self.cache_dir else ""
+    def _path(self, corpus, clip):
+        return os.path.join(self.cache_dir, self.corpus_key(corpus), clip.id) if self.cache_dir else ""
 
-    def _load(self, clip):
-        path = self._path(clip)
+    def _load(self, corpus, clip):
+        path = self._path(corpus, clip)
         if not path or not os.path.exists(path + ".json"):
             return None
         with open(path + ".json") as f:
@@ -78,8 +89,8 @@ class FeatureExtractor:
         features["verbs"] = [tuple(c) if c is not None else None for c in features["verbs"]]
         return features
 
-    def _store(self, clip, features):
-        path = self._path(clip)
+    def _store(self, corpus, clip, features):
+        path = self._path(corpus, clip)
         if not path:
             return
         os.makedirs(os.path.dirname(path), exist_ok=True)

@@ -7,21 +7,24 @@ Definitions (documented here once, used by the harness, the report and the tests
   a clip whose confidences are all missing counts as wrong.
 * AccN (paper Eq. 4, first line): the mean over the N learned scenes of the accuracy on
   that scene's held-out test clips, measured after all N scenes are learned.
-* CostN (paper Eq. 4, second line): the mean over the N new scenes of the maximum
-  interaction count of that scene, i.e. the number of interactions (questions to the
-  human, each one interaction, whatever the answer) spent on the scene until it was
-  recognised stably (``interactions_until_stable``).
+* CostN (paper Eq. 4, second line, in one unit for every method): the mean over the N scenes
+  of the human acts spent on the scene until it was recognised stably. A human act is an
+  answer to a question, a scene name, a demonstration or a labelled clip (1 each); BALA's and
+  the DQN's acts are counted as they learn, a supervised baseline trained on k labelled clips
+  per scene costs k.
 * Stable recognition: the scene is decided correctly on ``stable_windows`` consecutive
   decision windows of that scene with no question asked in them.
 * Accuracy matrix A[k, j]: accuracy on scene j (in order of introduction) after the k-th
   scene was learned (j <= k; NaN above the diagonal).
 * Forgetting (Chaudhry et al. 2018): mean over scenes j < N of
   max_{k < N} A[k, j] - A[N, j]; 0 means nothing learned was lost.
-* Novelty detection: windows of not-yet-learned scenes are positives, windows of learned
+* Novelty detection: frames of not-yet-learned scenes are positives, frames of learned
   scenes negatives, the learner's novelty score the detector; AUROC and the false-positive
-  rate at 95 % true-positive rate, over the frames on which the learner had evidence (a
-  window with activation; protocol.py). ``novelty_auroc_all_frames`` counts every frame
-  after skip_s, as the AUROC did until 2026-12-23.
+  rate at 95 % true-positive rate over every frame after skip_s (``novelty_auroc``,
+  ``novelty_fpr95``); the same over the frames on which the learner had evidence (a window
+  with activation) are kept as ``novelty_auroc_with_evidence`` and ``novelty_fpr95_with_evidence``.
+* Label efficiency: accuracy against human acts per scene, a curve ``[[acts, accuracy], ...]``
+  per method; ``accuracy_at_cost`` reads a curve at another method's cost.
 """
 import math
 
@@ -135,6 +138,17 @@ def auroc(positive_scores, negative_scores):
     ranks = (first + (counts - 1) / 2.0 + 1.0)[inverse]
     u = ranks[:pos.size].sum() - pos.size * (pos.size + 1) / 2.0
     return float(u / (pos.size * neg.size))
+
+
+def accuracy_at_cost(curve, cost):
+    """A label-efficiency curve [[acts, accuracy], ...] read at `cost` acts: linear between its
+    points; below the first point its first accuracy, above the last its last (a method is never
+    credited with more than it was measured at)."""
+    points = sorted((float(c), float(a)) for c, a in curve)
+    if not points:
+        return float("nan")
+    costs = [c for c, _ in points]
+    return float(np.interp(cost, costs, [a for _, a in points]))
 
 
 def fpr_at_tpr(positive_scores, negative_scores, tpr=0.95):

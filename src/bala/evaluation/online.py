@@ -64,15 +64,12 @@ def clips_by_scene(corpus, scenes, limit=0):
 
 
 def compare_with_offline(result, offline_file, n, order_index):
-    """Adds the offline BALA run of the same order (the n-scene run of an eval.json, which may
-    hold runs of several scene counts) and the agreement to result."""
+    """Adds the offline BALA run of the same order (an n-scene results file of scripts/evaluate,
+    e.g. results/eval.json) and the agreement to result."""
     with open(offline_file) as f:
-        evaluation = json.load(f)
-    run = evaluation.get("runs", {}).get(str(n))
-    if run is None:
-        if len(evaluation.get("scenes", [])) != n:
-            raise ValueError("%s has no %d-scene run (run make eval first)" % (offline_file, n))
-        run = evaluation
+        run = json.load(f)
+    if len(run.get("scenes", [])) != n:
+        raise ValueError("%s is not a %d-scene run (run make eval first)" % (offline_file, n))
     offline = run["methods"]["bala"]
     offline_acc = offline["acc_per_order"][order_index]
     result["offline"] = {"file": offline_file, "acc%d" % n: offline_acc,

@@ -1,5 +1,6 @@
 """Plots of the evaluation (matplotlib, PNG): the paper's Fig. 8 and Fig. 9 as confidence
-over time, the accuracy matrix, and cost and accuracy against the number of learned scenes."""
+over time, the accuracy matrix, cost and accuracy against the number of learned scenes, and
+every method's accuracy against human acts per scene (label efficiency)."""
 import os
 
 import matplotlib
@@ -67,13 +68,44 @@ def write_all(run, results, out_dir, suffix=""):
     curve = bala.get("curve")
     if curve:
         fig, ax = plt.subplots(figsize=(6, 3))
-        ax.plot(curve["scenes"], curve["interactions"], "o-", label="interactions for the new scene")
+        ax.plot(curve["scenes"], curve["acts"], "o-", label="human acts for the new scene")
         ax2 = ax.twinx()
         ax2.plot(curve["scenes"], curve["accuracy"], "s-", color="C1", label="accuracy on learned scenes")
         ax.set_xlabel("number of learned scenes")
-        ax.set_ylabel("interactions")
+        ax.set_ylabel("human acts")
         ax2.set_ylabel("accuracy")
         ax2.set_ylim(0, 1.05)
         fig.tight_layout()
         fig.savefig(os.path.join(out_dir, "cost_accuracy_vs_scenes%s.png" % suffix), dpi=110)
         plt.close(fig)
+
+
+def label_efficiency(results, path):
+    """Accuracy against human acts per scene: a line per supervised baseline (k labelled clips per
+    scene), a point for BALA and for the DQN."""
+    curves = results.get("curves") or {}
+    if not curves:
+        return None
+    n = len(results["scenes"])
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    for method, curve in curves.items():
+        name = method.upper().replace("_", "+")
+        xs, ys = [p[0] for p in curve], [p[1] for p in curve]
+        if len(curve) > 1:
+            ax.plot(xs, ys, "o-", label=name, lw=1.2)
+        else:
+            ax.scatter(xs, ys, marker="*" if method == "bala" else "D", s=120 if method == "bala" else 40,
+                       label=name, zorder=3)
+    ax.set_xscale("log", base=2)
+    ax.set_xlabel("human acts per scene")
+    ax.set_ylabel("Acc%d" % n)
+    ax.set_ylim(0, 1.02)
+    protocol = results.get("protocol", {})
+    ax.set_title("%d scenes, %s stream, %s names" % (n, protocol.get("stream", "?"), protocol.get("names", "?")),
+                 fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

@@ -2,23 +2,29 @@
 
 Scenes are introduced one at a time, in a given order. Step k introduces scene s_k into a
 continuous stream that alternates clips of s_k with clips of already-learned scenes (drawn
-from their interactive clips, seeded). Frames are played at the corpus rate, back to back,
-with a short gap between clips; the learner asks the simulated cooperator whenever its
-policy says so, and each question is one interaction. The answer arrives after
-``answer_delay_s`` of stream time, about the frame the question named (its stamp).
+from their interactive clips, seeded). Frames are played at the corpus rate; on the
+"continuous" stream (the default) they follow each other back to back, through one LSTM window
+and running baseline, with nothing restarted or delayed at a clip boundary, as a camera streams
+them; the "clips" stream (the true segmentation, an option) restarts the LSTM at each clip and
+leaves ``gap_s`` between clips. The learner asks the simulated cooperator whenever its policy says
+so. The answer arrives after ``answer_delay_s`` of stream time, about the frame the question named
+(its stamp).
+
+Cost is counted in human acts (``human_acts``): an answer to a question costs 1, a scene name
+given with it 1 more, an offered demonstration 1 more; a question nobody answers costs nothing.
 
 Step k ends when s_k is recognised stably: the last ``stable_clips`` clips of s_k were each
 decided as s_k (metrics.clip_decision over the clip's frames after ``skip_s``) and no
 question was asked during them; or when ``max_step_clips`` clips of s_k were shown (the step
-is then recorded as not stable). The step's cost is every question asked during it.
+is then recorded as not stable). The step's cost is every human act spent during it (answers
+to its questions that arrive after the step's last frame included).
 
 After each step, learning is frozen (questions are not answered) and every learned scene's
 test clips are played: their clip decisions give row k of the accuracy matrix; the test
-clips of the next, not yet learned scene give the positive windows of novelty detection,
-those of learned scenes the negatives (per-frame novelty scores after ``skip_s``, of the frames on
-which the learner had evidence: a frame whose window has no activation, such as the first frames
-of a clip before the LSTM's window fills, is a tie for any detector and is left out; the scores
-of all frames are kept too, as the ``_all_frames`` lists).
+clips of the next, not yet learned scene give the positive frames of novelty detection, those
+of learned scenes the negatives: the per-frame novelty scores of every frame after ``skip_s``
+(the ``_all_frames`` lists, what the reported AUROC uses), and of the frames on which the learner
+had evidence only (a window with activation), kept as a second measure.
 """
 import random
 from dataclasses import dataclass, field
@@ -26,30 +32,31 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from bala.evaluation.metrics import clip_decision
-from bala.teachers.answers import Question
+from bala.teachers.answers import UNKNOWN, Question
 from bala.teachers.simulated import SimulatedCooperator
 
 
 @dataclass
 class ProtocolParams:
     rate_hz: float = 10.0
-    gap_s: float = 1.0             # stream time between two clips (the stand-in's walk between scenes)
+    gap_s: float = 1.0             # "clips" stream only: stream time without frames between two clips
     skip_s: float = 3.0            # frames of a clip before this are not used for its decision
     stable_clips: int = 2
     max_step_clips: int = 8        # clips of the new scene per step at most
     answer_delay_s: float = 0.5
     error_rate: float = 0.0        # cooperator's wrong answers
     seed: int = 0
-    stream: str = "clips"          # "clips": the LSTM starts at each clip; "continuous": one LSTM stream (features.ContinuousVerbs)
+    stream: str = "continuous"     # one LSTM stream over the clips as played (features.ContinuousVerbs); "clips": the true segmentation
 
 
 @dataclass
 class StepResult:
     scene: str
-    interactions: int
+    interactions: int              # questions asked during the step
     stable: bool
     clips_shown: int
     questions: list = field(default_factory=list)
+    acts: int = 0                  # human acts spent during the step (the cost)
 
 
 @dataclass
@@ -71,6 +78,14 @@ class NoveltyTrace(list):
     def __init__(self, with_evidence=(), all_frames=None):
         super().__init__(with_evidence)
         self.all_frames = list(with_evidence) if all_frames is None else list(all_frames)
+
+
+def human_acts(reply):
+    """The human acts an answer costs: 1 for answering, 1 more for a scene name, 1 more for a
+    demonstration; 0 for no answer (UNKNOWN)."""
+    if reply.answer == UNKNOWN:
+        return 0
+    return 1 + bool(reply.scene_name) + bool(reply.will_demonstrate)
 
 
 def teacher_question(q):
@@ -99,6 +114,7 @@ class StreamPlayer:
         self.t = 1000.0
         self.pending = []      # (due time, question, truth)
         self.trace = trace
+        self.acts = 0          # human acts spent on answers so far
 
     def play(self, clip, learning=True):
         """Plays one clip; returns (decision, asked questions, per-frame novelty after skip)."""
@@ -128,12 +144,21 @@ class StreamPlayer:
                     all_novelty.append(belief["novelty"])
                     if belief.get("evidence", True):
                         novelty.append(belief["novelty"])
-        self.t = start + clip["frames"] * dt + self.params.gap_s
-        self._deliver(learning, flush=True)
+        if self.verbs is None:  # the true segmentation: a pause, and every answer in before the next clip
+            self.t = start + clip["frames"] * dt + self.params.gap_s
+            self._deliver(learning, flush=True)
+        else:  # the camera streams on: the next clip's first frame is the next frame
+            self.t = start + clip["frames"] * dt
         names = sorted({s for row in scenes_rows for s in row})
         matrix = np.array([[row.get(s, np.nan) for s in names] for row in scenes_rows], float) \
             if names else np.zeros((0, 0))
         return clip_decision(names, matrix) if names else None, asked, NoveltyTrace(novelty, all_novelty)
+
+    def finish_learning(self):
+        """Before learning is frozen: the answers still on their way arrive (time moves to the last one)."""
+        if self.pending:
+            self.t = max(self.t, max(due for due, _, _ in self.pending))
+            self._deliver(True, flush=True)
 
     def _deliver(self, learning, flush=False):
         keep = []
@@ -141,6 +166,7 @@ class StreamPlayer:
             if flush or due <= self.t:
                 reply = self.cooperator.answer(teacher_question(q), (truth, "", "act"))
                 if learning:
+                    self.acts += human_acts(reply)
                     self.learner.answer(q, reply, max(self.t, due))
             else:
                 keep.append((due, q, truth))
@@ -187,10 +213,14 @@ def run_protocol(player, order, interactive, test, params, trace=None, test_ever
         cursor[scene] += 1
         return clip
 
+    def acts_so_far():
+        return getattr(player, "acts", None)
+
     for k, scene in enumerate(order):
         known = order[:k]
         questions, recent, shown = [], [], 0
         stable = False
+        acts_before = acts_so_far()
         while shown < params.max_step_clips:
             decision, asked, _ = player.play(next_clip(scene))
             shown += 1
@@ -204,8 +234,13 @@ def run_protocol(player, order, interactive, test, params, trace=None, test_ever
                 questions += asked_old
                 if asked_old:
                     recent.append(False)
+        finish = getattr(player, "finish_learning", None)
+        if finish:
+            finish()
+        # A player that cannot see the answers (the live one) counts a human act per question.
+        acts = len(questions) if acts_before is None else acts_so_far() - acts_before
         steps.append(StepResult(scene, len(questions), stable, shown,
-                                [q["proposed_scene"] or "?" for q in questions]))
+                                [q["proposed_scene"] or "?" for q in questions], acts))
         if not test_every_step and k + 1 < len(order):
             continue
         row = {}
