@@ -19,7 +19,9 @@ import tempfile
 import threading
 import time
 
-from bala.private_master import free_port, init_node_when_master_is_up
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "test", "support"))
+from private_master import free_port, init_node_when_master_is_up  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)

@@ -21,12 +21,15 @@ import os
 import signal
 import sqlite3
 import subprocess
+import sys
 import tempfile
 import time
 
 import pytest
 
-from bala.private_master import free_port
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from private_master import free_port  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 MODELS = os.environ.get("BALA_MODEL_DIR", os.path.join(ROOT, "models"))

@@ -1,7 +1,11 @@
 """The closing line of `make test` must count what ran, and never hide a failure."""
+import os
+import sys
 import textwrap
 
-from bala.test_summary import count_file, main
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from junit_summary import count_file, main  # noqa: E402
 
 
 def write(tmp_path, name, text):

@@ -2,6 +2,8 @@
 """rostest for knowledge_node: SceneWords per frame with exact window stamps and graph
 associations, markers, bad input ignored, learn / associate / forget services."""
 import functools
+import os
+import sys
 import threading
 import time
 import unittest
@@ -11,8 +13,11 @@ import rostest
 from visualization_msgs.msg import Marker, MarkerArray
 
 from bala.msg import SceneWords, WordCandidates
-from bala.rostest_support import wait_for as _wait_for
 from bala.srv import Associate, Forget, LearnScene
+
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from rostest_support import wait_for as _wait_for  # noqa: E402
 
 wait_for = functools.partial(_wait_for, timeout=10.0, poll=0.02)  # this test's own pace
 

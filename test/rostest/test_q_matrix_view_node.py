@@ -3,6 +3,7 @@
 the view lists the scene, the window's states first (by activation) with their words, and
 the labelled states' Q values in row-major order; at most ~q_matrix_rows rows."""
 import os
+import sys
 import threading
 import time
 import unittest
@@ -10,10 +11,12 @@ import unittest
 import rospy
 import rostest
 
-from bala.rostest_support import wait_for
-
 from bala.msg import QMatrixView, SceneWords
 from bala.srv import Label
+
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from rostest_support import wait_for  # noqa: E402
 
 WORDS = [(1, "person", SceneWords.NOUN, 0.5), (2, "table", SceneWords.NOUN, 0.9), (10, "wipe", SceneWords.VERB, 1.0),
          (11, "clean", SceneWords.VERB, 0.7), (20, "sponge", SceneWords.ASSOCIATED, 0.6)]

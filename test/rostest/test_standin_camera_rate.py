@@ -2,6 +2,8 @@
 """rostest: /cameras/head_camera/image arrives at >= 25 Hz, 640x400 bgra8, with camera_info, while the
 person performs (it is on by default); every frame has its ground truth on /standin/scene with
 the same stamp."""
+import os
+import sys
 import threading
 import time
 import unittest
@@ -11,7 +13,10 @@ import rostest
 from sensor_msgs.msg import CameraInfo, Image
 
 from bala.msg import StandinScene
-from bala.rostest_support import StampedLog, wait_for
+
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from rostest_support import StampedLog, wait_for  # noqa: E402
 
 BUFF = 16 * 1024 * 1024
 

@@ -1,13 +1,18 @@
 #!/usr/bin/python3
 """rostest: /standin/demonstrate performs a scene now, then the schedule resumes (standin_demonstrate.test)."""
+import os
+import sys
 import unittest
 
 import rospy
 import rostest
 
 from bala.msg import StandinScene
-from bala.rostest_support import StampedLog, refuse_unknown_scene, wait_for
 from bala.srv import Demonstrate
+
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from rostest_support import StampedLog, refuse_unknown_scene, wait_for  # noqa: E402
 
 
 class DemonstrateTest(unittest.TestCase):

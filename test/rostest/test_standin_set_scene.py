@@ -1,5 +1,7 @@
 #!/usr/bin/python3
 """rostest: /standin/set_scene and the ground truth of the frames after it (standin_set_scene.test)."""
+import os
+import sys
 import threading
 import unittest
 
@@ -9,8 +11,11 @@ import rostest
 from sensor_msgs.msg import Image
 
 from bala.msg import StandinScene
-from bala.rostest_support import StampedLog, assert_same_plan, refuse_unknown_scene, wait_for
 from bala.srv import SetScene
+
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from rostest_support import StampedLog, assert_same_plan, refuse_unknown_scene, wait_for  # noqa: E402
 
 BUFF = 16 * 1024 * 1024
 

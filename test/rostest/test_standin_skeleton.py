@@ -1,5 +1,7 @@
 #!/usr/bin/python3
 """rostest: the person's skeleton on tf follows the person (standin_skeleton.test)."""
+import os
+import sys
 import time
 import unittest
 
@@ -11,7 +13,10 @@ from sensor_msgs.msg import CameraInfo
 from tf2_msgs.msg import TFMessage
 
 from bala.msg import StandinScene
-from bala.rostest_support import StampedLog, wait_for
+
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from rostest_support import StampedLog, wait_for  # noqa: E402
 
 JOINTS = ["head", "neck", "torso", "left_shoulder", "left_elbow", "left_hand", "right_shoulder", "right_elbow",
           "right_hand", "left_hip", "left_knee", "left_foot", "right_hip", "right_knee", "right_foot"]

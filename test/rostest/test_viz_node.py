@@ -3,6 +3,8 @@
 overlay (camera size, or a 227x227 frame scaled to 640x640), the confidence plot and the Q
 heat map come out as bgr8 images with the stamps of their inputs; the overlay shows the
 confidence bars; a malformed image is ignored and the node keeps working."""
+import os
+import sys
 import threading
 import time
 import unittest
@@ -12,12 +14,14 @@ import rospy
 import rostest
 from sensor_msgs.msg import Image
 
-from bala.rostest_support import wait_for
-
 from bala.msg import Interaction, QMatrixView, SceneBelief
 from bala.viz.images import to_bgr
 from bala.viz.overlay import OverlayState, bar_geometry
 from bala.viz.palette import ScenePalette
+
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from rostest_support import wait_for  # noqa: E402
 
 SCENES = ["wipe_table", "do_nothing", "open_door"]
 CONFIDENCES = [0.8, 0.1, 0.4]

@@ -13,7 +13,6 @@ the cooperator and the figures only, never the learner.
 
 The stream is the recorded one: scenes come when the recording's story showed them, whatever
 this learner learns."""
-import collections
 import hashlib
 import json
 import os
@@ -150,46 +149,3 @@ def story_checks(run, first=("do_nothing", "wipe_table"), next_scene="open_door"
                                if q[0] >= start and performed_scene(q[1], q[2]) in first),
             "flagged": bool(run["flagged"].get(novel))}
 
-
-WALK_PHASES = (TRANSITION_PHASE, "approach")  # ground-truth phases in which the person walks
-
-
-def walk_looks(streams, first_seconds):
-    """How the LSTM reads walks and how far later looks fall from the first ones (tools/walk_looks.py).
-
-    streams: extract() results. Frames are grouped by ground truth: "transition", "approach"
-    (a scene's own first walk), or the scene. Returns (verbs, distances):
-      verbs: group -> (frames, Counter of the words among the LSTM's top 3);
-      distances: (scene, phase), with ("walk to", scene) for both walk phases (the truth of a walk
-        between scenes names the scene walked to) -> the cosine distance of
-        each frame after first_seconds to the nearest vector of the same key before it (the
-        story's first phase, whose frames an answered question could have made remembered)."""
-    verbs = collections.defaultdict(lambda: [0, collections.Counter()])
-    distances = collections.defaultdict(list)
-    for data in streams:
-        history = GroundTruthHistory(horizon_s=1e6)
-        for row in data["truth"]:
-            history.add(*row)
-        t0 = data["frames"][0][0]
-        first = collections.defaultdict(list)
-        first_matrix = {}  # key -> np.stack(first[key]), built once the first phase is over
-        for stamp, _, candidates, vector in data["frames"]:
-            state = history.at(stamp)
-            if candidates is None or vector is None or state is None:
-                continue
-            scene, _, phase = state
-            walking = phase in WALK_PHASES
-            entry = verbs[phase if walking else scene]
-            entry[0] += 1
-            entry[1].update(candidates[1][:3])
-            unit = np.asarray(vector, np.float32)
-            unit = unit / (np.linalg.norm(unit) + 1e-12)
-            key = ("walk to", scene) if walking else (scene, phase)
-            if stamp - t0 < first_seconds:
-                first[key].append(unit)
-            elif first[key]:
-                if key not in first_matrix:
-                    first_matrix[key] = np.stack(first[key])
-                distances[key].append(1.0 - float((first_matrix[key] @ unit).max()))
-    return ({g: (n, words) for g, (n, words) in verbs.items()},
-            {k: np.asarray(d) for k, d in distances.items()})

@@ -10,7 +10,7 @@ frame, [x_t, x_t - x_{t-1}] (zero change at a window's first frame), so the laye
 is [4H, 2 x 4096]; the node still feeds one 4096-d noun vector per frame. The two-stream idea
 (appearance + temporal difference) at the level of the CNN's output. Measured on 2026-12-17 on
 the features of the CNN shipped on 2026-12-13: a linear probe of window means gained from the
-late-minus-early difference (held-out verb top-1 0.436 -> 0.534, tools/verb_probe.py), but the
+late-minus-early difference (held-out verb top-1 0.436 -> 0.534, fff9c83:tools/verb_probe.py), but the
 LSTM did not (0.486 without, 0.458 with): it already sees every frame of the window, and the
 doubled input weight overfits the 440 training clips faster.
 
@@ -21,7 +21,7 @@ i.e. what changed in view against what has stayed there over the last ~tau frame
 a noun vector is the room (furniture, light, camera pose), which differs from clip to clip
 around the same scenes, while the person's action is the part that changes; with the room in
 the input the LSTM learned the training rooms (a linear verb probe of its input fits its own
-clips at 0.99 and new ones at 0.52; the LSTM scored 0.47 on new ones). Measured on 2026-12-18 with a linear probe of window features (tools/verb_probe.py):
+clips at 0.99 and new ones at 0.52; the LSTM scored 0.47 on new ones). Measured on 2026-12-18 with a linear probe of window features (fff9c83:tools/verb_probe.py):
 held-out verb top-1 0.521 -> 0.676 with tau = 100 frames (10 s); the LSTM itself 0.405 -> 0.68
 (the shipped set: tau = 30 frames, trained on stream starts too, bala.perception.pretrain). The
 baseline runs over the whole stream (a clip from its first frame offline, or after run_in frames

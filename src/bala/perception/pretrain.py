@@ -11,7 +11,7 @@ Stages (each one's results go to the work folder; a rerun resumes after the last
                seeds 1000-2319, 10 pool frames, 4 a clip an epoch, same steps) it gave held-out
                verb top-1 0.403 against 0.486 with the shipped CNN (the default recipe, 440
                clips), LSTM and vocabularies retrained the same way on the same corpus; a linear
-               probe of window features (tools/verb_probe.py) scored the two alike (0.538, 0.534).
+               probe of window features (fff9c83:tools/verb_probe.py) scored the two alike (0.538, 0.534).
   2. features  the 4096-d noun vector of every frame of every clip (pretraining and held-out),
                computed once with the inference encoder and cached (float16, one file per clip).
   3. lstm      the LSTM on windows of W cached noun vectors, predicting the clip's caption verbs
@@ -134,7 +134,7 @@ class PretrainConfig:
     # share whose clip's captions use the verb, bala.perception.vocabulary.NeighbourVote) among
     # every `verb_neighbour_stride`-th window; 0 = by the fitted directions. Chosen on 2026-12-22
     # on held-out clips the manifest does not report (seeds 100066-100219 and the tuning clips
-    # 250000-250065; tools/verb_readouts.py): directions 0.829 / 0.849; the vote, every 4th window,
+    # 250000-250065; fff9c83:tools/verb_readouts.py): directions 0.829 / 0.849; the vote, every 4th window,
     # k = 50: 0.851 / 0.878, k = 100: 0.856 / 0.874, k = 200: 0.842 / 0.876; every window,
     # k = 400: 0.858 / 0.877 (four times the file: 72k windows). 18k windows x 80 in float16: 2.9 MB.
     verb_neighbours: int = 100

@@ -46,7 +46,7 @@ The directions fitted to the pretraining windows tell those windows' verbs apart
 vote does (leave-clips-out on them: 0.898 against 0.883), but the LSTM was trained on the same
 windows, and on clips it never saw the vote generalises better: held-out verb top-1 per window
 0.829 -> 0.856 (154 clips) and 0.849 -> 0.874 (66 tuning clips), measured with
-tools/verb_readouts.py on the model set of 2026-12-22.
+fff9c83:tools/verb_readouts.py on the model set of 2026-12-22.
 """
 import torch
 
