@@ -148,7 +148,7 @@ EVAL_OUT ?= results$(if $(VARIATIONS),/shift$(EVAL_TAG))
 TUNING_OUT ?= results/tuning$(EVAL_TAG)
 SCENES ?= paper4
 TUNING_ARGS ?=
-BUDGET_SWEEP ?= 50,100,200,400,600,1000,1600
+BUDGET_SWEEP ?= 10,20,30,50,75,100,200,400,600,1000,1600
 EVALUATE = source $(DEVEL_SETUP) && $(PYTHON) scripts/evaluate --models $(MODELS) --orders $(ORDERS) --methods $(METHODS) \
   --noise "$(NOISE)" $(if $(VARIATIONS),--variations $(VARIATIONS))
 EVAL_ARGS ?=

@@ -43,22 +43,34 @@ class Standardizer:
 
 
 # The supervised baselines' training budget: Adam steps on shuffled batches of frames, whatever
-# the number of labelled clips. Chosen on the tuning split (scripts/evaluate --tuning
-# --budget-sweep, results/tuning/budget_sweep.json): the smallest budget after which the
-# accuracy of every kind at every k stops rising by more than the spread over orders.
-TRAINING_BUDGET = {"steps": 600, "batch": 128, "lr": 1e-3, "weight_decay": 1e-4}
+# the number of labelled clips, per kind. Chosen on the tuning split (make eval-budget
+# SCENES=all with BUDGET_SWEEP 50,...,1600 and 10,...,100: 22 scenes, 5 orders,
+# results/tuning/budget_sweep_full*.json): for each kind the step count with the highest
+# tuning accuracy averaged over k = 1, 2, 4, 8 labelled clips per scene. The classifiers on the
+# 4096-d CNN vectors do best after the fewest steps tried and worse the longer they train
+# (they fit the labelled clips' looks, which the test clips do not share); the one on the 80-d
+# verb vectors peaks at a few hundred.
+TRAINING_STEPS = {"cnn": 10, "rnn": 200, "cnn_rnn": 10}
+TRAINING_BUDGET = {"steps": TRAINING_STEPS, "batch": 128, "lr": 1e-3, "weight_decay": 1e-4}
+
+
+def training_steps(kind, steps=None):
+    """The steps a kind trains for: `steps` if given (an int for every kind, or a dict by kind),
+    else its shipped budget."""
+    steps = TRAINING_STEPS if steps is None else steps
+    return int(steps[kind] if isinstance(steps, dict) else steps)
 
 
 class SupervisedBaseline:
     """A 3-layer classifier trained supervised for a fixed number of steps."""
 
-    def __init__(self, kind, in_dim, scenes, seed=0, steps=TRAINING_BUDGET["steps"], batch=TRAINING_BUDGET["batch"],
+    def __init__(self, kind, in_dim, scenes, seed=0, steps=None, batch=TRAINING_BUDGET["batch"],
                  lr=TRAINING_BUDGET["lr"], weight_decay=TRAINING_BUDGET["weight_decay"]):
         self.kind = kind
         self.scenes = list(scenes)
         self.seed = seed
         self.in_dim = in_dim
-        self.steps = int(steps)
+        self.steps = training_steps(kind, steps)
         self.lr = lr
         self.weight_decay = weight_decay
         self.batch = batch

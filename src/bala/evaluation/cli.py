@@ -174,7 +174,7 @@ def effective_settings(q_settings, words_settings, args, params, budget):
     return {"q_learner": dict(_q_core.default_settings(), **q_settings), "q_learner_overrides": q_settings,
             "words": words, "words_overrides": words_settings, "top_k": args.top_k,
             "settle": settle if args.stream == "continuous" else None,
-            "protocol": vars(params).copy(), "baselines": dict(TRAINING_BUDGET, **budget)}
+            "protocol": vars(params).copy(), "baselines": dict(TRAINING_BUDGET, **budget)}  # steps: by kind, or one for all
 
 
 def main(argv=None):
@@ -192,6 +192,7 @@ def main(argv=None):
     from bala.perception.model_files import ModelSet
     from bala.perception.runtime import set_threads
 
+    code = provenance.git_state()  # the code as the run starts
     set_threads(args.threads)
     models = ModelSet(args.models)
     graph = args.graph or os.path.join(args.models, "knowledge.db")
@@ -202,7 +203,7 @@ def main(argv=None):
     if args.top_k < 1:
         raise SystemExit("evaluate: --top-k must be at least 1, got %d" % args.top_k)
     sweep = sorted({int(v) for v in args.budget_sweep.split(",") if v.strip()})
-    budget = {"steps": max(sweep)} if sweep else {}
+    budget = {"steps": max(sweep)} if sweep else {}  # a sweep trains every kind for its largest count
     if args.budget_steps is not None:
         if args.budget_steps < 1:
             raise SystemExit("evaluate: --budget-steps must be at least 1")
@@ -266,7 +267,7 @@ def main(argv=None):
     if matrix:
         matrix["scenes"] = [truth_of[s] for s in matrix["scenes"]]
     variations = args.variations or corpora["test"].index.get("variations")
-    protocol = dict(provenance.git_state(), stream=args.stream, names=args.names,
+    protocol = dict(code, stream=args.stream, names=args.names,
                     segmentation="true clip boundaries (LSTM restarted at each clip)" if args.stream == "clips"
                     else "none: one stream, nothing restarted at a clip boundary",
                     role="tuning" if args.tuning else "test",
