@@ -2,7 +2,7 @@
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <package format="3">
   <name>bala</name>
-  <version>0.1.0</version>
+  <version>0.2.0</version>
   <description>
     Brain-inspired Active Learning Architecture (BALA) for a Baxter robot: a CNN
     (visual pathway), an LSTM (hippocampus pathway), a bag-of-words knowledge graph
