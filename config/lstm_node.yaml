@@ -1,69 +1,77 @@
 # Parameters of lstm_node (private namespace, ~name): noun vectors -> 80-d verb vector + verb candidates.
-# Every key, its meaning, unit and default.
+# Every key, its meaning, unit, range and default; the design is in doc/perception.md.
 
 # Folder of the model set (manifest.json, lstm.pt, verbs.pt, ...). Empty = the package's models/.
-# Must be the set whose CNN cnn_node runs (checked, see check_feature_model). Default: "".
+# Must be the set whose CNN cnn_node runs (checked, see check_feature_model). Path. Default: "".
 model_dir: ""
 
-# Input topic (bala/FeatureVector from cnn_node), relative. Default: noun_vector.
+# Input topic (bala/FeatureVector from cnn_node), relative name. Default: noun_vector.
 input_topic: noun_vector
 
-# Output topics, relative: the verb vector (bala/FeatureVector, the newest frame's header) and
+# Output topics, relative names: the verb vector (bala/FeatureVector, the newest frame's header) and
 # the top-k verb candidates (bala/WordCandidates, kind VERB). Defaults: verb_vector, verb_candidates.
 vector_topic: verb_vector
 candidates_topic: verb_candidates
 
-# Input queue, messages. Noun vectors are small and every frame belongs in the window, so keep
-# a few rather than dropping. Default: 10.
+# Input queue. Noun vectors are small and every frame belongs in the window, so keep a few
+# rather than dropping. Messages, integer >= 1. Default: 10.
 queue_size: 10
 
-# Output queues, messages. Default: 10.
+# Output queues. Messages, integer >= 1. Default: 10.
 publish_queue_size: 10
 
 # Sliding window, frames: each frame, the LSTM runs from a zero state over the newest `window`
 # noun vectors; nothing is published until the window is full. 0 = the window the LSTM was
-# trained with (lstm.pt, recorded in the manifest). Default: 0.
+# trained with (lstm.pt, recorded in the manifest), which is what the LSTM's verbs were learned
+# on. Frames, integer >= 0. Default: 0.
 window: 0
 
 # Seconds between two frames' stamps above which the window and the running baseline are
-# cleared (frames were lost).
-# A stamp older than the previous one (a looped bag) also clears it. Default: 1.0.
+# cleared (frames were lost). A stamp older than the previous one (a looped bag) also clears
+# it. s, > 0. Default: 1.0.
 max_gap: 1.0
 
-# Settle restart of the running baseline (README, lstm_node): the LSTM learned its verbs with
-# the baseline started at a clip's first frame; on a stream the baseline lags behind a change of
-# scene, and a still scene after a walk reads as the lag. When the view has changed by at least
-# settle_motion over settle_lag frames and then by less than settle_still for settle_frames
-# frames in a row, the baseline starts again at that frame (once per motion).
-# Relative change ||x_t - x_(t-lag)|| / ||x_t|| of the noun vectors; 0 = never restart. Default: 0.03.
+# Settle restart of the running baseline (doc/perception.md, "Settle restart of the running
+# baseline"): the LSTM learned its verbs with the baseline started at a clip's first frame; on a
+# stream the baseline lags behind a change of scene, and a still scene after a walk reads as the
+# lag. When the view has changed by at least settle_motion over settle_lag frames and then by
+# less than settle_still for settle_frames frames in a row, the baseline starts again at that
+# frame (once per motion). The node refuses to start unless 0 <= settle_still <= settle_motion
+# and settle_frames, settle_lag >= 1.
+# A frame is still below this relative change ||x_t - x_(t-lag)|| / ||x_t|| of the noun vectors.
+# Relative change, >= 0 and <= settle_motion; 0 = never restart. Default: 0.03.
 settle_still: 0.03
-# Frames in a row below settle_still, frames. Default: 10.
+# Still frames in a row, after motion, that restart the baseline. Frames, integer >= 1. Default: 10.
 settle_frames: 10
-# Change that counts as motion (arms the next restart), relative. Default: 0.10.
+# Change over settle_lag frames that counts as motion (arms the next restart). Relative change,
+# >= settle_still. Default: 0.10.
 settle_motion: 0.10
-# Frames over which the change is measured, frames. Default: 5.
+# Frames over which the change is measured. Frames, integer >= 1. Default: 5.
 settle_lag: 5
 
-# Drop noun vectors whose `model` field names a CNN other than the one the LSTM was trained on.
-# Default: true.
+# Drop noun vectors whose `model` field names a CNN other than the one the LSTM was trained on:
+# another CNN's vectors mean nothing to this LSTM. Boolean. Default: true.
 check_feature_model: true
 
-# Number of verb candidates per frame (best first, confidences in [0, 1]). Default: 5.
+# Number of verb candidates per frame (best first, confidences in [0, 1]). Words, integer >= 1.
+# Default: 5.
 top_k: 5
 
 # How candidates are ranked and what their confidences are: "evidence" (the calibrated
-# confidence without the word's prior: what this frame shows more than the average one;
-# README "Candidates") or "probability" (the calibrated probability, which ranks the words of
-# nearly every frame first). The read-out behind both is the verb vocabulary file's: the shipped
-# one votes by the nearest pretraining windows (README "A nearest-window read-out of the verbs").
+# confidence without the word's prior: what this frame shows more than the average one) or
+# "probability" (the calibrated probability, which ranks the words of nearly every frame first).
+# The read-out behind both is the verb vocabulary file's: the shipped one votes by the nearest
+# pretraining windows (doc/perception.md, "Vocabularies"). One of evidence, probability.
 # Default: evidence.
 ranking: evidence
 
-# CPU threads for torch and OpenBLAS. Default: 1 (a window costs well under a millisecond).
+# CPU threads for torch and OpenBLAS. Threads, integer >= 1. Default: 1 (a frame's step is cheap
+# next to the CNN's forward, which gets the cores).
 threads: 1
 
-# Device: auto (CUDA when available, else CPU), cpu, or cuda / cuda:N. Default: auto.
+# Device: auto (CUDA when available, else CPU), cpu, or cuda / cuda:N (N: GPU index).
+# Default: auto.
 device: auto
 
-# Minimum seconds between two warnings about dropped noun vectors. Default: 5.0.
+# Minimum seconds between two warnings about dropped noun vectors. s, >= 0. Default: 5.0.
 warn_throttle: 5.0

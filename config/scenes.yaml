@@ -1,5 +1,5 @@
 # The stand-in person's 22 procedural scenes (format bala-scenes/1, read by
-# bala::person::SceneLibrary; the full format is in README "Scene file format").
+# bala::person::SceneLibrary; the full format is in doc/standin.md, "Scene file format").
 #
 # Each scene: name, verbs and nouns (WordNet lemmas used by captions and the knowledge graph),
 # the objects it uses (reset to their home when it starts), a start pose, an optional setup
@@ -17,21 +17,22 @@
 #   look:  anchor | ahead
 #   grasp: {hand, object, at}   release: hand | {hand, at}   press: {hand, object, at}
 #   visible: false              the person leaves the room
-# Anchors are the world's (README "Anchors") or the person's own "body:..." frames. Offsets
+# Anchors are the world's (doc/standin.md, "Anchors") or the person's own "body:..." frames. Offsets
 # are metres in the anchor's frame (x forward, y left, z up). Timing, amplitudes, offsets,
 # start pose and the person vary per seed (config/variations.yaml).
 #
 # Captions: templates with {slots} filled from the synonym lists; {subject} is a phrase that
 # fits the person's appearance ("a man", "a woman in a red top", "someone", ...).
-format: bala-scenes/1
-captions_per_clip: 5
+# A variant's `weight` is its relative chance of being drawn for a clip (> 0).
+format: bala-scenes/1          # the only format read: bala-scenes/1
+captions_per_clip: 5           # captions written for each clip, integer >= 1
 subjects:                      # {subject}: by the person's build, sometimes neutral or with the shirt colour
   masculine: ["a man", "a guy", "a young man", "the man"]
   feminine: ["a woman", "a lady", "a young woman", "the woman"]
   neutral: ["someone", "a person", "somebody", "the person"]
   young_masculine: ["a boy"]     # added for people shorter than young_below_m
   young_feminine: ["a girl"]
-  young_below_m: 1.68
+  young_below_m: 1.68           # standing height below which the young phrases are used too, m
   nouns: [man, guy, boy, woman, lady, girl, person, someone, somebody, shirt, top, hair]
 
 scenes:

@@ -3,7 +3,7 @@
      Args:
        database_path  SQLite memory            (default $ROS_HOME/bala/q_matrix.sqlite, via the node's default)
        config         parameter file           (default $(find bala)/config/q_learner.yaml)
-       respawn        restart the node if it dies (default true: the memory survives, see the README)
+       respawn        restart the node if it dies (default true: the memory survives, see doc/learner.md, "The memory")
 -->
 <launch>
   <arg name="database_path" default=""/>

@@ -65,8 +65,8 @@ def _render_one(job):
     clip_dir = os.path.join(s["out"], "clips", meta["id"])
     os.makedirs(clip_dir, exist_ok=True)
     frames = result["frames"]
-    # Stored, not deflated: the frames carry sensor noise, so deflate saved a fifth of the size at
-    # half the exporter's speed (measured: 146 vs 6091 frames/s for the packing alone).
+    # Stored, not deflated: the frames carry sensor noise, so deflate saves only about a fifth of
+    # the size and packs many times slower, which would halve the exporter's speed.
     np.savez(os.path.join(clip_dir, "frames.npz"), frames=frames)
     meta["script_errors"] = list(result["errors"])
     with open(os.path.join(clip_dir, "meta.json"), "w") as f:
@@ -202,7 +202,7 @@ def main(argv=None):
     parser.add_argument("--scenes", default="all", help="comma-separated scene names, or all (default)")
     parser.add_argument("--clips-per-scene", type=int, default=1)
     parser.add_argument("--first-seed", type=int, default=0,
-                        help="seed of the first clip; clips get consecutive seeds (README: seed ranges)")
+                        help="seed of the first clip; clips get consecutive seeds (seed ranges: doc/evaluation.md, Splits)")
     parser.add_argument("--rate", type=float, default=10.0, help="stored frames per second (default 10)")
     parser.add_argument("--size", type=int, default=227, help="frame width and height in pixels (default 227)")
     parser.add_argument("--variations", default=VARIATIONS_FILE, help="variations file")

@@ -1,4 +1,4 @@
-"""knowledge_node: the rospy wrapper over bala.knowledge (README, "knowledge_node").
+"""knowledge_node: the rospy wrapper over bala.knowledge (doc/knowledge_graph.md, "knowledge_node").
 
 Subscribes noun_candidates and verb_candidates (bala/WordCandidates), publishes words
 (bala/SceneWords) once per frame and graph_markers (visualization_msgs/MarkerArray), and

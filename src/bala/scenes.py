@@ -1,6 +1,6 @@
 """The stand-in's scenes from Python: names, verb and noun lemmas, and clip captions.
 
-Scenes live in config/scenes.yaml (format in README "The stand-in person and its scenes").
+Scenes live in config/scenes.yaml (format in doc/standin.md, "Scene file format").
 Captions are generated in C++ (bala::person::CaptionGenerator), so the exporter, the node and
 Python agree on them: the offline exporter stores them in each clip's meta.json, and
 ``clip_captions`` asks the ``person_scenes`` tool for the captions of any (scene, seed).

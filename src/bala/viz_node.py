@@ -1,4 +1,4 @@
-"""viz: the rospy wrapper over bala.viz (README, "viz").
+"""viz: the rospy wrapper over bala.viz (doc/viz.md).
 
 Subscribes the camera image (camera_image, or frame), belief (bala/SceneBelief),
 interactions (bala/Interaction) and q_matrix_view (bala/QMatrixView); publishes overlay,

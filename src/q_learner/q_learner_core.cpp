@@ -322,7 +322,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   // With gap_frames > 0, a window without activation shows nothing, which is no evidence of any
   // score: it is not averaged in (the average so far stands). gap_frames of them in a row are a gap
   // in the stream (no verbs yet after the LSTM restarted, a broken camera): what came before is not
-  // this scene's evidence, so the average starts over. Off by default (README "Gaps in the evidence").
+  // this scene's evidence, so the average starts over. Off by default (doc/learner.md, "Gaps in the evidence").
   const std::vector<float> raw_scores = q_.scores(window, settings_.cosine_scores);
   std::vector<float> scores;
   if (mass <= 0.0 && settings_.gap_frames > 0) {

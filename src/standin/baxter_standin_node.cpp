@@ -1,5 +1,5 @@
 // baxter_standin: plays a Baxter robot and its room where no Baxter is present (see
-// README "Baxter stand-in"). Callbacks run on a spinner thread, the simulation loop here.
+// doc/standin.md). Callbacks run on a spinner thread, the simulation loop here.
 #include <ros/ros.h>
 
 #include "bala/ros/baxter_standin.h"

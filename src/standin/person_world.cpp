@@ -22,7 +22,7 @@ using person::headingOf;
 Eigen::Isometry3d frame(double x, double y, double z, double yaw) { return person::yawFrame(x, y, z, yaw); }
 
 // Where the palm centre goes to hold each catalog object (object frame: base centre, z up),
-// as in the person's reference room (README "Anchors").
+// as in the person's reference room (doc/standin.md, "Anchors").
 Eigen::Vector3d graspPointOf(const std::string& kind) {
   static const std::map<std::string, Eigen::Vector3d> points = {
       {"cloth", {0, 0, 0.035}},  {"knife", {-0.06, 0, 0.03}}, {"bread", {0, 0, 0.10}},

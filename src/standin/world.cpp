@@ -685,7 +685,7 @@ void World::buildRoom() {
 
   // The door: a dynamic panel on a hinge at its y-min edge, opening into the room (so that
   // the person's scripts see a hinge frame with x along the leaf and y into the room, the
-  // door opening by positive rotation about z, README "Anchors").
+  // door opening by positive rotation about z, doc/standin.md, "Anchors").
   {
     const float w = static_cast<float>(d.width) - 0.01f, th = static_cast<float>(d.thickness);
     const float panel_h = door_h - 0.01f;

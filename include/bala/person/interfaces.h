@@ -27,7 +27,7 @@ class AnchorProvider {
  public:
   virtual ~AnchorProvider() = default;
   // World pose of a named anchor now (an object's grasp point, a door handle, a table top
-  // frame, ...; see README "Anchors"), or nullopt if the world has no such anchor.
+  // frame, ...; see doc/standin.md, "Anchors"), or nullopt if the world has no such anchor.
   virtual std::optional<Eigen::Isometry3d> anchor(const std::string& name) const = 0;
   // The floor for path planning (furniture at its current place). Default: an empty 10 x 10 m floor.
   virtual FloorMap floorMap() const { return FloorMap(); }

@@ -5,7 +5,7 @@
 // angle and a drawer's opening follow the hand that holds their handle; the chair slides on
 // the floor after the hand on its backrest; a switch toggles when pressed.
 //
-// Object and anchor names are those of README "Anchors"; grasp and press name the anchor the
+// Object and anchor names are those of doc/standin.md, "Anchors"; grasp and press name the anchor the
 // hand is at (door_handle, drawer_handle, chair_back, phone, ...).
 #pragma once
 
@@ -25,7 +25,7 @@ namespace person {
 
 class KinematicWorld : public AnchorProvider, public InteractionSink {
  public:
-  // The reference room of README "The reference room": table with small objects, door,
+  // The reference room (doc/standin.md, "Anchors"): table with small objects, door,
   // cabinet with drawer, chair, plant, floor lamp, broom. With a variation, furniture and
   // objects move by its placement offsets.
   static KinematicWorld referenceRoom(const ClipVariation* variation = nullptr);

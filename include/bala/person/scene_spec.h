@@ -1,4 +1,4 @@
-// Scene scripts as read from config/scenes.yaml (format in README "Scene file format").
+// Scene scripts as read from config/scenes.yaml (format in doc/standin.md, "Scene file format").
 // A scene is a start pose, a setup (articulations, objects already in hand) and a sequence of
 // phases; each phase moves the walk, the body, each hand and the gaze along keyframes that are
 // relative to named anchors, and may emit events (grasp, release, press).
@@ -18,7 +18,7 @@ namespace bala {
 namespace person {
 
 // A point given in an anchor's frame. Anchor names are the world's (AnchorProvider) or the
-// person's own "body:..." frames (see README "Anchors"); "world" is the world frame itself.
+// person's own "body:..." frames (see doc/standin.md, "Anchors"); "world" is the world frame itself.
 struct AnchorPoint {
   std::string anchor;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // m, in the anchor's frame

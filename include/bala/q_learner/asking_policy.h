@@ -6,7 +6,7 @@
 //    a frame the episodic memory remembers as the best scene (within memory_near of one of its
 //    vectors) is doubted only below remembered_decision_threshold, and a frame it remembers as
 //    another, stable scene raises no "Is this X?" at all: the memory contradicts the proposal,
-//    which comes from scores averaged over the last seconds (README "Remembered looks");
+//    which comes from scores averaged over the last seconds (doc/learner.md, "Remembered looks");
 //  * open-set recognition: ask "what is this?" when the novelty score passes its threshold,
 //    instead of forcing the window onto a known scene, once the look holds still (the verb
 //    vector's drift over look_drift_frames at most max_look_drift): a person on the move is not
@@ -19,8 +19,8 @@
 // (unanswered_cooldown_s after one the human could not answer: live, those are asked while the
 // person walks between scenes, and the next seconds are more of the walk), never while the window is filling, and
 // not "Is this X?" again within repeat_cooldown_s of a YES about X while X is still the best
-// scene (the human just said so; measured live on the stand-in, the learner otherwise asked
-// "Is this wipe_table?" four times in one performance); with repeat_cooldown_novel, not
+// scene (the human just said so; without it, live on the stand-in, the learner asks "Is this
+// wipe_table?" again and again within one performance); with repeat_cooldown_novel, not
 // "This looks new to me (closest: X)" either, and an answer naming X starts that cool-down
 // too (live, the learner asked "what is it?" again seconds after being told, because one
 // answer's window covers one part of the scene).
@@ -62,8 +62,8 @@ struct AskingSettings {
   bool same_top_streak = true;      // the streak restarts when the best scene changes
   // false: ... except within a run of "this looks new" frames, which proposes no scene: the
   // closest known one may change while the look holds still (live: a new scene's best guess
-  // wavered once and its first clip went unasked). Measured, not shipped: it cost the tuning
-  // and test clips a little (README "Looks that hold still")
+  // wavered once and its first clip went unasked). Not the default: it costs the tuning and
+  // test clips a little accuracy (doc/learner.md, "Looks that hold still"; doc/experiments.md)
   bool same_top_streak_novel = true;
   bool repeat_cooldown_novel = false;  // the repeat cool-down also holds back "this looks new (closest: X)", and starts when the human names X
   // true: an answer naming a known X breaks X's run only when the question confidently proposed
@@ -76,13 +76,13 @@ struct AskingSettings {
   // (the nearest one) raises no "Is this X?" (uncertain or confirm) about the best scene X: the
   // human confirmed this look as the other scene, and the averaged scores still carry the last
   // seconds (live: the person walking out past the door, scored open_door, the room then empty).
-  // Off by default: live it also silenced a lasting confusion (README "Remembered looks")
+  // Off by default: live it can also silence a lasting confusion (doc/learner.md, "Remembered looks")
   bool memory_vetoes_proposal = false;
   // A novel look is asked about only while it holds still: the cosine distance between the
   // frame's LSTM verb vector and the one look_drift_frames frames earlier must be at most
-  // max_look_drift. A look that keeps changing is a person on the move (recorded live: a median
-  // of 0.41 over 1 s in walks between scenes, 0.10-0.30 in the hand phases): "what is this?"
-  // waits for what they do when they stop (README "Looks that hold still"). 2: off
+  // max_look_drift. A look that keeps changing is a person on the move (in recorded live
+  // streams a walk between scenes typically drifts more than 0.3 in 1 s, hand work mostly less):
+  // "what is this?" waits for what they do when they stop (doc/learner.md, "Looks that hold still"). 2: off
   float max_look_drift = 0.3f;
   int look_drift_frames = 10;
 };

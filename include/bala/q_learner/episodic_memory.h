@@ -4,10 +4,10 @@
 //
 // Why, next to the Q matrix: the Q matrix reads words, and a new scene that shares its words with
 // a learned one (take_phone next to do_nothing, both "person", "stand", "take") looks known
-// there. The verb vectors the words were read from still differ: on the tuning clips the
-// distance of a frame's vector to the nearest remembered one ranks frames of an unlearned scene
-// above those of learned ones with an AUROC of about 0.9, against 0.86 for the word-based
-// novelty (README "Novelty score"). This is the open-set anchor of nearest-neighbour distance
+// there. The verb vectors the words were read from still differ: the distance of a frame's
+// vector to the nearest remembered one ranks frames of an unlearned scene above those of learned
+// ones better than the word-based novelty does (doc/learner.md, "Episodic memory" and "Novelty
+// score"; doc/experiments.md). This is the open-set anchor of nearest-neighbour distance
 // (a frame far from every example of every known class is none of them).
 //
 // A full scene keeps its memory diverse: a new vector replaces the stored one it is nearest to

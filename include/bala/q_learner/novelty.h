@@ -4,7 +4,7 @@
 //                 has weight on (open-set: evidence the learned columns cannot explain),
 //                 blended by unknown_top_weight with the share the best scene has no weight
 //                 on: an unlearned scene sharing the room with learned ones (open_door next to
-//                 wipe_table, measured live) is mostly "known to some scene", yet its words are
+//                 wipe_table, as seen live) is mostly "known to some scene", yet its words are
 //                 not the winner's;
 //   low score     1 - the best scene's score (open-set's max-score rejection);
 //   instability   the paper's Fig. 9: on an unknown scene the learned scenes' confidence

@@ -8,18 +8,18 @@
 // Q in [0, 1], so score_c in [0, 1]. The cosine compares the window's pattern of words with
 // the column's: with many scenes sharing words (take, pick, ...) the mean rule lets a column
 // that is high on the shared words score high on every such window; the cosine does not
-// (README "Cosine scores", measured on the tuning clips).
+// (doc/learner.md, "Scores and the decision").
 // The scores a frame reports, decides, asks and judges novelty by are the mean of the last
 // score_frames frames' scores (cleared whenever the Q matrix changes; with gap_frames > 0, windows
 // without activation are not averaged in and gap_frames of them in a row clear it: nothing seen is
-// no evidence of a score of 0; README "Gaps in the evidence"): with one frame of words per
+// no evidence of a score of 0; doc/learner.md, "Gaps in the evidence"): with one frame of words per
 // window (knowledge_node's default), the mean of the frames' cosines keeps each frame's sharp
 // pattern and still decides on seconds of evidence, which beat the cosine of one blurred 3-s
-// window on the tuning clips (README "Per-frame words, averaged scores").
+// window on the tuning clips (doc/learner.md, "Scores and the decision").
 // The decision is the best scene when its score >= decision_threshold, it leads the second by
 // >= decision_margin and the novelty is below novelty_threshold; otherwise none (""). When the
 // frame's verb vector lies within memory_near of one of the best scene's remembered vectors, the
-// score needs only remembered_decision_threshold (when lower; README "Remembered looks").
+// score needs only remembered_decision_threshold (when lower; doc/learner.md, "Remembered looks").
 //
 // Update (Rescorla-Wagner / reward-prediction-error, the basal-ganglia reading of the paper):
 // a reward r in {0, 1} for column c on window a moves every active state's value by
@@ -49,7 +49,7 @@
 // novelty stays below follow_through_novelty; when they end (an empty window, another best scene, a
 // novel frame, or follow_through_s), their mean gets one r = 1 step at learning_rate. The human
 // said the scene is going on now, and its next seconds are more of it: prototypes from a few
-// answers' 5-frame evidence alone are short of examples (README "Follow-through").
+// answers' 5-frame evidence alone are short of examples (doc/learner.md, "The update rule").
 // Episodic memory: every positive reward above also stores the LSTM verb vectors of the frames
 // it rewards (a frame's WordsFrame::verb_vector) as examples of that scene (EpisodicMemory,
 // exemplars_per_scene at most), in the same transaction; the novelty's "far from memory"
@@ -75,9 +75,9 @@ namespace bala {
 
 struct QLearnerSettings {
   // Window: activation = weight x factor of the state's kind.
-  float noun_factor = 0.0f;         // the stand-in's nouns barely differ between scenes (README)
+  float noun_factor = 0.0f;         // the stand-in's nouns barely differ between scenes (doc/learner.md)
   float verb_factor = 1.0f;
-  float associated_factor = 0.0f;  // reached through the knowledge graph, not seen (README)
+  float associated_factor = 0.0f;  // reached through the knowledge graph, not seen (doc/learner.md)
   int evidence_frames = 5;         // windows averaged into the evidence an answer or label rewards
   int score_frames = 20;           // frames whose scene scores are averaged (decision, questions, novelty)
   int gap_frames = 0;  // > 0: windows without activation are not averaged in, and this many in a row clear the average

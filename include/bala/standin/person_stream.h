@@ -1,7 +1,7 @@
 // The person in a running stand-in World: the person engine stepped with the physics, and
 // the live person of baxter_standin (a continuous stream of scenes, with transitions, that
 // can be switched or asked to demonstrate a scene). ROS-free: the node adds stamps, topics
-// and services (README "The person in the live node").
+// and services (doc/standin.md, "The person in the live node").
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // The person in the Bullet world: bala::standin::World seen through the person library's
-// two interfaces (AnchorProvider, InteractionSink). Anchors (README "Anchors") come from the
+// two interfaces (AnchorProvider, InteractionSink). Anchors (doc/standin.md, "Anchors") come from the
 // world's real body poses; the person's primitives are kinematic Bullet bodies drawn by the
 // rasterizer in their colours; a grasp is a Bullet constraint between the hand's kinematic
 // body and the object (fixed for small objects, a ball joint on the door handle, the
@@ -32,7 +32,7 @@ class PersonWorld : public person::AnchorProvider, public person::InteractionSin
  public:
   // Reads the furniture and object poses of `world` (which must outlive this) as their
   // homes, and saves the world's nominal look (WorldVariation): make it on a world as built.
-  // The world must have the catalog's objects the scripts use (README "Anchors").
+  // The world must have the catalog's objects the scripts use (doc/standin.md, "Anchors").
   explicit PersonWorld(World& world);
 
   // A clip begins (ClipPlayer, StreamScheduler): unless vary_world is false, the world takes

@@ -15,9 +15,9 @@ The ROS wrappers are cnn_node.py and lstm_node.py (the only modules here that im
 
 OpenMP wait policy: importing this package sets OMP_WAIT_POLICY=PASSIVE unless the environment
 already sets it (it must be set before torch loads libgomp). With the default (spinning) policy a
-2-thread CNN forward on this 2-core machine, shared with other processes, measured 70 to 240 ms
-instead of 10 ms: a thread waiting at a barrier spins on the core its preempted partner needs.
-PASSIVE measured 20 to 30 ms under the same load (see README, Perception benchmark).
+2-thread CNN forward on a 2-core machine shared with other processes is several times slower: a
+thread waiting at a barrier spins on the core its preempted partner needs. PASSIVE threads
+sleep there instead (doc/perception.md, "Threads and the perception benchmark").
 """
 import os
 

@@ -8,11 +8,10 @@ Motion input (motion=True, `scripts/pretrain --lstm-motion`; off in the shipped 
 input is the frame's standardised noun vector x_t together with its change since the previous
 frame, [x_t, x_t - x_{t-1}] (zero change at a window's first frame), so the layer's input weight
 is [4H, 2 x 4096]; the node still feeds one 4096-d noun vector per frame. The two-stream idea
-(appearance + temporal difference) at the level of the CNN's output. Measured on 2026-12-17 on
-the features of the CNN shipped on 2026-12-13: a linear probe of window means gained from the
-late-minus-early difference (held-out verb top-1 0.436 -> 0.534, fff9c83:tools/verb_probe.py), but the
-LSTM did not (0.486 without, 0.458 with): it already sees every frame of the window, and the
-doubled input weight overfits the 440 training clips faster.
+(appearance + temporal difference) at the level of the CNN's output. A linear probe of window
+means gains from the late-minus-early difference, but the LSTM does not: it already sees every
+frame of the window, and the doubled input weight overfits the training clips faster
+(doc/experiments.md, "Perception and pretraining").
 
 Running baseline (baseline_frames=tau > 0, `scripts/pretrain --lstm-baseline-frames`): the LSTM
 sees each noun vector minus a running mean of the stream's noun vectors,
@@ -20,10 +19,10 @@ sees each noun vector minus a running mean of the stream's noun vectors,
 i.e. what changed in view against what has stayed there over the last ~tau frames. Why: most of
 a noun vector is the room (furniture, light, camera pose), which differs from clip to clip
 around the same scenes, while the person's action is the part that changes; with the room in
-the input the LSTM learned the training rooms (a linear verb probe of its input fits its own
-clips at 0.99 and new ones at 0.52; the LSTM scored 0.47 on new ones). Measured on 2026-12-18 with a linear probe of window features (fff9c83:tools/verb_probe.py):
-held-out verb top-1 0.521 -> 0.676 with tau = 100 frames (10 s); the LSTM itself 0.405 -> 0.68
-(the shipped set: tau = 30 frames, trained on stream starts too, bala.perception.pretrain). The
+the input the LSTM learns the training rooms (its input fits its own clips almost perfectly
+and new rooms poorly), and without the room it generalises to new ones (held-out verb top-1
+per window rises markedly; doc/experiments.md, "Perception and pretraining"). The shipped set
+uses tau = 30 frames and is trained on stream starts too (bala.perception.pretrain). The
 baseline runs over the whole stream (a clip from its first frame offline, or after run_in frames
 of what came before; the live stream since the last reset), not per window.
 It costs no extra large product: the projection is linear, so W d_t = W x_t - (running mean of
@@ -37,7 +36,7 @@ is fully forgotten after W frames, with no reset signal needed (the learner sees
 It stays cheap: each frame's input projection (4096 -> 4x80, the only large product) is computed
 once when the frame arrives and kept; a new window costs only the 80-unit recurrence over W
 cached projections (VerbWindow). The window is cleared when stamps go backwards or jump by more
-than a gap (see bala.ros.lstm_node).
+than a gap (see bala.perception.streams, max_gap).
 """
 import collections
 
@@ -278,10 +277,11 @@ class SettleRestart:
 
     The LSTM learned its verbs with the baseline started at each clip's first frame. On a stream
     the baseline lags behind a change of scene by its time constant, and a still scene after a
-    walk (do_nothing) reads as whatever the lag holds: in the stand-in's e2e bags 0.33-0.38 of
-    do_nothing's frames had a do_nothing verb on top, 0.79-0.93 with the baseline started again
-    when the performance began (README "Settle restart of the running baseline"). The learner
-    sees no such boundary, but a walk ending is visible: the view changes by `motion` or more
+    walk (do_nothing) reads as whatever the lag holds: in recorded live streams most of
+    do_nothing's frames then have another scene's verb on top, and most have a do_nothing verb
+    on top with the baseline started again when the performance begins (doc/perception.md,
+    "Settle restart of the running baseline"; doc/experiments.md). The learner sees no such
+    boundary, but a walk ending is visible: the view changes by `motion` or more
     over `lag` frames (relative norm of the noun vectors' difference), then by less than `still`
     for `frames` frames in a row; there the baseline starts again (once per motion). still 0:
     never."""

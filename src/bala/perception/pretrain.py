@@ -7,11 +7,10 @@ Stages (each one's results go to the work folder; a rerun resumes after the last
                (an imported CNN, e.g. scripts/import_alexnet). --cnn-corpus DIR takes the
                frames from another corpus (e.g. many clips at 1 frame/s: more rooms and people for
                the same training time), so that the LSTM learns from noun vectors of clips the CNN
-               never saw, as at run time. Not the default: measured on 2026-12-17 (1320 clips,
-               seeds 1000-2319, 10 pool frames, 4 a clip an epoch, same steps) it gave held-out
-               verb top-1 0.403 against 0.486 with the shipped CNN (the default recipe, 440
-               clips), LSTM and vocabularies retrained the same way on the same corpus; a linear
-               probe of window features (fff9c83:tools/verb_probe.py) scored the two alike (0.538, 0.534).
+               never saw, as at run time. Not the default: at the same number of steps, a CNN
+               trained on a larger corpus of its own gave the LSTM worse held-out verbs than the
+               default recipe, while a linear probe of window features scored the two alike
+               (doc/experiments.md, "Perception and pretraining").
   2. features  the 4096-d noun vector of every frame of every clip (pretraining and held-out),
                computed once with the inference encoder and cached (float16, one file per clip).
   3. lstm      the LSTM on windows of W cached noun vectors, predicting the clip's caption verbs
@@ -66,8 +65,8 @@ class PretrainConfig:
     name: str = "bala-standin"
     seed: int = 0
     threads: int = 2
-    # The LSTM step is many small operations after one matrix product: one thread measured
-    # faster than two here (0.19 s vs 0.46-0.8 s per batch of 64 windows with other jobs running).
+    # The LSTM step is many small operations after one matrix product: one thread runs it faster
+    # than two, most of all on a machine shared with other jobs.
     lstm_threads: int = 1
     progress: bool = True
     variant: str = "bala"
@@ -75,8 +74,8 @@ class PretrainConfig:
     cnn_corpus: str = ""  # a corpus for the CNN's frames (default: the pretraining corpus)
     cnn_epochs: int = 4
     cnn_pool_per_clip: int = 24  # frames per clip kept for CNN training (spread over the clip)
-    # of those, frames per clip per epoch: 8 with the 660-clip corpus gives the 5280 frames (165 steps)
-    # an epoch that 12 gave with 440 clips, so the CNN stage keeps its time in the 45-minute budget
+    # of those, frames per clip per epoch: 8 with the 660-clip corpus is 5280 frames (165 steps) an
+    # epoch, which keeps the CNN stage within the 45-minute budget of `make pretrain`
     cnn_frames_per_clip: int = 8
     cnn_batch: int = 32
     cnn_lr: float = 1e-3
@@ -84,16 +83,16 @@ class PretrainConfig:
     cnn_colour_jitter: float = 0.0
     min_visible: float = 0.002  # a noun counts as in view from this fraction of the image's pixels
     # The CNN's temporary head also predicts the clip's caption verbs per frame (labels.cnn_targets):
-    # with objects in view alone, the head taught the CNN nearly nothing that tells scenes apart
-    # (measured: Acc4 of BALA 0.25, supervised CNN baseline 0.65 on the paper's four scenes).
+    # with objects in view alone, the head teaches the CNN nearly nothing that tells scenes apart
+    # (without the verbs the learner's accuracy on the paper's four scenes is near chance).
     cnn_action_targets: bool = True
     # The CNN's temporary head also names each training frame's scene (softmax over the corpus'
     # scenes, this weight on its cross-entropy; 0 = off): the caption verbs overlap across scenes
     # (pick, take), and the scenes they confuse differ in a few pixels (cup, apple, book in hand).
     # A frame of a clip without a scene (an imported corpus) adds nothing. Dropped with the head.
-    # Measured on 2026-12-22 (660 shared-look clips, everything else the defaults; README "The
-    # shipped model set"): held-out verb top-1 per window 0.780 (0) -> 0.848 (1) on seeds
-    # 100000-100065, 0.784 -> 0.829 on seeds 100066-100219.
+    # On by default: it raises the held-out verb top-1 per window and the learner's accuracy
+    # (doc/experiments.md, "Perception and pretraining"); the price is that perception is
+    # pretrained on the target scenes themselves (pretraining seeds only).
     cnn_scene_weight: float = 1.0
     feature_batch: int = 16
     lstm_window: int = 40
@@ -106,37 +105,35 @@ class PretrainConfig:
     lstm_motion: bool = False
     # The LSTM sees each noun vector minus the running mean of its clip's (stream's) noun vectors,
     # with this time constant in frames; 0 = the vectors as they are (bala.perception.lstm).
-    # Measured on 2026-12-18 (held-out verb top-1, the same CNN and corpora; README "The shipped
-    # model set"): 0.405 without; 0.679 with 100 frames from each clip's own start only; with
-    # stream starts 0.681 (30 frames), 0.635 (50), 0.610 (100).
+    # Without it the LSTM learns the training rooms; with stream starts, 30 frames (3 s at 10 Hz)
+    # gives better held-out verbs than 50 or 100 (doc/experiments.md).
     lstm_baseline_frames: int = 30
     # With a running baseline, each training clip also comes as a stream's clip: its baseline run
-    # in over the end of another clip first, as in a live stream, where scenes follow each other
-    # (measured on 2026-12-18: an LSTM trained on baselines from each clip's own start, 100
-    # frames, scored 0.679 that way but 0.298 after another clip; with stream starts and 30
-    # frames 0.681 and 0.531).
+    # in over the end of another clip first, as in a live stream, where scenes follow each other:
+    # an LSTM trained only on baselines from each clip's own start reads a clip that follows
+    # another one far worse, and stream starts cost nothing on clips from their own start
+    # (doc/experiments.md).
     lstm_stream_starts: bool = True
     # The LSTM's temporary heads also name the clip's scene (softmax over the corpus' scenes, this
     # weight on its cross-entropy; 0 = verbs only). Caption verbs overlap across scenes (pick, take:
     # five scenes each), so the verb loss alone barely pushes apart scenes that share them; a clip
     # without a scene (an imported corpus) adds nothing. The head is dropped like the verb head.
-    # Measured on 2026-12-21 on the CNN of then (no CNN scene head; README "The shipped model set"):
-    # held-out verb top-1 per window 0.780 (0), 0.804 (1), 0.795 (3); on the tuning clips 0.778 (0),
-    # 0.777 (1). On 2026-12-22 on the CNN trained with cnn_scene_weight 1: 0.848 (0), 0.847 (1),
-    # so off by default.
+    # Off by default: on top of the CNN's scene head (cnn_scene_weight) it adds nothing
+    # (doc/experiments.md).
     lstm_scene_weight: float = 0.0
     # Directions per word fitted to tell its samples from the others (bala.perception.vocabulary);
-    # 0 = score by the word's mean prototype. Measured on 2026-12-18 with the shipped CNN and LSTM
-    # (held-out verb top-1 per window): means 0.681; one, two, four fitted directions 0.740, 0.729, 0.748.
+    # 0 = score by the word's mean prototype. Fitted directions tell verbs apart better than the
+    # means; one, two or four are within one fit's noise of each other (doc/experiments.md). The
+    # verbs' directions are stored beside the nearest-window vote below.
     verb_directions: int = 2
     noun_directions: int = 0
     # The verb vocabulary reads out by the vote of the k nearest pretraining windows (cosine; the
     # share whose clip's captions use the verb, bala.perception.vocabulary.NeighbourVote) among
-    # every `verb_neighbour_stride`-th window; 0 = by the fitted directions. Chosen on 2026-12-22
-    # on held-out clips the manifest does not report (seeds 100066-100219 and the tuning clips
-    # 250000-250065; fff9c83:tools/verb_readouts.py): directions 0.829 / 0.849; the vote, every 4th window,
-    # k = 50: 0.851 / 0.878, k = 100: 0.856 / 0.874, k = 200: 0.842 / 0.876; every window,
-    # k = 400: 0.858 / 0.877 (four times the file: 72k windows). 18k windows x 80 in float16: 2.9 MB.
+    # every `verb_neighbour_stride`-th window; 0 = by the fitted directions. On clips the LSTM
+    # never saw, the vote reads the verbs better than the directions; every 4th window at k = 100
+    # does as well as every window at k = 400, at a quarter of the file (the stored windows,
+    # 80-d in float16, count against the model set's 25 MB budget; doc/perception.md, "The model
+    # set"; doc/experiments.md).
     verb_neighbours: int = 100
     verb_neighbour_stride: int = 4
     min_word_clips: int = 2  # a caption word needs this many clips to become a class / vocabulary word

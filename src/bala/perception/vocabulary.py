@@ -14,9 +14,9 @@ A mean is a blur of every scene a word describes ("take": take_phone, pick_up_bo
 ...), so the directions can instead be *fitted* (fit_directions, build_vocabulary's
 `directions_per_word`): M directions per word, starting at p_w - c, trained to tell the word's
 samples from the others (a per-word logistic loss on the score above, the max letting each
-direction cover some of the word's scenes). Measured on the stand-in's held-out clips with the
-model set of 2026-12-18: verb top-1 per window 0.681 with the means, 0.729 with two fitted
-directions per verb (README "The shipped model set"). The confidence is a per-word logistic calibration of that score,
+direction cover some of the word's scenes). On the stand-in's held-out clips fitted directions
+read the verbs out better than the means (doc/experiments.md, "Perception and pretraining").
+The confidence is a per-word logistic calibration of that score,
     conf_w(v) = sigmoid(a_w * s_w(v) + b_w),
 fitted on the pretraining samples: it estimates the probability that the word applies, so it is
 comparable across words and frames (several nouns can apply to one frame at once).
@@ -25,14 +25,14 @@ Candidates (top_k) are ranked, by default, by the word's *evidence* instead:
     evidence_w(v) = sigmoid(a_w * s_w(v)),
 the calibrated confidence without the word's prior log-odds b_w, i.e. the probability the word
 applies were it as common as not. The probability ranks the words that apply to most frames
-first (the room's door, table and floor are in view in nearly every scene), so every frame got
-the same candidates and the bag of words could not tell scenes apart (measured on the stand-in's
-test clips of the paper's four scenes: top-3 nouns door/table/floor in every clip); the evidence
+first (the room's door, table and floor are in view in nearly every scene), so every frame gets
+the same candidates and the bag of words cannot tell scenes apart (ranked by probability, the
+top-3 nouns of every stand-in clip of the paper's four scenes are door, table and floor); the evidence
 ranks first what this frame shows more than the average frame does (paper Eq. 1 keeps the
 candidates of high confidence: here, high evidence).
 
 A vocabulary can instead read a vector out by its *nearest reference samples* (NeighbourVote; the
-shipped verb vocabulary does, README "The shipped model set"): the confidence of a word is the
+shipped verb vocabulary does, doc/perception.md, "Vocabularies"): the confidence of a word is the
 share of the k reference samples most similar to v (cosine) whose clip's captions use it,
 smoothed by half a vote so that it is never 0 or 1,
     conf_w(v) = (count_w + 1/2) / (k + 1),
@@ -40,13 +40,11 @@ and its evidence is that probability with the log-odds of the word's share p_w a
 reference samples taken out, as above,
     evidence_w(v) = sigmoid(logit(conf_w(v)) - logit(p_w)).
 (Smoothing towards p_w instead, (count_w + p_w) / (k + 1), breaks the many ties between the
-verbs of one scene's captions in favour of the common ones and lost 0.012-0.016 of held-out verb
-top-1 on seeds 100066-100219 and the tuning clips.)
+verbs of one scene's captions in favour of the common ones and loses held-out verb top-1.)
 The directions fitted to the pretraining windows tell those windows' verbs apart better than the
-vote does (leave-clips-out on them: 0.898 against 0.883), but the LSTM was trained on the same
-windows, and on clips it never saw the vote generalises better: held-out verb top-1 per window
-0.829 -> 0.856 (154 clips) and 0.849 -> 0.874 (66 tuning clips), measured with
-fff9c83:tools/verb_readouts.py on the model set of 2026-12-22.
+vote does (leaving clips out of the pretraining windows), but the LSTM was trained on the same
+windows, and on clips it never saw the vote generalises better (doc/experiments.md,
+"Perception and pretraining").
 """
 import torch
 

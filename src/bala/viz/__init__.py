@@ -1,4 +1,4 @@
-"""bala.viz: ROS-free renderers of the viz node (README, "viz").
+"""bala.viz: ROS-free renderers of the viz node (doc/viz.md).
 
 overlay.draw_overlay          the camera image with the decision, confidence bars, novelty, question
 confidence_plot.render_plot   a rolling plot of every scene's confidence (paper, Fig. 8 and 9)
