@@ -6,6 +6,7 @@ import os
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.ticker  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -87,16 +88,19 @@ def label_efficiency(results, path):
     if not curves:
         return None
     n = len(results["scenes"])
+    colours = {"bala": "C3", "cnn": "C0", "rnn": "C1", "cnn_rnn": "C2", "dqn": "C4"}
     fig, ax = plt.subplots(figsize=(6, 3.6))
     for method, curve in curves.items():
         name = method.upper().replace("_", "+")
         xs, ys = [p[0] for p in curve], [p[1] for p in curve]
+        colour = colours.get(method)
         if len(curve) > 1:
-            ax.plot(xs, ys, "o-", label=name, lw=1.2)
+            ax.plot(xs, ys, "o-", label=name, lw=1.2, color=colour)
         else:
-            ax.scatter(xs, ys, marker="*" if method == "bala" else "D", s=120 if method == "bala" else 40,
-                       label=name, zorder=3)
+            ax.scatter(xs, ys, marker="*" if method == "bala" else "D", s=160 if method == "bala" else 40,
+                       label=name, zorder=3, color=colour)
     ax.set_xscale("log", base=2)
+    ax.xaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: "%g" % v))
     ax.set_xlabel("human acts per scene")
     ax.set_ylabel("Acc%d" % n)
     ax.set_ylim(0, 1.02)
