@@ -11,7 +11,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
-def confidence_figure(trace, path, title, t_from=None, t_to=None):
+def confidence_figure(trace, path, title, t_from=None, t_to=None, name=str):
+    """name: the label a scene is drawn with (the true name of an opaque id)."""
     rows = [r for r in trace if (t_from is None or r[0] >= t_from) and (t_to is None or r[0] <= t_to)]
     if not rows:
         return None
@@ -19,12 +20,12 @@ def confidence_figure(trace, path, title, t_from=None, t_to=None):
     scenes = sorted({s for r in rows for s in r[2]})
     fig, ax = plt.subplots(figsize=(9, 3.2))
     for scene in scenes:
-        ax.plot([r[0] - t0 for r in rows], [r[2].get(scene, np.nan) for r in rows], label=scene, lw=1.2)
+        ax.plot([r[0] - t0 for r in rows], [r[2].get(scene, np.nan) for r in rows], label=name(scene), lw=1.2)
     asked = [r[0] - t0 for r in rows if r[4]]
     ax.scatter(asked, [1.02] * len(asked), marker="v", color="k", s=14, label="question")
     truth_changes = [i for i in range(1, len(rows)) if rows[i][1] != rows[i - 1][1]]
     for i in [0] + truth_changes:
-        ax.text(rows[i][0] - t0, -0.12, rows[i][1], fontsize=7, rotation=0)
+        ax.text(rows[i][0] - t0, -0.12, name(rows[i][1]), fontsize=7, rotation=0)
     ax.set_ylim(-0.15, 1.08)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("confidence")
@@ -38,11 +39,17 @@ def confidence_figure(trace, path, title, t_from=None, t_to=None):
 
 def write_all(run, results, out_dir, suffix=""):
     trace = run.confidence_trace
+    # the run's scene ids (opaque ones too) drawn by their true names
+    truth_of = {opaque: scene for scene, opaque in (results.get("protocol", {}).get("names_map") or {}).items()}
+
+    def name(scene):
+        return truth_of.get(scene, scene)
     if trace:
         # Fig. 8: the first learning steps (the learned scenes' confidences as they are learned)
         confidence_figure(trace, os.path.join(out_dir, "fig8_learning%s.png" % suffix),
-                          "Learning %s, then %s (BALA, first order)" % (run.order[0], ", ".join(run.order[1:3])),
-                          t_to=trace[0][0] + 200.0)
+                          "Learning %s, then %s (BALA, first order)" % (name(run.order[0]),
+                                                                       ", ".join(map(name, run.order[1:3]))),
+                          t_to=trace[0][0] + 200.0, name=name)
         # Fig. 9: an unlearned scene among learned ones (the novelty test pass after step 3)
         unlearned = run.order[3] if len(run.order) > 3 else None
         if unlearned:
@@ -50,8 +57,8 @@ def write_all(run, results, out_dir, suffix=""):
             if rows:
                 t_mid = trace[rows[0]][0]
                 confidence_figure(trace, os.path.join(out_dir, "fig9_unlearned%s.png" % suffix),
-                                  "%s before it is learned, among learned scenes" % unlearned,
-                                  t_from=t_mid - 60.0, t_to=t_mid + 40.0)
+                                  "%s before it is learned, among learned scenes" % name(unlearned),
+                                  t_from=t_mid - 60.0, t_to=t_mid + 40.0, name=name)
     bala = results["methods"].get("bala", {})
     matrix = bala.get("accuracy_matrix")
     if matrix:
