@@ -29,6 +29,7 @@ def _package_root():
 PACKAGE_ROOT = _package_root()
 SCENES_FILE = os.path.join(PACKAGE_ROOT, "config", "scenes.yaml")
 VARIATIONS_FILE = os.path.join(PACKAGE_ROOT, "config", "variations.yaml")
+SCENE_TYPES_FILE = os.path.join(PACKAGE_ROOT, "config", "scene_types.yaml")
 
 
 class PersonScenesNotFound(RuntimeError):
@@ -47,6 +48,27 @@ def load_scenes(path=SCENES_FILE):
             "verbs": list(scene["verbs"]), "nouns": list(scene["nouns"]),
             "objects": list(scene.get("objects", [])), "description": scene.get("description", "")}
     return scenes
+
+
+def load_scene_types(path=SCENE_TYPES_FILE, scenes_file=SCENES_FILE):
+    """The fixed split of the scene types (config/scene_types.yaml): {"familiar": [names],
+    "novel": [names], "reasons": {novel name: why}}. Refuses a split that does not cover every
+    scene of scenes_file exactly once."""
+    with open(path) as f:
+        data = yaml.safe_load(f)
+    if not isinstance(data, dict) or data.get("format") != "bala-scene-types/1":
+        raise ValueError("%s: not a bala-scene-types/1 file" % path)
+    novel, familiar = data.get("novel") or {}, data.get("familiar") or []
+    if not isinstance(novel, dict) or not isinstance(familiar, list):
+        raise ValueError("%s: novel is a map of scene to reason, familiar a list of scenes" % path)
+    known = set(load_scenes(scenes_file))
+    both = set(novel) & set(familiar)
+    unknown = (set(novel) | set(familiar)) - known
+    missing = known - set(novel) - set(familiar)
+    if both or unknown or missing or len(familiar) != len(set(familiar)):
+        raise ValueError("%s: every scene of %s must be novel or familiar exactly once (in both: %s; unknown: %s; "
+                         "in neither: %s)" % (path, scenes_file, sorted(both), sorted(unknown), sorted(missing)))
+    return {"familiar": list(familiar), "novel": list(novel), "reasons": {k: str(v) for k, v in novel.items()}}
 
 
 def subject_nouns(path=SCENES_FILE):
