@@ -328,10 +328,13 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/knowledge_node.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/rostest/teachers.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
 
-  catkin_add_gtest(test_q_learner_core test/gtest/test_q_learner_core.cpp)
-  target_compile_options(test_q_learner_core PRIVATE ${BALA_WARNINGS})
-  target_include_directories(test_q_learner_core SYSTEM PRIVATE ${SQLite3_INCLUDE_DIRS})
-  target_link_libraries(test_q_learner_core ${PROJECT_NAME}_q_core ${SQLite3_LIBRARIES})
+  # The ROS-free q_learner core, one gtest per module (shared helpers: test/gtest/q_learner_test_helpers.h).
+  foreach(q_test asking_policy cosine_rule episodic_memory matrix novelty persistence session update_rule validation)
+    catkin_add_gtest(test_q_${q_test} test/gtest/test_q_${q_test}.cpp)
+    target_compile_options(test_q_${q_test} PRIVATE ${BALA_WARNINGS})
+    target_include_directories(test_q_${q_test} SYSTEM PRIVATE ${SQLite3_INCLUDE_DIRS})
+    target_link_libraries(test_q_${q_test} ${PROJECT_NAME}_q_core ${SQLite3_LIBRARIES})
+  endforeach()
 
   add_rostest(test/rostest/q_learner.test DEPENDENCIES q_learner ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/rostest/q_matrix_view.test DEPENDENCIES q_learner ${PROJECT_NAME}_generate_messages_py)

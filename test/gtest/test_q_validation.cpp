@@ -1,0 +1,112 @@
+// gtest of the validation refusals (validation.h, and the core that applies them): scene names,
+// frames with NaN, Inf or bad shapes, bad labels, and bad verb vectors change nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "bala/q_learner/q_learner_core.h"
+#include "bala/q_learner/validation.h"
+#include "q_learner_test_helpers.h"
+
+using namespace bala;
+using namespace bala::q_test;  // q_learner_test_helpers.h
+
+namespace {
+
+TEST(Validation, SceneNames) {
+  std::string why;
+  EXPECT_TRUE(validateSceneName("wipe_table", &why));
+  EXPECT_TRUE(validateSceneName("open door 2", &why));
+  EXPECT_TRUE(validateSceneName(std::string(64, 'a'), &why));
+  EXPECT_FALSE(validateSceneName("", &why));
+  EXPECT_NE(why.find("empty"), std::string::npos);
+  EXPECT_FALSE(validateSceneName(std::string(65, 'a'), &why));
+  EXPECT_NE(why.find("65"), std::string::npos);
+  EXPECT_FALSE(validateSceneName("Wipe_table", &why));
+  EXPECT_NE(why.find("'W'"), std::string::npos);
+  EXPECT_FALSE(validateSceneName("wipe-table", &why));
+  EXPECT_FALSE(validateSceneName("wipe\ntable", &why));
+  EXPECT_FALSE(validateSceneName(" wipe", &why));
+  EXPECT_FALSE(validateSceneName("wipe ", &why));
+  EXPECT_FALSE(validateSceneName("caf\xc3\xa9", &why));
+}
+
+TEST(Validation, FramesWithNanInfOrBadShapesAreRefusedAndChangeNothing) {
+  QLearnerCore core;
+  openOrFail(&core, "");
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<WordsFrame> bad;
+  bad.push_back(frameOf({{1, kKindNoun, nan}}));
+  bad.push_back(frameOf({{1, kKindNoun, inf}}));
+  bad.push_back(frameOf({{1, kKindNoun, 1.5f}}));
+  bad.push_back(frameOf({{1, kKindNoun, -0.1f}}));
+  bad.push_back(frameOf({{1, 7, 0.5f}}));
+  WordsFrame short_weights = frameOf({{1, kKindNoun, 0.5f}, {2, kKindVerb, 0.5f}});
+  short_weights.weights.pop_back();
+  bad.push_back(short_weights);
+  WordsFrame backwards = frameOf({{1, kKindNoun, 0.5f}});
+  backwards.window_start_s = 5.0;
+  bad.push_back(backwards);
+  WordsFrame nan_stamp = frameOf({{1, kKindNoun, 0.5f}});
+  nan_stamp.window_end_s = std::nan("");
+  bad.push_back(nan_stamp);
+  for (const WordsFrame& frame : bad) {
+    FrameDecision d;
+    std::string reason;
+    EXPECT_FALSE(core.observe(frame, 1.0, &d, &reason));
+    EXPECT_FALSE(reason.empty());
+  }
+  EXPECT_EQ(core.matrix().rows(), 0u);  // nothing was seen
+  EXPECT_FALSE(core.label("wipe_table", {}, 1.0).ok) << "no valid window yet";
+  FrameDecision d;
+  std::string reason;
+  ASSERT_TRUE(core.observe(frameOf({{1, kKindNoun, 0.5f}}), 1.0, &d, &reason));
+  const Outcome bad_prior = core.label("wipe_table", {{9, nan}}, 1.0);
+  EXPECT_FALSE(bad_prior.ok);
+  EXPECT_NE(bad_prior.message.find("prior"), std::string::npos);
+  EXPECT_TRUE(core.scenes().empty());
+}
+
+TEST(Validation, BadLabelNamesAreRefusedWithAReasonAndChangeNothing) {
+  QLearnerCore core;
+  openOrFail(&core, "");
+  double now = 0.0;
+  labelScene(&core, "wipe_table", &now);
+  const float before = q(core, 10, "wipe_table");
+  for (const std::string& name : {std::string(""), std::string(65, 'x'), std::string("Wipe!"), std::string("a/b")}) {
+    const Outcome o = core.label(name, {}, now);
+    EXPECT_FALSE(o.ok) << name;
+    EXPECT_NE(o.message.find("refused"), std::string::npos) << o.message;
+  }
+  EXPECT_EQ(core.scenes().size(), 1u);
+  EXPECT_FLOAT_EQ(q(core, 10, "wipe_table"), before);
+  EXPECT_EQ(core.counters().labels, 1u);
+  EXPECT_FALSE(core.forget("no_such_scene", now).ok);
+  EXPECT_FALSE(core.reset("yes", now).ok);
+  EXPECT_EQ(core.scenes().size(), 1u);
+}
+
+TEST(Validation, BadVerbVectorsAreRefusedAndChangeNothing) {
+  QLearnerCore core(memorySettings());
+  openOrFail(&core, "");
+  FrameDecision d;
+  std::string reason;
+  WordsFrame frame = frameWithVector("wipe_table", {1.0f, std::nanf(""), 0.0f});
+  EXPECT_FALSE(core.observe(frame, 1.0, &d, &reason));
+  EXPECT_NE(reason.find("verb vector"), std::string::npos) << reason;
+  frame.verb_vector = {0.0f, 0.0f, 0.0f};
+  EXPECT_FALSE(core.observe(frame, 1.0, &d, &reason));
+  EXPECT_NE(reason.find("all zeros"), std::string::npos) << reason;
+  EXPECT_TRUE(core.lastWindow().empty()) << "a refused frame changes nothing";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
