@@ -155,7 +155,11 @@ EVAL_ARGS ?=
 EVALUATE_TEST = $(EVALUATE) --interactive $(EVAL_INTERACTIVE) --test $(EVAL_TEST) --out $(EVAL_OUT) $(EVAL_ARGS)
 EVALUATE_TUNING = $(EVALUATE) --tuning --interactive $(TUNING_INTERACTIVE) --test $(TUNING_TEST) --out $(TUNING_OUT)
 
-.PHONY: eval eval-full eval-tuning eval-budget
+.PHONY: eval eval-full eval-tuning eval-budget readme-results
+# The README's results block, generated from results/eval.json and results/eval_full.json.
+readme-results:
+	$(PYTHON) tools/readme_results.py
+
 eval: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
 	$(EVALUATE_TEST) --scenes paper4
 

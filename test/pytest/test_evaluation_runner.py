@@ -139,3 +139,17 @@ def test_a_baseline_is_compared_at_bala_s_cost():
     assert comparison["dqn"] == {"acc_at_bala_cost": 0.85, "bala_cost": 4.5, "bala_ahead": True}
     run["curves"]["dqn"] = [[2.0, 0.85]]  # cheaper than BALA: not compared at equal cost
     assert compare_at_bala_cost(4, run)["dqn"]["bala_ahead"] is None
+
+
+def test_parallel_bala_runs_give_the_same_figures(tmp_path):
+    interactive, test = synthetic_split()
+
+    def make_learner():  # a folder per process, as scripts/evaluate makes it
+        return BalaLearner(None, str(tmp_path / str(os.getpid())), {"cooldown": 1.0}, SYNTHETIC_WORDS)
+    runs = [evaluate(interactive, test, make_learner, SCENES, orders=2, methods=("bala",), noise=(0.1,),
+                     params=ProtocolParams(stream="clips"), progress=lambda m: None, workers=workers)
+            for workers in (1, 2)]
+    one, two = (r["methods"]["bala"] for r in runs)
+    for key in ("acc4", "cost4", "questions4", "forgetting", "novelty_auroc", "acc4_noise10", "curve"):
+        assert one[key] == two[key], key
+    assert len(runs[1]["_bala_runs"][0].confidence_trace) > 0  # the first run keeps its trace for the plots

@@ -74,7 +74,8 @@ def parse_args(argv):
     p.add_argument("--budget-sweep", default="",
                    help="tuning only: comma-separated step counts at which the supervised baselines are also "
                         "tested (writes budget_sweep<SUFFIX>.json; trains for the largest)")
-    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--threads", type=int, default=2, help="torch threads of the perception and the baselines")
+    p.add_argument("--jobs", type=int, default=2, help="processes for BALA's protocol runs (default 2, the cores)")
     p.add_argument("--seed", type=int, default=0)
     return p.parse_args(argv)
 
@@ -250,14 +251,14 @@ def main(argv=None):
     def settle():
         return SettleRestart() if args.settle_still is None else SettleRestart(still=args.settle_still)
 
-    def make_learner():
-        return BalaLearner(graph, workdir, q_settings, SceneWordsParams(**words_settings))
+    def make_learner():  # a folder per process: parallel runs never share the graph's copy
+        return BalaLearner(graph, os.path.join(workdir, str(os.getpid())), q_settings, SceneWordsParams(**words_settings))
 
     results = evaluate(clips["interactive"], clips["test"], make_learner, [names[s] for s in scenes],
                        orders=args.orders, methods=[m for m in args.methods.split(",") if m], noise=noise,
                        params=params, seed=args.seed, progress=lambda m: bar.set_description_str(m),
                        make_verbs=lambda: ContinuousVerbs(models, extractor.top_k, extractor.ranking, settle()),
-                       budget=budget, budget_checkpoints=sweep)
+                       budget=budget, budget_checkpoints=sweep, workers=max(1, args.jobs))
     bar.close()
     shutil.rmtree(workdir, ignore_errors=True)
     truth_of = {opaque: scene for scene, opaque in names.items()}

@@ -201,6 +201,45 @@ def scene_orders(scenes, orders, seed):
     return orders_list
 
 
+# What the forked workers of parallel BALA runs read: (make_learner, interactive, test, make_verbs),
+# set in the parent before the fork (nothing is pickled but each job's order and parameters).
+_BALA_CONTEXT = None
+
+
+def _bala_job(job):
+    """One protocol run in a worker: job = (order, ProtocolParams fields, keep the trace)."""
+    order, fields, keep_trace = job
+    import torch
+    torch.set_num_threads(1)  # the workers share the cores
+    make_learner, interactive, test, make_verbs = _BALA_CONTEXT
+    run = run_order(make_learner, order, interactive, test, ProtocolParams(**fields), make_verbs)
+    if not keep_trace:
+        run.confidence_trace = []  # only the first run's is drawn
+    return run
+
+
+def run_bala_jobs(jobs, make_learner, interactive, test, make_verbs, workers=1, progress=print):
+    """The protocol runs [(order, ProtocolParams fields, keep_trace, label)], in order, in `workers`
+    forked processes (each run is independent: a fresh learner, cooperator and stream)."""
+    global _BALA_CONTEXT
+    runs = []
+    if workers <= 1 or len(jobs) <= 1:
+        for order, fields, keep_trace, label in jobs:
+            progress(label)
+            runs.append(run_order(make_learner, order, interactive, test, ProtocolParams(**fields), make_verbs))
+        return runs
+    import multiprocessing
+    _BALA_CONTEXT = (make_learner, interactive, test, make_verbs)
+    try:
+        with multiprocessing.get_context("fork").Pool(workers) as pool:
+            for label, run in zip([j[3] for j in jobs], pool.imap(_bala_job, [j[:3] for j in jobs])):
+                progress(label + " (done)")
+                runs.append(run)
+    finally:
+        _BALA_CONTEXT = None
+    return runs
+
+
 def _bala_entry(n, runs, noisy):
     acc, cost, questions, forget, stable = [], [], [], [], []
     aurocs, fprs, aurocs_evidence, fprs_evidence = [], [], [], []
@@ -233,11 +272,12 @@ def _bala_entry(n, runs, noisy):
 
 def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS, noise=(0.05, 0.10),
              params=None, seed=0, progress=print, make_verbs=None, clips_per_scene=CLIPS_PER_SCENE, budget=None,
-             budget_checkpoints=()):
+             budget_checkpoints=(), workers=1):
     """interactive / test: {scene: [clip features]}; make_verbs(): a fresh features.ContinuousVerbs,
     required for the "continuous" stream (every method that uses the LSTM then reads one stream's
     verb vectors). budget: overrides of baselines.TRAINING_BUDGET; budget_checkpoints: step counts
-    at which the supervised baselines are also tested (the tuning split's budget sweep).
+    at which the supervised baselines are also tested (the tuning split's budget sweep);
+    workers: processes for BALA's protocol runs (the same figures with any count).
     Returns the results dict (eval.json)."""
     params = params or ProtocolParams()
     if params.stream == "continuous" and make_verbs is None:
@@ -250,18 +290,16 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
     results["scene_orders"] = orders_list
     bala_runs = []
     if "bala" in methods:
-        for i, order in enumerate(orders_list):
-            progress("bala: order %d/%d" % (i + 1, orders))
-            bala_runs.append(run_order(make_learner, order, interactive, test,
-                                       ProtocolParams(**{**vars(params), "seed": seed + i}), make_verbs))
-        noisy = {}
+        jobs = [(order, {**vars(params), "seed": seed + i}, i == 0, "bala: order %d/%d" % (i + 1, orders))
+                for i, order in enumerate(orders_list)]
         for rate in noise:
-            noisy[rate] = []
-            for i, order in enumerate(orders_list):
-                progress("bala: %d%% wrong answers, order %d/%d" % (round(rate * 100), i + 1, orders))
-                run = run_order(make_learner, order, interactive, test,
-                                ProtocolParams(**{**vars(params), "seed": seed + i, "error_rate": rate}), make_verbs)
-                noisy[rate].append(np.mean(list(run.accuracy_rows[-1].values())))
+            jobs += [(order, {**vars(params), "seed": seed + i, "error_rate": rate}, False,
+                      "bala: %d%% wrong answers, order %d/%d" % (round(rate * 100), i + 1, orders))
+                     for i, order in enumerate(orders_list)]
+        runs = run_bala_jobs(jobs, make_learner, interactive, test, make_verbs, workers, progress)
+        bala_runs = runs[:orders]
+        noisy = {rate: [np.mean(list(run.accuracy_rows[-1].values()))
+                        for run in runs[orders * (1 + r):orders * (2 + r)]] for r, rate in enumerate(noise)}
         entry = _bala_entry(n, bala_runs, noisy)
         results["methods"]["bala"] = entry
         results["curves"]["bala"] = [[entry["cost%d" % n][0], entry["acc%d" % n][0]]]
