@@ -1,0 +1,3 @@
+# Several analog I/O states, by name.
+string[] names
+AnalogIOState[] states

@@ -1,0 +1,3 @@
+# Several assembly states, by name.
+string[] names
+AssemblyState[] states

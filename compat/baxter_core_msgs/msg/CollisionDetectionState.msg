@@ -1,0 +1,3 @@
+# Whether the arm has detected a collision.
+Header header
+bool collision_state

@@ -1,0 +1,3 @@
+# Several digital I/O states, by name.
+string[] names
+DigitalIOState[] states

@@ -1,0 +1,3 @@
+# Sets the named digital output to value.
+string name
+bool value

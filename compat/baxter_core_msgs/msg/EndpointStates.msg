@@ -1,0 +1,3 @@
+# Several endpoint states, by name.
+string[] names
+EndpointState[] states

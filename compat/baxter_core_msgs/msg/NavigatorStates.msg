@@ -1,0 +1,3 @@
+# Several navigator states, by name.
+string[] names
+NavigatorState[] states
