@@ -146,10 +146,11 @@ def test_parallel_bala_runs_give_the_same_figures(tmp_path):
 
     def make_learner():  # a folder per process, as scripts/evaluate makes it
         return BalaLearner(None, str(tmp_path / str(os.getpid())), {"cooldown": 1.0}, SYNTHETIC_WORDS)
-    runs = [evaluate(interactive, test, make_learner, SCENES, orders=2, methods=("bala",), noise=(0.1,),
+    runs = [evaluate(interactive, test, make_learner, SCENES, orders=2, methods=("bala", "dqn"), noise=(0.1,),
                      params=ProtocolParams(stream="clips"), progress=lambda m: None, workers=workers)
             for workers in (1, 2)]
     one, two = (r["methods"]["bala"] for r in runs)
     for key in ("acc4", "cost4", "questions4", "forgetting", "novelty_auroc", "acc4_noise10", "curve"):
         assert one[key] == two[key], key
+    assert runs[0]["methods"]["dqn"] == runs[1]["methods"]["dqn"]
     assert len(runs[1]["_bala_runs"][0].confidence_trace) > 0  # the first run keeps its trace for the plots

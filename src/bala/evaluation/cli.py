@@ -75,7 +75,7 @@ def parse_args(argv):
                    help="tuning only: comma-separated step counts at which the supervised baselines are also "
                         "tested (writes budget_sweep<SUFFIX>.json; trains for the largest)")
     p.add_argument("--threads", type=int, default=2, help="torch threads of the perception and the baselines")
-    p.add_argument("--jobs", type=int, default=2, help="processes for BALA's protocol runs (default 2, the cores)")
+    p.add_argument("--jobs", type=int, default=2, help="processes for the protocol runs of BALA and the DQN (default 2, the cores)")
     p.add_argument("--seed", type=int, default=0)
     return p.parse_args(argv)
 

@@ -8,6 +8,7 @@ table and plots into the output folder. Every method's cost is in human acts per
 
 Decision rule per test clip (every method): the scene with the highest mean confidence
 (BALA) or probability (baselines) over the clip's frames after ``skip_s`` seconds."""
+import functools
 import json
 import os
 import random
@@ -201,43 +202,51 @@ def scene_orders(scenes, orders, seed):
     return orders_list
 
 
-# What the forked workers of parallel BALA runs read: (make_learner, interactive, test, make_verbs),
-# set in the parent before the fork (nothing is pickled but each job's order and parameters).
-_BALA_CONTEXT = None
+# The jobs of run_jobs, for its forked workers (set in the parent before the fork: only indices
+# go to the workers, results come back pickled).
+_JOBS = None
 
 
-def _bala_job(job):
-    """One protocol run in a worker: job = (order, ProtocolParams fields, keep the trace)."""
-    order, fields, keep_trace = job
+def _run_job(index):
     import torch
     torch.set_num_threads(1)  # the workers share the cores
-    make_learner, interactive, test, make_verbs = _BALA_CONTEXT
-    run = run_order(make_learner, order, interactive, test, ProtocolParams(**fields), make_verbs)
-    if not keep_trace:
-        run.confidence_trace = []  # only the first run's is drawn
-    return run
+    return _JOBS[index]()
 
 
-def run_bala_jobs(jobs, make_learner, interactive, test, make_verbs, workers=1, progress=print):
-    """The protocol runs [(order, ProtocolParams fields, keep_trace, label)], in order, in `workers`
-    forked processes (each run is independent: a fresh learner, cooperator and stream)."""
-    global _BALA_CONTEXT
-    runs = []
+def run_jobs(jobs, workers=1, progress=print):
+    """jobs: [(label, a function of no arguments)] -> their results, in order, computed in `workers`
+    forked processes (each job independent: its own learner, cooperator, stream and seeds)."""
+    global _JOBS
     if workers <= 1 or len(jobs) <= 1:
-        for order, fields, keep_trace, label in jobs:
+        results = []
+        for label, job in jobs:
             progress(label)
-            runs.append(run_order(make_learner, order, interactive, test, ProtocolParams(**fields), make_verbs))
-        return runs
+            results.append(job())
+        return results
     import multiprocessing
-    _BALA_CONTEXT = (make_learner, interactive, test, make_verbs)
+    _JOBS = [job for _, job in jobs]
     try:
         with multiprocessing.get_context("fork").Pool(workers) as pool:
-            for label, run in zip([j[3] for j in jobs], pool.imap(_bala_job, [j[:3] for j in jobs])):
+            results = []
+            for (label, _), result in zip(jobs, pool.imap(_run_job, range(len(jobs)))):
                 progress(label + " (done)")
-                runs.append(run)
+                results.append(result)
     finally:
-        _BALA_CONTEXT = None
-    return runs
+        _JOBS = None
+    return results
+
+
+class single_thread:
+    """torch on one thread inside the block (a result then does not depend on the thread count)."""
+
+    def __enter__(self):
+        import torch
+        self.before = torch.get_num_threads()
+        torch.set_num_threads(1)
+
+    def __exit__(self, *exc):
+        import torch
+        torch.set_num_threads(self.before)
 
 
 def _bala_entry(n, runs, noisy):
@@ -277,7 +286,7 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
     required for the "continuous" stream (every method that uses the LSTM then reads one stream's
     verb vectors). budget: overrides of baselines.TRAINING_BUDGET; budget_checkpoints: step counts
     at which the supervised baselines are also tested (the tuning split's budget sweep);
-    workers: processes for BALA's protocol runs (the same figures with any count).
+    workers: processes for BALA's protocol runs and the DQN's orders (the same figures with any count).
     Returns the results dict (eval.json)."""
     params = params or ProtocolParams()
     if params.stream == "continuous" and make_verbs is None:
@@ -290,13 +299,19 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
     results["scene_orders"] = orders_list
     bala_runs = []
     if "bala" in methods:
-        jobs = [(order, {**vars(params), "seed": seed + i}, i == 0, "bala: order %d/%d" % (i + 1, orders))
+        def bala_run(order, fields, keep_trace):
+            run = run_order(make_learner, order, interactive, test, ProtocolParams(**fields), make_verbs)
+            if not keep_trace:
+                run.confidence_trace = []  # only the first run's is drawn
+            return run
+        jobs = [("bala: order %d/%d" % (i + 1, orders),
+                 functools.partial(bala_run, order, {**vars(params), "seed": seed + i}, i == 0))
                 for i, order in enumerate(orders_list)]
         for rate in noise:
-            jobs += [(order, {**vars(params), "seed": seed + i, "error_rate": rate}, False,
-                      "bala: %d%% wrong answers, order %d/%d" % (round(rate * 100), i + 1, orders))
+            jobs += [("bala: %d%% wrong answers, order %d/%d" % (round(rate * 100), i + 1, orders),
+                      functools.partial(bala_run, order, {**vars(params), "seed": seed + i, "error_rate": rate}, False))
                      for i, order in enumerate(orders_list)]
-        runs = run_bala_jobs(jobs, make_learner, interactive, test, make_verbs, workers, progress)
+        runs = run_jobs(jobs, workers, progress)
         bala_runs = runs[:orders]
         noisy = {rate: [np.mean(list(run.accuracy_rows[-1].values()))
                         for run in runs[orders * (1 + r):orders * (2 + r)]] for r, rate in enumerate(noise)}
@@ -339,11 +354,14 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
             results["methods"][kind] = entry
             results["curves"][kind] = [[float(k), m.mean_std(per[kind][k])[0]] for k in ks]
     if "dqn" in methods:
+        def dqn_run(i, order):
+            with single_thread():  # the same figures in a worker and here
+                return run_dqn(order, interactive, test, params, seed + i, make_verbs=stream_verbs,
+                               normalizer_rows=train_rows_of(i, order))
         acc, cost, forget = [], [], []
-        for i, order in enumerate(orders_list):
-            progress("dqn: order %d/%d" % (i + 1, orders))
-            run = run_dqn(order, interactive, test, params, seed + i, make_verbs=stream_verbs,
-                          normalizer_rows=train_rows_of(i, order))
+        dqn_runs = run_jobs([("dqn: order %d/%d" % (i + 1, orders), functools.partial(dqn_run, i, order))
+                             for i, order in enumerate(orders_list)], workers, progress)
+        for run in dqn_runs:
             acc.append(np.mean(list(run["rows"][-1].values())))
             cost.append(m.cost(run["costs"]))
             forget.append(m.forgetting(m.accuracy_matrix(run["rows"])[1]))
