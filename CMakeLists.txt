@@ -212,6 +212,8 @@ include_directories(SYSTEM ${BALA_BULLET_INCLUDE_DIR} ${EIGEN3_INCLUDE_DIRS} ${u
 add_library(${PROJECT_NAME}_standin_core
   src/standin/baxter_controller.cpp
   src/standin/camera_manager.cpp
+  src/standin/digital_io.cpp
+  src/standin/endpoint.cpp
   src/standin/mesh.cpp
   src/standin/navigators.cpp
   src/standin/object_catalog.cpp
@@ -343,7 +345,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_q_matrix_view ${PROJECT_NAME}_q_core)
 
   # standin: core gtests (they read the URDF and world file from the source tree) and rostests.
-  foreach(standin_test controller renderer robot_model world)
+  foreach(standin_test controller io renderer robot_model world)
     catkin_add_gtest(test_standin_${standin_test} test/gtest/test_standin_${standin_test}.cpp)
     target_compile_options(test_standin_${standin_test} PRIVATE ${BALA_WARNINGS})
     target_compile_definitions(test_standin_${standin_test} PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

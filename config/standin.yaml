@@ -46,6 +46,11 @@ joint_state_rate: 100.0
 # Default: 50.
 state_rate: 50.0
 
+# Rate at which every /robot/digital_io/<name>/state and /robot/digital_io_states are
+# published (a component's state is also published at once when it changes). Hz, in
+# (0, 1000]. Default: 10.
+digital_io_rate: 10.0
+
 # Frame of the world (parent of the robot's root "base" on tf). tf frame id. Default: world.
 world_frame: world
 

@@ -5,6 +5,9 @@
 #include <cstring>
 
 #include <baxter_core_msgs/AssemblyState.h>
+#include <baxter_core_msgs/DigitalIOState.h>
+#include <baxter_core_msgs/DigitalIOStates.h>
+#include <baxter_core_msgs/EndpointState.h>
 #include <baxter_core_msgs/HeadState.h>
 #include <baxter_core_msgs/NavigatorState.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -35,6 +38,10 @@ geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& pose, const
 
 // s: how far ROS time may run ahead of the person's (physics) clock before it is re-anchored.
 constexpr double kStreamClockTolerance = 0.1;
+
+// The Baxter software version the stand-in speaks: rethink/software_version, which the SDK's
+// RobotEnable(versioned=True) compares (its first three numbers) with the SDK's own version.
+constexpr const char* kSoftwareVersion = "1.2.0";
 
 bool readVector3(const ros::NodeHandle& pnh, const std::string& name, Eigen::Vector3d* out) {
   std::vector<double> values;
@@ -68,6 +75,7 @@ bool BaxterStandin::initialise() {
   pnh_.param("start_enabled", start_enabled, true);
   pnh_.param("joint_state_rate", joint_state_rate_, 100.0);
   pnh_.param("state_rate", state_rate_, 50.0);
+  pnh_.param("digital_io_rate", digital_io_rate_, 10.0);
   pnh_.param<std::string>("world_frame", world_frame_, "world");
   pnh_.param<std::string>("camera_encoding", camera_encoding_, "bgra8");
   pnh_.param("lazy_cameras", lazy_cameras_, true);
@@ -102,15 +110,17 @@ bool BaxterStandin::initialise() {
 
   const bool encoding_ok = camera_encoding_ == "bgra8" || camera_encoding_ == "bgr8" || camera_encoding_ == "rgb8";
   if (!(joint_state_rate_ >= 10.0 && joint_state_rate_ <= 1000.0) || !(state_rate_ > 0.0 && state_rate_ <= 1000.0) ||
+      !(digital_io_rate_ > 0.0 && digital_io_rate_ <= 1000.0) ||
       !encoding_ok || !(warn_throttle_ >= 0.0) || !(max_lag_ > 0.0) || !(control.default_speed_ratio >= 0.0 &&
       control.default_speed_ratio <= 1.0) || !(control.command_timeout > 0.0) || !(control.position_gain > 0.0) ||
       !(chest_fps > 0.0 && chest_fps <= 60.0) || chest_width < 16 || chest_height < 16 ||
       !(observer_fps > 0.0 && observer_fps <= 60.0) || observer_width < 16 || observer_height < 16 ||
       !(observer_hfov > 0.05 && observer_hfov < 3.0) || !vectors_ok || seed < -1) {
-    ROS_FATAL("baxter_standin: invalid parameters (joint_state_rate %.1f, state_rate %.1f, camera_encoding '%s', "
+    ROS_FATAL("baxter_standin: invalid parameters (joint_state_rate %.1f, state_rate %.1f, digital_io_rate %.1f, "
+              "camera_encoding '%s', "
               "speed_ratio %.2f, command_timeout %.3f, chest %dx%d@%.1f, observer %dx%d@%.1f hfov %.2f, seed %d); "
               "see config/standin.yaml",
-              joint_state_rate_, state_rate_, camera_encoding_.c_str(), control.default_speed_ratio,
+              joint_state_rate_, state_rate_, digital_io_rate_, camera_encoding_.c_str(), control.default_speed_ratio,
               control.command_timeout, chest_width, chest_height, chest_fps, observer_width, observer_height,
               observer_fps, observer_hfov, seed);
     return false;
@@ -159,6 +169,13 @@ bool BaxterStandin::initialise() {
     if (std::find(driven.begin(), driven.end(), v) != driven.end()) joint_state_order_.emplace_back(name, v);
   }
   std::sort(joint_state_order_.begin(), joint_state_order_.end());
+  for (const char* side : {"left", "right"})  // Baxter's endpoint: the gripper frame
+    endpoints_.emplace_back(side,
+                            std::make_unique<standin::EndpointKinematics>(*robot_, std::string(side) + "_gripper"));
+
+  // What the robot tells about itself on the parameter server (the root namespace, like Baxter's),
+  // set before anything is advertised: RobotEnable checks it before it waits for /robot/state.
+  nh_.setParam("rethink/software_version", std::string(kSoftwareVersion));
 
   // ---- publishers
   joint_states_ = nh_.advertise<sensor_msgs::JointState>("robot/joint_states", 10);
@@ -166,6 +183,13 @@ bool BaxterStandin::initialise() {
   head_state_ = nh_.advertise<baxter_core_msgs::HeadState>("robot/head/head_state", 1);
   for (const std::string& n : standin::Navigators::names())
     navigator_pubs_[n] = nh_.advertise<baxter_core_msgs::NavigatorState>("robot/navigators/" + n + "_navigator/state", 1);
+  for (const auto& endpoint : endpoints_)
+    endpoint_pubs_.push_back(
+        nh_.advertise<baxter_core_msgs::EndpointState>("robot/limb/" + endpoint.first + "/endpoint_state", 1));
+  for (const standin::DigitalComponent& c : digital_io_.components())
+    digital_pubs_.push_back(
+        nh_.advertise<baxter_core_msgs::DigitalIOState>("robot/digital_io/" + c.name + "/state", 1));
+  digital_states_ = nh_.advertise<baxter_core_msgs::DigitalIOStates>("robot/digital_io_states", 1);
   const ros::Time now = ros::Time::now();
   for (const char* name : {"head_camera", "left_hand_camera", "right_hand_camera"}) {
     CameraStream stream;
@@ -232,6 +256,9 @@ bool BaxterStandin::initialise() {
                                                         [this](const std_msgs::Empty::ConstPtr&) { superReset(); }));
   subscribers_.push_back(nh_.subscribe<sensor_msgs::Image>(
       "robot/xdisplay", 1, [this](const sensor_msgs::Image::ConstPtr& m) { xdisplay(*m); }));
+  subscribers_.push_back(nh_.subscribe<baxter_core_msgs::DigitalOutputCommand>(
+      "robot/digital_io/command", 10,
+      [this](const baxter_core_msgs::DigitalOutputCommand::ConstPtr& m) { digitalOutput(*m); }));
   if (observer_enabled_) {
     subscribers_.push_back(nh_.subscribe<geometry_msgs::PoseStamped>(
         "standin/observer/pose", 1, [this](const geometry_msgs::PoseStamped::ConstPtr& m) { observerPose(*m); }));
@@ -407,6 +434,16 @@ void BaxterStandin::xdisplay(const sensor_msgs::Image& msg) {
   world_->setFaceImage(static_cast<int>(msg.width), static_cast<int>(msg.height), rgb.data(), msg.width * 3);
 }
 
+void BaxterStandin::digitalOutput(const baxter_core_msgs::DigitalOutputCommand& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string message;
+  if (!digital_io_.command(msg.name, msg.value, &message)) {
+    warnThrottled("/robot/digital_io/command refused: " + message);
+    return;
+  }
+  publishDigital(digital_io_.index(msg.name));  // at once: DigitalIO.set_output() waits for it
+}
+
 void BaxterStandin::observerPose(const geometry_msgs::PoseStamped& msg) {
   const auto& p = msg.pose.position;
   const auto& o = msg.pose.orientation;
@@ -537,6 +574,7 @@ void BaxterStandin::tick(const ros::Time& now, double dt) {
   const double t = now.toSec();
   controller_->update(dt, t);
   navigators_.update(t);
+  for (const int component : digital_io_.syncNavigators(&navigators_)) publishDigital(component);
   world_->setJointPositions(controller_->positions());
   world_->advance(dt);  // each physics step steps the person first (PersonEngineAttachment)
   // The person's clock is the physics clock; ROS time runs ahead of it after a stall (the
@@ -545,6 +583,11 @@ void BaxterStandin::tick(const ros::Time& now, double dt) {
   if (person_ && std::fabs((now - streamStamp(person_->time())).toSec()) > kStreamClockTolerance)
     stream_epoch_ = now - ros::Duration(person_->time());
   publishJointStates(now);
+  publishEndpoints(now);
+  if (t >= next_digital_io_time_) {
+    publishAllDigital();
+    next_digital_io_time_ = std::max(next_digital_io_time_ + 1.0 / digital_io_rate_, t);
+  }
   if (t >= next_state_time_) {
     publishStates(now);
     next_state_time_ = std::max(next_state_time_ + 1.0 / state_rate_, t);
@@ -607,6 +650,57 @@ void BaxterStandin::publishJointStates(const ros::Time& now) {
     msg.effort.push_back(0.0);
   }
   joint_states_.publish(msg);
+}
+
+void BaxterStandin::publishEndpoints(const ros::Time& now) {
+  robot_->forwardKinematics(controller_->positions(), &link_poses_);
+  for (std::size_t i = 0; i < endpoints_.size(); ++i) {
+    const standin::EndpointState e = endpoints_[i].second->compute(link_poses_, controller_->velocities());
+    baxter_core_msgs::EndpointState msg;
+    msg.header.stamp = now;
+    msg.header.frame_id = robot_->links()[0].name;  // base
+    msg.pose.position.x = e.pose.translation().x();
+    msg.pose.position.y = e.pose.translation().y();
+    msg.pose.position.z = e.pose.translation().z();
+    const Eigen::Quaterniond q(e.pose.linear());
+    msg.pose.orientation.x = q.x();
+    msg.pose.orientation.y = q.y();
+    msg.pose.orientation.z = q.z();
+    msg.pose.orientation.w = q.w();
+    msg.twist.linear.x = e.linear.x();
+    msg.twist.linear.y = e.linear.y();
+    msg.twist.linear.z = e.linear.z();
+    msg.twist.angular.x = e.angular.x();
+    msg.twist.angular.y = e.angular.y();
+    msg.twist.angular.z = e.angular.z();
+    // wrench: zero, the stand-in senses no forces
+    endpoint_pubs_[i].publish(msg);
+  }
+}
+
+namespace {
+baxter_core_msgs::DigitalIOState digitalState(const standin::DigitalComponent& c) {
+  baxter_core_msgs::DigitalIOState msg;
+  msg.state = c.state ? baxter_core_msgs::DigitalIOState::ON : baxter_core_msgs::DigitalIOState::OFF;
+  msg.isInputOnly = !c.output;
+  return msg;
+}
+}  // namespace
+
+void BaxterStandin::publishDigital(int component) {
+  if (component < 0 || component >= static_cast<int>(digital_pubs_.size())) return;
+  digital_pubs_[component].publish(digitalState(digital_io_.components()[component]));
+}
+
+void BaxterStandin::publishAllDigital() {
+  baxter_core_msgs::DigitalIOStates all;
+  for (std::size_t i = 0; i < digital_pubs_.size(); ++i) {
+    const standin::DigitalComponent& c = digital_io_.components()[i];
+    all.names.push_back(c.name);
+    all.states.push_back(digitalState(c));
+    digital_pubs_[i].publish(all.states.back());
+  }
+  digital_states_.publish(all);
 }
 
 void BaxterStandin::publishStates(const ros::Time& now) {

@@ -57,6 +57,13 @@ bool Navigators::turn(const std::string& navigator, int steps, std::string* mess
   return true;
 }
 
+bool Navigators::setLight(const std::string& navigator, int light, bool on) {
+  const int i = index(navigator);
+  if (i < 0 || light < 0 || light > 1) return false;
+  states_[i].lights[light] = on;
+  return true;
+}
+
 void Navigators::update(double now) {
   for (std::size_t i = 0; i < states_.size(); ++i)
     for (int b = 0; b < 3; ++b)

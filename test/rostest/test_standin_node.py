@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """rostest of baxter_standin's Baxter SDK interface (see standin.test)."""
 import math
+import re
 import threading
 import time
 import unittest
@@ -10,6 +11,7 @@ import rospy
 import rostest
 import tf2_ros
 from baxter_core_msgs.msg import AssemblyState, HeadPanCommand, HeadState, JointCommand, NavigatorState
+from baxter_core_msgs.msg import DigitalIOState, DigitalIOStates, DigitalOutputCommand, EndpointState
 from baxter_core_msgs.srv import CloseCamera, ListCameras, OpenCamera
 from baxter_core_msgs.msg import CameraSettings
 from rosgraph_msgs.msg import Log
@@ -249,6 +251,98 @@ class StandinInterface(unittest.TestCase):
             self.assertTrue(math.isfinite(t.transform.translation.x), frame)
         base = buffer.lookup_transform("world", "base", rospy.Time(0), rospy.Duration(5))
         self.assertAlmostEqual(base.transform.translation.z, 0.93, places=6)
+
+    # ---------------------------------------------------------------- what the SDK waits for at start-up
+    def test_software_version_passes_the_sdk_check(self):
+        # RobotEnable(versioned=True): the first three numbers of rethink/software_version must be
+        # one of the SDK's compatible robot versions, 1.2.0 for SDK 1.2.0.
+        version = rospy.get_param("/rethink/software_version")
+        match = re.search(r"^([0-9]+)\.([0-9]+)\.([0-9]+)", version)
+        self.assertIsNotNone(match, version)
+        self.assertEqual(match.string[match.start(1):match.end(3)], "1.2.0")
+
+    def test_endpoint_states(self):
+        buffer = tf2_ros.Buffer()
+        tf2_ros.TransformListener(buffer)
+        for side in ("left", "right"):
+            count = [0]
+            ep = Latest("/robot/limb/%s/endpoint_state" % side, EndpointState)
+            counter = rospy.Subscriber("/robot/limb/%s/endpoint_state" % side, EndpointState,
+                                       lambda m: count.__setitem__(0, count[0] + 1), queue_size=200)
+            # Limb() waits 1 s (baxter_dataflow.wait_for's default) for a first endpoint state.
+            first = ep.get(1.0)
+            self.assertEqual(first.header.frame_id, "base")
+            w = first.wrench
+            self.assertEqual((w.force.x, w.force.y, w.force.z, w.torque.x, w.torque.y, w.torque.z), (0.0,) * 6)
+            time.sleep(0.5)
+            count[0] = 0
+            time.sleep(1.0)
+            self.assertGreater(count[0], 85, "endpoint_state of %s arm below ~100 Hz" % side)
+            counter.unregister()
+            # A still arm: no twist, and the pose is the gripper frame's (robot_state_publisher's tf).
+            still = ep.get(5, lambda m: math.sqrt(m.twist.linear.x ** 2 + m.twist.linear.y ** 2 +
+                                                  m.twist.linear.z ** 2 + m.twist.angular.x ** 2 +
+                                                  m.twist.angular.y ** 2 + m.twist.angular.z ** 2) < 1e-4)
+            o = still.pose.orientation
+            self.assertAlmostEqual(o.x ** 2 + o.y ** 2 + o.z ** 2 + o.w ** 2, 1.0, places=6)
+            t = buffer.lookup_transform("base", "%s_gripper" % side, rospy.Time(0), rospy.Duration(10))
+            p, r = t.transform.translation, t.transform.rotation
+            for a, b in ((p.x, still.pose.position.x), (p.y, still.pose.position.y), (p.z, still.pose.position.z)):
+                self.assertAlmostEqual(a, b, delta=2e-3, msg="%s endpoint position vs tf" % side)
+            dot = abs(r.x * o.x + r.y * o.y + r.z * o.z + r.w * o.w)
+            self.assertGreater(dot, 0.9999, "%s endpoint orientation vs tf" % side)
+            ep.sub.unregister()
+
+    def test_digital_io_lights_and_buttons(self):
+        light = Latest("/robot/digital_io/left_outer_light/state", DigitalIOState)
+        cuff = Latest("/robot/digital_io/left_lower_cuff/state", DigitalIOState)
+        back = Latest("/robot/digital_io/left_button_back/state", DigitalIOState)
+        nav = Latest("/robot/navigators/left_navigator/state", NavigatorState)
+        # DigitalIO() waits 2 s for a first state; isInputOnly tells outputs from inputs.
+        self.assertFalse(light.get(2.0).isInputOnly)
+        self.assertTrue(cuff.get(2.0).isInputOnly)
+        self.assertTrue(back.get(2.0).isInputOnly)
+        command = rospy.Publisher("/robot/digital_io/command", DigitalOutputCommand, queue_size=10)
+        end = time.monotonic() + 5
+        while command.get_num_connections() == 0 and time.monotonic() < end:
+            time.sleep(0.05)
+
+        def set_output(value):  # as DigitalIO.set_output(): command until the state says so (2 s)
+            end = time.monotonic() + 2.0
+            while time.monotonic() < end:
+                command.publish(DigitalOutputCommand(name="left_outer_light", value=value))
+                time.sleep(0.01)
+                if light.msg is not None and light.msg.state == (DigitalIOState.ON if value else DigitalIOState.OFF):
+                    return
+            self.fail("left_outer_light did not turn %s" % ("on" if value else "off"))
+
+        try:
+            set_output(True)
+            nav.get(2, lambda m: m.lights[m.light_names.index("outer")] and not m.lights[m.light_names.index("inner")])
+            all_states = rospy.wait_for_message("/robot/digital_io_states", DigitalIOStates, timeout=2)
+            self.assertEqual(all_states.states[all_states.names.index("left_outer_light")].state, DigitalIOState.ON)
+            self.assertIn("torso_right_inner_light", all_states.names)
+            # Unknown components and inputs are refused with a warning, and nothing changes.
+            t0 = rospy.Time.now().to_sec() - 0.5
+            for name in ("nose_light", "left_lower_cuff"):
+                for _ in range(3):
+                    command.publish(DigitalOutputCommand(name=name, value=True))
+                    time.sleep(0.05)
+            time.sleep(0.5)
+            self.assertTrue(self.warnings_since(t0, "unknown digital component 'nose_light'"))
+            self.assertTrue(self.warnings_since(t0, "'left_lower_cuff' is an input"))
+            self.assertEqual(cuff.get().state, DigitalIOState.OFF)
+            self.assertNotIn("/robot/digital_io/nose_light/state", [t for t, _ in rospy.get_published_topics()])
+        finally:
+            set_output(False)
+        nav.get(2, lambda m: not any(m.lights))
+        # The navigator's buttons are digital inputs too.
+        press = rospy.ServiceProxy("/standin/press_navigator_button", PressNavigatorButton)
+        self.assertTrue(press(navigator="left", button=1, duration=0.5, wheel_delta=0).success)
+        back.get(1, lambda m: m.state == DigitalIOState.PRESSED)
+        back.get(2, lambda m: m.state == DigitalIOState.UNPRESSED)
+        for latest in (light, cuff, back, nav):
+            latest.sub.unregister()
 
     # ---------------------------------------------------------------- face screen
     def test_without_a_person_the_scene_services_refuse(self):

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <baxter_core_msgs/CloseCamera.h>
+#include <baxter_core_msgs/DigitalOutputCommand.h>
 #include <baxter_core_msgs/HeadPanCommand.h>
 #include <baxter_core_msgs/JointCommand.h>
 #include <baxter_core_msgs/ListCameras.h>
@@ -33,6 +34,8 @@
 #include "bala/standin/baxter_controller.h"
 #include "bala/standin/camera_manager.h"
 #include "bala/standin/clip_variation.h"
+#include "bala/standin/digital_io.h"
+#include "bala/standin/endpoint.h"
 #include "bala/standin/navigators.h"
 #include "bala/standin/person_stream.h"
 #include "bala/standin/world.h"
@@ -70,6 +73,9 @@ class BaxterStandin {
   void tick(const ros::Time& now, double dt);
   void publishJointStates(const ros::Time& now);
   void publishStates(const ros::Time& now);
+  void publishEndpoints(const ros::Time& now);
+  void publishDigital(int component);  // /robot/digital_io/<name>/state of one component
+  void publishAllDigital();            // every component's, and /robot/digital_io_states
   bool frameDue(CameraStream& stream, const ros::Time& now);  // true once per frame period (and advances it)
   void renderStream(CameraStream& stream, const ros::Time& now);
   // Ground truth and skeleton tf of the person now, stamped `stamp` (a head-camera frame's).
@@ -90,6 +96,7 @@ class BaxterStandin {
   void superStop();
   void superReset();
   void xdisplay(const sensor_msgs::Image& msg);
+  void digitalOutput(const baxter_core_msgs::DigitalOutputCommand& msg);
   void observerPose(const geometry_msgs::PoseStamped& msg);
   bool listCameras(baxter_core_msgs::ListCameras::Request&, baxter_core_msgs::ListCameras::Response& res);
   bool openCamera(baxter_core_msgs::OpenCamera::Request& req, baxter_core_msgs::OpenCamera::Response& res);
@@ -106,6 +113,9 @@ class BaxterStandin {
   std::unique_ptr<standin::BaxterController> controller_;
   std::unique_ptr<standin::CameraManager> cameras_;
   standin::Navigators navigators_;
+  standin::DigitalIO digital_io_;  // its navigator buttons and lights are navigators_'s
+  std::vector<std::pair<std::string, std::unique_ptr<standin::EndpointKinematics>>> endpoints_;  // left, right
+  std::vector<Eigen::Isometry3d> link_poses_;  // forward kinematics buffer (base <- link)
   std::map<std::string, CameraStream> baxter_streams_;  // head and hand cameras
   CameraStream chest_, observer_;
   bool chest_enabled_ = true, observer_enabled_ = true;
@@ -128,7 +138,7 @@ class BaxterStandin {
   // Parameters
   std::string world_frame_ = "world";
   std::string camera_encoding_ = "bgra8";
-  double joint_state_rate_ = 100.0, state_rate_ = 50.0;
+  double joint_state_rate_ = 100.0, state_rate_ = 50.0, digital_io_rate_ = 10.0;
   double warn_throttle_ = 5.0;
   bool lazy_cameras_ = true;
   double max_lag_ = 0.25;
@@ -136,11 +146,14 @@ class BaxterStandin {
 
   ros::Publisher joint_states_, robot_state_, head_state_;
   std::map<std::string, ros::Publisher> navigator_pubs_;
+  std::vector<ros::Publisher> endpoint_pubs_;  // parallel to endpoints_
+  std::vector<ros::Publisher> digital_pubs_;   // parallel to digital_io_.components()
+  ros::Publisher digital_states_;
   std::vector<ros::Subscriber> subscribers_;
   std::vector<ros::ServiceServer> services_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   std::vector<std::pair<std::string, int>> joint_state_order_;  // name, variable (sorted by name)
-  double next_state_time_ = 0.0;
+  double next_state_time_ = 0.0, next_digital_io_time_ = 0.0;
 };
 
 }  // namespace bala

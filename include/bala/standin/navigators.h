@@ -27,6 +27,9 @@ class Navigators {
   // false with a message for an unknown navigator or button or a bad duration.
   bool press(const std::string& navigator, int button, double duration, double now, std::string* message);
   bool turn(const std::string& navigator, int steps, std::string* message);
+  // Switches light (0 = inner, 1 = outer) of the named navigator (the <navigator>_{inner,outer}_light
+  // digital outputs, digital_io.h). Returns false, changing nothing, for an unknown navigator or light.
+  bool setLight(const std::string& navigator, int light, bool on);
   // Releases buttons whose time is up.
   void update(double now);
   const NavigatorState& state(const std::string& navigator) const;
