@@ -197,7 +197,8 @@ $(TUNING_TEST)/index.json: | build
 
 # ---------------------------------------------------------------- demo
 # `make demo`: the paper's story live on the stand-in (launch_xml/demo.launch), headless;
-# GUI=1 also opens rviz, TEACHER=console lets you answer. The demo's memory goes to a fresh
+# GUI=1 also opens rviz, TEACHER=console lets you answer, VERBOSE=1 shows every node's log
+# (otherwise in their log files under $ROS_HOME/log). The demo's memory goes to a fresh
 # folder under build/demo/, never over a user's memory.
 DEMO_DIR := $(CURDIR)/build/demo/$(shell date +%Y%m%d-%H%M%S)
 GUI ?=
@@ -207,7 +208,7 @@ demo: build
 	@[ -f $(MODELS)/manifest.json ] || { echo "make demo: no trained models in $(MODELS)/ (make pretrain trains them)" >&2; exit 2; }
 	@mkdir -p $(DEMO_DIR)
 	source $(DEVEL_SETUP) && roslaunch bala demo.launch gui:=$(if $(GUI),true,false) teacher:=$(TEACHER) \
-	  memory_dir:=$(DEMO_DIR)/memory summary_file:=$(DEMO_DIR)/summary.json
+	  memory_dir:=$(DEMO_DIR)/memory summary_file:=$(DEMO_DIR)/summary.json $(if $(VERBOSE),node_output:=screen)
 
 # `make e2e`: the end-to-end test on the stand-in (test/integration) with the paper-figure
 # thresholds too (BALA_E2E_STRICT=1: <= 10 interactions for wipe_table vs do_nothing, no question

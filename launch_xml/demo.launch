@@ -14,6 +14,7 @@
        viz          run the viz node (overlay, confidence plot, Q heat map)        (default true)
        record       bag file prefix: record the run with record.launch; "" = none  (default "")
        required     the launch ends when the director ends (false in rostests)     (default true)
+       node_output  where the other nodes log: log (their log files) or screen     (default log)
 -->
 <launch>
   <arg name="gui" default="false"/>
@@ -26,20 +27,24 @@
   <arg name="viz" default="true"/>
   <arg name="record" default=""/>
   <arg name="required" default="true"/>
+  <arg name="node_output" default="log"/>
 
   <include file="$(find bala)/launch_xml/standin.launch">
     <arg name="rviz" value="false"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="output" value="$(arg node_output)"/>
   </include>
 
   <include file="$(find bala)/launch_xml/bala.launch">
     <arg name="teacher" value="$(arg teacher)"/>
     <arg name="memory_dir" value="$(arg memory_dir)"/>
     <arg name="model_dir" value="$(arg model_dir)"/>
+    <arg name="output" value="$(arg node_output)"/>
   </include>
 
   <include if="$(arg viz)" file="$(find bala)/launch_xml/viz.launch">
     <arg name="rviz" value="$(arg gui)"/>
+    <arg name="output" value="$(arg node_output)"/>
   </include>
 
   <include unless="$(eval record == '')" file="$(find bala)/launch_xml/record.launch">
@@ -50,6 +55,8 @@
       <param name="story" value="$(arg story)"/>
       <param name="summary_file" value="$(arg summary_file)"/>
       <param name="memory_dir" value="$(arg memory_dir)"/>
+      <!-- a finished story ends the launch as Ctrl-C does (a required node that exits is reported as died) -->
+      <param name="end_launch" value="$(arg required)"/>
     </node>
   </group>
 </launch>

@@ -41,10 +41,12 @@
   <!-- vary_world: each performance gives the room and the head camera its seed's variation, as the
        exported clip of that seed has them (false: the world file's look throughout) -->
   <arg name="vary_world" default="true"/>
+  <!-- output: where the stand-in logs: screen, or log (its log file) -->
+  <arg name="output" default="screen"/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
 
-  <node pkg="bala" type="baxter_standin" name="baxter_standin" output="screen" required="true">
+  <node pkg="bala" type="baxter_standin" name="baxter_standin" output="$(arg output)" required="true">
     <rosparam command="load" file="$(arg config)"/>
     <param name="world_file" value="$(arg world)"/>
     <param name="urdf_file" value="$(arg urdf)"/>

@@ -9,6 +9,7 @@
        camera_topic    the camera image the overlay is drawn on               (default /cameras/head_camera/image)
        overlay_source  "camera" (camera_topic) or "frame" (/bala/frame, 227x227) (default camera)
        config          the viz node's parameter file                          (default config/viz.yaml)
+       output          where the viz node logs: screen or log (its log file)  (default screen)
 -->
 <launch>
   <arg name="rviz" default="false"/>
@@ -16,9 +17,10 @@
   <arg name="camera_topic" default="/cameras/head_camera/image"/>
   <arg name="overlay_source" default="camera"/>
   <arg name="config" default="$(find bala)/config/viz.yaml"/>
+  <arg name="output" default="screen"/>
 
   <group ns="bala">
-    <node pkg="bala" type="viz_node" name="viz" output="screen">
+    <node pkg="bala" type="viz_node" name="viz" output="$(arg output)">
       <rosparam command="load" file="$(arg config)"/>
       <param name="overlay_source" value="$(arg overlay_source)"/>
       <remap from="camera_image" to="$(arg camera_topic)"/>

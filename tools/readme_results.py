@@ -15,7 +15,9 @@ END = "<!-- END results -->"
 RUNS = (("eval.json", "make eval"), ("eval_full.json", "make eval-full"))
 # Runs of the 4-scene protocol with one option changed, shown beside the headline when present.
 OPTIONS = (("eval_words.json", 'make eval EVAL_ARGS="--names words --suffix _words"', "names with words"),
-           ("eval_clips.json", 'make eval EVAL_ARGS="--stream clips --suffix _clips"', "the true segmentation (LSTM restarted at every clip)"))
+           ("eval_clips.json", 'make eval EVAL_ARGS="--stream clips --suffix _clips"', "the true segmentation (LSTM restarted at every clip)"),
+           ("shift-variations_wide/eval.json", "make eval VARIATIONS=config/variations_wide.yaml",
+            "corpora rendered wider than training (config/variations_wide.yaml)"))
 METHODS = (("bala", "BALA"), ("cnn", "CNN"), ("rnn", "RNN"), ("cnn_rnn", "CNN+RNN"), ("dqn", "DQN"))
 SUPERVISED = ("cnn", "rnn", "cnn_rnn")
 

@@ -4,6 +4,7 @@ It reads what a spectator would (ground truth, the learner's beliefs, the questi
 answers) and switches the stand-in's scenes; it never talks to the learner itself."""
 import json
 import os
+import signal
 import sys
 import time
 
@@ -15,6 +16,22 @@ from bala.demo.tracking import NewSceneFlags
 from bala.teachers.simulated import performed_scene
 
 ANSWER = {0: "no answer", 1: "YES", 2: "NO"}
+
+
+def end_launch():
+    """Ends the roslaunch that started this node the way Ctrl-C does: every node shuts down cleanly
+    (roslaunch reports a required node that exits as "died", whatever its exit code). Does
+    nothing, and returns False, when the parent process is not roslaunch (rosrun, rostest)."""
+    parent = os.getppid()
+    try:
+        with open("/proc/%d/cmdline" % parent, "rb") as f:
+            arguments = f.read().split(b"\0")
+    except OSError:
+        return False
+    if not any(os.path.basename(a) == b"roslaunch" for a in arguments[:2]):
+        return False
+    os.kill(parent, signal.SIGINT)
+    return True
 
 
 def say(text):
