@@ -4,8 +4,8 @@
 * ``rnn``:     80 -> 50 -> N classifier on LSTM verb vectors (per frame);
 * ``cnn_rnn``: both vectors concatenated (4176 -> 50 -> N, the paper's 50-unit hidden layer);
   these three are trained supervised on k labelled clips of every scene (every frame of them),
-  with a training budget fixed beforehand (``TRAINING_BUDGET``, chosen on the tuning split: see
-  ``budget_sweep``); no early stopping, so nothing is chosen on a validation clip. Their cost is
+  with a training budget fixed beforehand (``TRAINING_BUDGET``, chosen on the tuning split by
+  ``make eval-budget``); no early stopping, so nothing is chosen on a validation clip. Their cost is
   k human acts per scene: one labelled clip is one act.
 * ``dqn``:     a Q network over the concatenated vectors (4176 -> 100 -> actions), one action
   per learned scene, trained online by the same interactive rewards as BALA (+1 when the
@@ -44,9 +44,9 @@ class Standardizer:
 
 # The supervised baselines' training budget: Adam steps on shuffled batches of frames, whatever
 # the number of labelled clips, per kind. Chosen on the tuning split (make eval-budget
-# SCENES=all with BUDGET_SWEEP 50,...,1600 and 10,...,100: 22 scenes, 5 orders,
-# results/tuning/budget_sweep_full*.json): for each kind the step count with the highest
-# tuning accuracy averaged over k = 1, 2, 4, 8 labelled clips per scene. The classifiers on the
+# SCENES=all: 22 scenes, 5 orders, 10 to 1600 steps, results/tuning/budget_sweep_full.json):
+# for each kind the step count with the highest tuning accuracy averaged over k = 1, 2, 4, 8
+# labelled clips per scene. The classifiers on the
 # 4096-d CNN vectors do best after the fewest steps tried and worse the longer they train
 # (they fit the labelled clips' looks, which the test clips do not share); the one on the 80-d
 # verb vectors peaks at a few hundred.
