@@ -50,28 +50,21 @@ const DigitalComponent* DigitalIO::find(const std::string& name) const {
 }
 
 bool DigitalIO::command(const std::string& name, bool value, std::string* message) {
-  const int i = index(name);
-  if (i < 0) {
-    *message = "unknown digital component '" + name + "'";
-    return false;
-  }
-  if (!components_[i].output) {
-    *message = "digital component '" + name + "' is an input, not an output";
-    return false;
-  }
-  components_[i].state = value;
-  message->clear();
-  return true;
+  return set(name, value, true, message);
 }
 
 bool DigitalIO::setInput(const std::string& name, bool value, std::string* message) {
+  return set(name, value, false, message);
+}
+
+bool DigitalIO::set(const std::string& name, bool value, bool output, std::string* message) {
   const int i = index(name);
   if (i < 0) {
     *message = "unknown digital component '" + name + "'";
     return false;
   }
-  if (components_[i].output) {
-    *message = "digital component '" + name + "' is an output, not an input";
+  if (components_[i].output != output) {
+    *message = "digital component '" + name + "' is an " + (output ? "input, not an output" : "output, not an input");
     return false;
   }
   components_[i].state = value;

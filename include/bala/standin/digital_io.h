@@ -44,6 +44,8 @@ class DigitalIO {
   std::vector<int> syncNavigators(Navigators* navigators);
 
  private:
+  // Sets component `name` to value when it is an output (output true) or an input (false).
+  bool set(const std::string& name, bool value, bool output, std::string* message);
   struct NavigatorLink {
     std::string navigator;
     int kind;  // 0: button, 1: light

@@ -39,9 +39,8 @@ def git_state(root=PACKAGE_ROOT):
 def corpus_identity(corpus):
     """A corpus as the results name it: its folder, the sha256 of its index.json (which lists every
     clip with its seed and the variations file with its hash), the clip count and seed range."""
-    index_path = os.path.join(corpus.root, "index.json")
     seeds = [c.seed for c in corpus.clips if c.seed is not None]
-    return {"root": corpus.root, "index_sha256": file_sha256(index_path), "clips": len(corpus.clips),
+    return {"root": corpus.root, "index_sha256": corpus.sha256(), "clips": len(corpus.clips),
             "seeds": [min(seeds), max(seeds)] if seeds else None,
             "appearance": corpus.index.get("appearance", "per clip"),
             "variations": corpus.index.get("variations"),
