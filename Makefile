@@ -77,12 +77,13 @@ clean:
 # --shared-appearance (clip k of every scene one person in one room; README "Shared appearance").
 EXPORT_CMD ?= source $(DEVEL_SETUP) && rosrun bala export_corpus --first-seed $(1) --clips-per-scene $$(( $(2) - $(1) + 1 )) \
   --out $(3) --jobs 2 $(if $(VARIATIONS),--variations $(VARIATIONS)) $(4)
-# The shipped set: 30 looks (seeds 0-29), each performing all 22 scenes (README "Shared appearance").
-PRETRAIN_EXPORT_ARGS ?= --shared-appearance
+# The shipped set: the familiar world only (config/scene_types.yaml): 47 looks (seeds 0-46), each
+# performing the 14 familiar scenes (README "Shared appearance"); no clip of a novel type.
+PRETRAIN_EXPORT_ARGS ?= --shared-appearance --scenes familiar
 # Seed ranges (doc/corpus_format.md): pretraining within 0-99,999, held-out within 100,000-199,999.
-# 30 pretraining (660 clips) + 3 held-out clips per scene fit the 45-minute budget on the 2-core
-# machine (44 min 48 s measured on 2026-12-21).
-PRETRAIN_SEEDS ?= 0 29
+# 658 pretraining clips + 3 held-out clips of every scene (familiar and novel: scored, never trained
+# on) fit the 45-minute budget on the 2-core machine (`timing` in models/manifest.json).
+PRETRAIN_SEEDS ?= 0 46
 HELDOUT_SEEDS ?= 100000 100002
 PRETRAIN_CORPUS ?= data/corpus/pretrain
 HELDOUT_CORPUS ?= data/corpus/heldout
@@ -137,10 +138,35 @@ TUNING_INTERACTIVE_SEEDS ?= 200000 200007
 TUNING_TEST_SEEDS ?= 250000 250004
 VARIATIONS ?=
 EVAL_TAG := $(if $(VARIATIONS),-$(notdir $(basename $(VARIATIONS))),)
-EVAL_INTERACTIVE ?= data/corpus/eval-interactive$(EVAL_TAG)
-EVAL_TEST ?= data/corpus/eval-test$(EVAL_TAG)
-TUNING_INTERACTIVE ?= data/corpus/tuning-interactive$(EVAL_TAG)
-TUNING_TEST ?= data/corpus/tuning-test$(EVAL_TAG)
+# EVAL_APPEARANCE=world (default): one world per stream, as a robot's camera sees one: EVAL_WORLDS
+# corpus pairs, world w one person in one room filmed by one camera (export_corpus --world-seed:
+# the look of the world's first interactive seed, for its interactive and test clips alike),
+# interactive seeds FIRST + 1000 w..., test seeds FIRST + 1000 w...; scene order i is played in
+# world i mod EVAL_WORLDS. EVAL_APPEARANCE=clip: one corpus pair, every clip its own look, so the
+# picture jumps where a clip begins (a cue a real camera does not give; kept to measure it).
+EVAL_APPEARANCE ?= world
+EVAL_WORLDS ?= 5
+comma := ,
+empty :=
+space := $(empty) $(empty)
+WORLD_IDS := $(shell seq 0 $$(( $(EVAL_WORLDS) - 1 )))
+# $(call WORLD_FOLDERS,BASE): BASE-w0 BASE-w1 ... (world appearance) or BASE (clip appearance)
+WORLD_FOLDERS = $(if $(filter world,$(EVAL_APPEARANCE)),$(foreach w,$(WORLD_IDS),$(1)-w$(w)),$(1))
+EVAL_INTERACTIVE ?= $(call WORLD_FOLDERS,data/corpus/eval-interactive$(EVAL_TAG))
+EVAL_TEST ?= $(call WORLD_FOLDERS,data/corpus/eval-test$(EVAL_TAG))
+TUNING_INTERACTIVE ?= $(call WORLD_FOLDERS,data/corpus/tuning-interactive$(EVAL_TAG))
+TUNING_TEST ?= $(call WORLD_FOLDERS,data/corpus/tuning-test$(EVAL_TAG))
+commas = $(subst $(space),$(comma),$(strip $(1)))
+# SHIFT: `make eval` also runs BALA on corpora rendered under these wider-than-training ranges
+# (never trained on), into methods.bala.shift.<file> of the same results file; SHIFT= runs none.
+SHIFT ?= config/variations_wide.yaml
+SHIFT_TAG := $(if $(SHIFT),-$(notdir $(basename $(SHIFT))))
+SHIFT_INTERACTIVE = $(if $(SHIFT),$(call WORLD_FOLDERS,data/corpus/eval-interactive$(SHIFT_TAG)))
+SHIFT_TEST = $(if $(SHIFT),$(call WORLD_FOLDERS,data/corpus/eval-test$(SHIFT_TAG)))
+SHIFT_ARGS = $(if $(and $(SHIFT),$(filter world,$(EVAL_APPEARANCE)),$(if $(VARIATIONS),,yes)),\
+  --shift-interactive $(call commas,$(SHIFT_INTERACTIVE)) --shift-test $(call commas,$(SHIFT_TEST)))
+SHIFT_CORPORA = $(if $(SHIFT_ARGS),$(call indexes,$(SHIFT_INTERACTIVE) $(SHIFT_TEST)))
+indexes = $(foreach f,$(1),$(f)/index.json)
 ORDERS ?= 5
 METHODS ?= bala,cnn,rnn,cnn_rnn,dqn
 NOISE ?= 0.05,0.10
@@ -152,24 +178,29 @@ BUDGET_SWEEP ?= 10,20,30,50,75,100,200,400,600,1000,1600
 EVALUATE = source $(DEVEL_SETUP) && $(PYTHON) scripts/evaluate --models $(MODELS) --orders $(ORDERS) --methods $(METHODS) \
   --noise "$(NOISE)" $(if $(VARIATIONS),--variations $(VARIATIONS))
 EVAL_ARGS ?=
-EVALUATE_TEST = $(EVALUATE) --interactive $(EVAL_INTERACTIVE) --test $(EVAL_TEST) --out $(EVAL_OUT) $(EVAL_ARGS)
-EVALUATE_TUNING = $(EVALUATE) --tuning --interactive $(TUNING_INTERACTIVE) --test $(TUNING_TEST) --out $(TUNING_OUT)
+EVALUATE_TEST = $(EVALUATE) --interactive $(call commas,$(EVAL_INTERACTIVE)) --test $(call commas,$(EVAL_TEST)) \
+  --out $(EVAL_OUT) $(EVAL_ARGS)
+EVALUATE_TUNING = $(EVALUATE) --tuning --interactive $(call commas,$(TUNING_INTERACTIVE)) \
+  --test $(call commas,$(TUNING_TEST)) --out $(TUNING_OUT)
+EVAL_CORPORA = $(call indexes,$(EVAL_INTERACTIVE) $(EVAL_TEST))
+TUNING_CORPORA = $(call indexes,$(TUNING_INTERACTIVE) $(TUNING_TEST))
 
 .PHONY: eval eval-full eval-tuning eval-budget readme-results
 # The README's results block, generated from results/eval.json and results/eval_full.json.
 readme-results:
 	$(PYTHON) tools/readme_results.py
 
-eval: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
-	$(EVALUATE_TEST) --scenes paper4
+eval: build $(EVAL_CORPORA) $(SHIFT_CORPORA)
+	$(EVALUATE_TEST) --scenes paper4 $(SHIFT_ARGS)
+	$(EVALUATE_TEST) --scenes novel $(SHIFT_ARGS)
 
-eval-full: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
-	$(EVALUATE_TEST) --scenes all
+eval-full: build $(EVAL_CORPORA) $(SHIFT_CORPORA)
+	$(EVALUATE_TEST) --scenes all $(SHIFT_ARGS)
 
-eval-tuning: build $(TUNING_INTERACTIVE)/index.json $(TUNING_TEST)/index.json
+eval-tuning: build $(TUNING_CORPORA)
 	$(EVALUATE_TUNING) --scenes $(SCENES) $(TUNING_ARGS)
 
-eval-budget: build $(TUNING_INTERACTIVE)/index.json $(TUNING_TEST)/index.json
+eval-budget: build $(TUNING_CORPORA)
 	$(EVALUATE_TUNING) --scenes $(SCENES) --methods cnn,rnn,cnn_rnn --noise "" --budget-sweep $(BUDGET_SWEEP) $(TUNING_ARGS)
 
 # `make eval-online`: the 4-scene protocol live through ROS (stand-in + nodes + simulated
@@ -183,17 +214,28 @@ eval-online: build $(EVAL_INTERACTIVE)/index.json $(EVAL_TEST)/index.json
 	  test:=$(CURDIR)/$(EVAL_TEST) offline:=$(CURDIR)/$(EVAL_OUT)/eval.json out:=$(CURDIR)/$(EVAL_OUT)/eval_online.json \
 	  memory_dir:=$(DEMO_DIR)/online_memory order_index:=$(ONLINE_ORDER) orders:=$(ORDERS)
 
-$(EVAL_INTERACTIVE)/index.json: | build
-	$(call EXPORT_CMD,$(word 1,$(EVAL_INTERACTIVE_SEEDS)),$(word 2,$(EVAL_INTERACTIVE_SEEDS)),$(EVAL_INTERACTIVE))
-
-$(EVAL_TEST)/index.json: | build
-	$(call EXPORT_CMD,$(word 1,$(EVAL_TEST_SEEDS)),$(word 2,$(EVAL_TEST_SEEDS)),$(EVAL_TEST))
-
-$(TUNING_INTERACTIVE)/index.json: | build
-	$(call EXPORT_CMD,$(word 1,$(TUNING_INTERACTIVE_SEEDS)),$(word 2,$(TUNING_INTERACTIVE_SEEDS)),$(TUNING_INTERACTIVE))
-
-$(TUNING_TEST)/index.json: | build
-	$(call EXPORT_CMD,$(word 1,$(TUNING_TEST_SEEDS)),$(word 2,$(TUNING_TEST_SEEDS)),$(TUNING_TEST))
+# $(call CORPUS_RULE,FOLDER,SEED PAIR,WORLD,WORLD SEED[,OPTIONS]): the rule that exports one
+# corpus; world w shifts the seeds by 1000 w; WORLD SEED empty: every clip its own look.
+plus = $(shell echo $$(( $(1) + $(2) )))
+define CORPUS_RULE
+$(1)/index.json: | build
+	$$(call EXPORT_CMD,$(call plus,$(word 1,$(2)),$(3)000),$(call plus,$(word 2,$(2)),$(3)000),$(1),$(if $(4),--world-seed $(call plus,$(4),$(3)000)) $(5))
+endef
+ifeq ($(EVAL_APPEARANCE),world)
+$(foreach w,$(WORLD_IDS),\
+  $(eval $(call CORPUS_RULE,data/corpus/eval-interactive$(SHIFT_TAG)-w$(w),$(EVAL_INTERACTIVE_SEEDS),$(w),$(word 1,$(EVAL_INTERACTIVE_SEEDS)),--variations $(SHIFT)))\
+  $(eval $(call CORPUS_RULE,data/corpus/eval-test$(SHIFT_TAG)-w$(w),$(EVAL_TEST_SEEDS),$(w),$(word 1,$(EVAL_INTERACTIVE_SEEDS)),--variations $(SHIFT))))
+$(foreach w,$(WORLD_IDS),\
+  $(eval $(call CORPUS_RULE,data/corpus/eval-interactive$(EVAL_TAG)-w$(w),$(EVAL_INTERACTIVE_SEEDS),$(w),$(word 1,$(EVAL_INTERACTIVE_SEEDS))))\
+  $(eval $(call CORPUS_RULE,data/corpus/eval-test$(EVAL_TAG)-w$(w),$(EVAL_TEST_SEEDS),$(w),$(word 1,$(EVAL_INTERACTIVE_SEEDS))))\
+  $(eval $(call CORPUS_RULE,data/corpus/tuning-interactive$(EVAL_TAG)-w$(w),$(TUNING_INTERACTIVE_SEEDS),$(w),$(word 1,$(TUNING_INTERACTIVE_SEEDS))))\
+  $(eval $(call CORPUS_RULE,data/corpus/tuning-test$(EVAL_TAG)-w$(w),$(TUNING_TEST_SEEDS),$(w),$(word 1,$(TUNING_INTERACTIVE_SEEDS)))))
+else
+$(eval $(call CORPUS_RULE,data/corpus/eval-interactive$(EVAL_TAG),$(EVAL_INTERACTIVE_SEEDS),0,))
+$(eval $(call CORPUS_RULE,data/corpus/eval-test$(EVAL_TAG),$(EVAL_TEST_SEEDS),0,))
+$(eval $(call CORPUS_RULE,data/corpus/tuning-interactive$(EVAL_TAG),$(TUNING_INTERACTIVE_SEEDS),0,))
+$(eval $(call CORPUS_RULE,data/corpus/tuning-test$(EVAL_TAG),$(TUNING_TEST_SEEDS),0,))
+endif
 
 # ---------------------------------------------------------------- demo
 # `make demo`: the paper's story live on the stand-in (launch_xml/demo.launch), headless;

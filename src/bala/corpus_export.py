@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-from bala.scenes import PACKAGE_ROOT, SCENES_FILE, VARIATIONS_FILE
+from bala.scenes import PACKAGE_ROOT, SCENE_TYPES_FILE, SCENES_FILE, VARIATIONS_FILE, load_scene_types
 
 WORLD_FILE = os.path.join(PACKAGE_ROOT, "config", "standin_world.yaml")
 URDF_FILE = os.path.join(PACKAGE_ROOT, "urdf", "baxter_standin.urdf")
@@ -28,7 +28,7 @@ class ExportError(RuntimeError):
     """Bad arguments or an output folder that must not be overwritten."""
 
 
-def plan_clips(scenes, clips_per_scene, first_seed, shared_appearance=False):
+def plan_clips(scenes, clips_per_scene, first_seed, shared_appearance=False, world_seed=None):
     """[(scene, seed, appearance seed)]: clip k of scene i gets seed first_seed + i * clips_per_scene + k,
     so that every clip of the corpus has its own seed in [first_seed, first_seed + N - 1].
 
@@ -36,13 +36,25 @@ def plan_clips(scenes, clips_per_scene, first_seed, shared_appearance=False):
     own seed, or with shared_appearance from first_seed + k: clip k of every scene is the same
     person in the same room, as in an action dataset where each subject performs every action.
     Why: with a look of its own per clip, a look names its scene in the training clips, and a
-    network trained on them can learn who and where instead of what is done."""
+    network trained on them can learn who and where instead of what is done.
+
+    world_seed: every clip gets the look of that seed: one person in one room filmed by one
+    camera, as a robot's own stream is. Played back to back, such clips have no jump in the
+    picture where one ends and the next begins (a cue a real camera does not give)."""
+    if shared_appearance and world_seed is not None:
+        raise ExportError("shared appearance and one world exclude each other")
     plan = []
     for i, scene in enumerate(scenes):
         for k in range(clips_per_scene):
             seed = first_seed + i * clips_per_scene + k
-            plan.append((scene, seed, first_seed + k if shared_appearance else seed))
+            look = world_seed if world_seed is not None else first_seed + k if shared_appearance else seed
+            plan.append((scene, seed, look))
     return plan
+
+
+def appearance_mode(shared_appearance=False, world_seed=None):
+    """The index's "appearance": "per clip", "shared" or "one world"."""
+    return "one world" if world_seed is not None else "shared" if shared_appearance else "per clip"
 
 
 _source = None
@@ -79,14 +91,20 @@ def _render_one(job):
 
 def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.0, size=227,
                   variations=VARIATIONS_FILE, jobs=2, overwrite=False, progress=True,
-                  world=WORLD_FILE, urdf=URDF_FILE, scenes_file=SCENES_FILE, shared_appearance=False, append=False):
+                  world=WORLD_FILE, urdf=URDF_FILE, scenes_file=SCENES_FILE, shared_appearance=False, append=False,
+                  scene_group=None, world_seed=None):
     """Renders the corpus into `out`; returns the index (also written to out/index.json).
 
     append: add the clips to the stand-in corpus already in `out` (same frame size, rate,
     variations file and appearance mode; seeds that no clip there has). Its index then lists
-    both, with the hull of both seed ranges (what the disjointness checks compare: never less)."""
+    both, with the hull of both seed ranges (what the disjointness checks compare: never less).
+    scene_group: the scene-type group the scenes are (scene_selection), recorded as "scene_types"."""
     if clips_per_scene < 1 or size < 16 or not rate_hz > 0 or jobs < 1:
         raise ExportError("clips-per-scene >= 1, size >= 16, rate > 0 and jobs >= 1 are required")
+    if world_seed is not None and not 0 <= world_seed < 2 ** 32:
+        raise ExportError("--world-seed must be in 0..2^32-1, got %d" % world_seed)
+    if append and world_seed is not None:
+        raise ExportError("--append and --world-seed exclude each other")
     earlier = _corpus_to_extend(out, rate_hz, size, variations, shared_appearance) if append else None
     if not append and os.path.isdir(out) and os.listdir(out) and not overwrite:
         raise ExportError("%s is not empty; choose an empty folder or pass --overwrite (or --append)" % out)
@@ -103,7 +121,7 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
     settings = {"world": os.path.abspath(world), "urdf": os.path.abspath(urdf),
                 "scenes_file": os.path.abspath(scenes_file), "variations": os.path.abspath(variations),
                 "rate_hz": float(rate_hz), "width": int(size), "height": int(size), "out": os.path.abspath(out)}
-    plan = plan_clips(scenes, clips_per_scene, first_seed, shared_appearance)
+    plan = plan_clips(scenes, clips_per_scene, first_seed, shared_appearance, world_seed)
     last_seed = first_seed + len(plan) - 1
     if earlier is not None:
         low, high = earlier["seed_range"]
@@ -143,14 +161,20 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
         "height": int(size), "variations": _variations_record(variations),
         "variations_sha256": _variations_sha256(variations),  # the ranges' content: a file name alone can be edited
         "seed_range": [first_seed, last_seed], "scenes": scenes,
-        "appearance": "shared" if shared_appearance else "per clip",
+        "appearance": appearance_mode(shared_appearance, world_seed),
         "clips": [{k: c[k] for k in ("id", "scene", "seed", "appearance_seed", "path", "frames", "captions")}
                   for c in clips],
         "export": {"seconds": round(elapsed, 2), "frames": frames, "jobs": jobs,
                    "frames_per_second": round(frames / elapsed, 1) if elapsed > 0 else None,
                    "clips_with_script_errors": sum(1 for c in clips if c["errors"])},
     }
+    if scene_group is not None:
+        index["scene_types"] = dict(scene_group)
+    if world_seed is not None:
+        index["world_seed"] = int(world_seed)
     if earlier is not None:
+        if earlier.get("scene_types") != index.get("scene_types"):
+            index.pop("scene_types", None)  # a mixed corpus is no single group
         index["clips"] = earlier["clips"] + index["clips"]
         index["scenes"] = list(earlier["scenes"]) + [s for s in scenes if s not in earlier["scenes"]]
         index["seed_range"] = [min(earlier["seed_range"][0], first_seed), max(earlier["seed_range"][1], last_seed)]
@@ -162,6 +186,28 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
         json.dump(index, f, indent=1)
     os.replace(path + ".tmp", path)
     return index
+
+
+def scene_selection(text, scene_types_file=SCENE_TYPES_FILE):
+    """--scenes -> (scene names or None for all, the scene-type group's record or None).
+    "familiar" / "novel" name a group of the scene-type split; the record names the split file
+    and its sha256, so a corpus says which world it was drawn from."""
+    if text in ("familiar", "novel"):
+        try:
+            split = load_scene_types(scene_types_file)
+        except (OSError, ValueError) as e:
+            raise ExportError("--scenes %s: %s" % (text, e))
+        with open(scene_types_file, "rb") as f:
+            digest = hashlib.sha256(f.read()).hexdigest()
+        return list(split[text]), {"group": text, "file": _package_relative(scene_types_file), "sha256": digest}
+    if text == "all":
+        return None, None
+    return [s for s in text.split(",") if s], None
+
+
+def _package_relative(path):
+    path = os.path.abspath(path)
+    return os.path.relpath(path, PACKAGE_ROOT) if path.startswith(PACKAGE_ROOT + os.sep) else path
 
 
 def _corpus_to_extend(out, rate_hz, size, variations, shared_appearance):
@@ -199,7 +245,9 @@ def _variations_record(variations):
 def main(argv=None):
     """Renders the stand-in's captioned clip corpus (scripts/export_corpus)."""
     parser = argparse.ArgumentParser(prog="export_corpus", description=main.__doc__.split("\n")[0])
-    parser.add_argument("--scenes", default="all", help="comma-separated scene names, or all (default)")
+    parser.add_argument("--scenes", default="all",
+                        help="comma-separated scene names, all (default), or familiar / novel: a group of the "
+                             "scene-type split (config/scene_types.yaml)")
     parser.add_argument("--clips-per-scene", type=int, default=1)
     parser.add_argument("--first-seed", type=int, default=0,
                         help="seed of the first clip; clips get consecutive seeds (seed ranges: doc/evaluation.md, Splits)")
@@ -213,15 +261,18 @@ def main(argv=None):
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--append", action="store_true",
                         help="add these clips to the corpus in --out (same size, rate, variations, appearance; new seeds)")
+    parser.add_argument("--world-seed", type=int, default=None,
+                        help="every clip the look of this seed: one person, room and camera (a robot's own stream)")
     parser.add_argument("--shared-appearance", action="store_true",
                         help="clip k of every scene gets the look (person, objects, lighting, camera) of seed first-seed + k")
     args = parser.parse_args(argv)
-    scenes = None if args.scenes == "all" else [s for s in args.scenes.split(",") if s]
     try:
+        scenes, group = scene_selection(args.scenes)
         index = export_corpus(
             args.out, scenes, args.clips_per_scene, args.first_seed, args.rate, args.size, args.variations,
             args.jobs, args.overwrite, not args.no_progress, world=args.world,
-            shared_appearance=args.shared_appearance, append=args.append)
+            shared_appearance=args.shared_appearance, append=args.append, scene_group=group,
+            world_seed=args.world_seed)
     except ExportError as e:
         print("export_corpus: %s" % e, file=sys.stderr)
         return 2

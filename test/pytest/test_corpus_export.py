@@ -106,3 +106,36 @@ def test_append_adds_clips_with_new_seeds_and_refuses_a_mismatch(tmp_path):
             assert json.load(f) == both  # nothing changed
     with pytest.raises(corpus_export.ExportError, match="no readable corpus index"):
         corpus_export.export_corpus(str(tmp_path / "empty"), ["wave_hand"], progress=False, jobs=1, append=True)
+
+
+def test_scene_groups_select_the_split_s_types_and_are_recorded(tmp_path):
+    from bala.scenes import load_scene_types
+    split = load_scene_types()
+    for group in ("familiar", "novel"):
+        scenes, record = corpus_export.scene_selection(group)
+        assert scenes == split[group]
+        assert record["group"] == group and record["file"] == "config/scene_types.yaml" and len(record["sha256"]) == 64
+    assert corpus_export.scene_selection("all") == (None, None)
+    assert corpus_export.scene_selection("wipe_table,open_door") == (["wipe_table", "open_door"], None)
+    scenes, record = corpus_export.scene_selection("novel")
+    out = str(tmp_path / "novel")
+    index = corpus_export.export_corpus(out, scenes[:1], clips_per_scene=1, first_seed=300700, rate_hz=2.0, size=32,
+                                        jobs=1, progress=False, scene_group=record)
+    assert index["scene_types"] == record
+    assert corpus_export.main(["--scenes", "novel", "--clips-per-scene", "1", "--first-seed", "300800", "--rate", "1",
+                               "--size", "24", "--jobs", "1", "--no-progress", "--out", str(tmp_path / "cli")]) == 0
+    with open(str(tmp_path / "cli" / "index.json")) as f:
+        on_disk = json.load(f)
+    assert on_disk["scenes"] == split["novel"] and on_disk["scene_types"]["group"] == "novel"
+
+
+def test_one_world_gives_every_clip_the_look_of_the_world_seed(tmp_path):
+    out = str(tmp_path / "world")
+    index = corpus_export.export_corpus(out, ["take_phone", "wipe_table"], clips_per_scene=2, first_seed=300900,
+                                        rate_hz=2.0, size=32, jobs=1, progress=False, world_seed=300950)
+    assert index["appearance"] == "one world" and index["world_seed"] == 300950
+    assert [c["seed"] for c in index["clips"]] == [300900, 300901, 300902, 300903]
+    assert {c["appearance_seed"] for c in index["clips"]} == {300950}
+    with pytest.raises(corpus_export.ExportError, match="exclude"):
+        corpus_export.export_corpus(str(tmp_path / "both"), ["take_phone"], first_seed=300960, jobs=1, progress=False,
+                                    shared_appearance=True, world_seed=300960)

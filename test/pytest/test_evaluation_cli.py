@@ -117,3 +117,31 @@ def test_provenance_names_the_commit_and_the_files(tmp_path):
     assert provenance.variations_identity(str(path))["sha256"] != first["sha256"]
     assert provenance.variations_identity("") is None
     assert provenance.variations_identity("config/variations.yaml")["sha256"] is not None  # read from the package
+
+
+def write_corpus_index(folder, scene, seeds):
+    """A minimal bala-corpus/1 index (what open_worlds reads: clips, seeds, ids)."""
+    import os
+    os.makedirs(folder, exist_ok=True)
+    clips = [{"id": "%s-%06d" % (scene, s), "scene": scene, "seed": s, "path": "clips/%s-%06d" % (scene, s),
+              "frames": 10, "captions": ["a person"]} for s in seeds]
+    with open(os.path.join(folder, "index.json"), "w") as f:
+        json.dump({"format": "bala-corpus/1", "source": "standin", "rate_hz": 10.0, "width": 227, "height": 227,
+                   "seed_range": [min(seeds), max(seeds)], "scenes": [scene], "clips": clips}, f)
+    return folder
+
+
+def test_worlds_pair_the_corpora_and_span_their_seeds(tmp_path):
+    a_i = write_corpus_index(str(tmp_path / "i0"), "wipe_table", [400000, 400001])
+    a_t = write_corpus_index(str(tmp_path / "t0"), "wipe_table", [450000])
+    b_i = write_corpus_index(str(tmp_path / "i1"), "wipe_table", [401000, 401001])
+    b_t = write_corpus_index(str(tmp_path / "t1"), "wipe_table", [451000])
+    worlds, ranges = cli.open_worlds(",".join([a_i, b_i]), ",".join([a_t, b_t]), tuning=False)
+    assert [w["interactive"].root for w in worlds] == [a_i, b_i] and [w["test"].root for w in worlds] == [a_t, b_t]
+    assert ranges == {"interactive": [400000, 401001], "test": [450000, 451000]}
+    with pytest.raises(SystemExit, match="one folder per world"):
+        cli.open_worlds(",".join([a_i, b_i]), a_t, tuning=False)
+    with pytest.raises(SystemExit, match="share clip ids"):
+        cli.open_worlds(",".join([a_i, a_i]), ",".join([a_t, b_t]), tuning=False)
+    with pytest.raises(SystemExit, match="outside 200000-249999"):
+        cli.open_worlds(a_i, a_t, tuning=True)

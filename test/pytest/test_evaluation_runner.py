@@ -154,3 +154,52 @@ def test_parallel_bala_runs_give_the_same_figures(tmp_path):
         assert one[key] == two[key], key
     assert runs[0]["methods"]["dqn"] == runs[1]["methods"]["dqn"]
     assert len(runs[1]["_bala_runs"][0].confidence_trace) > 0  # the first run keeps its trace for the plots
+
+
+def test_scene_type_groups_are_reported_apart(tmp_path):
+    """With groups, every method reports acc_/cost_ of the novel and the familiar types, each
+    the mean over that group's scenes only, and BALA the novelty AUROC of each group's unseen
+    scenes; the table shows them."""
+    from bala.evaluation.runner import group_figures
+    groups = {"do_nothing": "familiar", "wipe_table": "familiar", "open_door": "novel", "take_phone": "novel"}
+    rows = [{"do_nothing": 1.0, "wipe_table": 0.5, "open_door": 0.0, "take_phone": 0.5}]
+    costs = [{"do_nothing": 2, "wipe_table": 4, "open_door": 6, "take_phone": 8}]
+    figures = group_figures(rows, costs, groups)
+    assert figures["acc_familiar"] == (0.75, 0.0) and figures["acc_novel"] == (0.25, 0.0)
+    assert figures["cost_familiar"] == (3.0, 0.0) and figures["cost_novel"] == (7.0, 0.0)
+    assert group_figures(rows, [4.0], groups)["cost_novel"] == (4.0, 0.0)
+    assert "acc_novel" not in group_figures([{"do_nothing": 1.0}], [1.0], groups)
+    interactive, test = synthetic_split()
+    results = evaluate(interactive, test, lambda: BalaLearner(None, str(tmp_path), {"cooldown": 1.0}, SYNTHETIC_WORDS),
+                       SCENES, orders=1, noise=(), params=ProtocolParams(stream="clips"), progress=lambda m: None,
+                       budget={"steps": 50}, methods=["bala", "cnn", "dqn"], groups=groups)
+    for method in ("bala", "cnn", "dqn"):
+        entry = results["methods"][method]
+        for key in ("acc_novel", "cost_novel", "acc_familiar", "cost_familiar"):
+            assert key in entry, (method, key)
+    bala = results["methods"]["bala"]
+    final = results["_bala_runs"][0].accuracy_rows[-1]
+    assert bala["acc_novel"][0] == pytest.approx(np.mean([final["open_door"], final["take_phone"]]))
+    assert 0.0 <= bala["novelty_auroc_novel"][0] <= 1.0 or np.isnan(bala["novelty_auroc_novel"][0])
+    assert "| Acc novel |" in markdown_table(json.loads(json.dumps({k: v for k, v in results.items()
+                                                                     if k != "_bala_runs"}, default=float)))
+
+
+def test_each_order_is_played_in_its_own_world(tmp_path):
+    """Lists of clip sets are worlds: order i is played in world i mod W and nowhere else."""
+    a_interactive, a_test = synthetic_split()
+    b_interactive = {s: [with_vectors(synthetic_clip(s, 201000 + i), k + 7) for i in range(5)]
+                     for k, s in enumerate(SCENES)}
+    b_test = {s: [with_vectors(synthetic_clip(s, 301000 + i), k + 7) for i in range(3)] for k, s in enumerate(SCENES)}
+
+    def run(interactive, test):
+        return evaluate(interactive, test, lambda: BalaLearner(None, str(tmp_path), {"cooldown": 1.0}, SYNTHETIC_WORDS),
+                        SCENES, orders=2, noise=(), params=ProtocolParams(stream="clips"), progress=lambda m: None,
+                        methods=["bala"])
+    mixed = run([a_interactive, b_interactive], [a_test, b_test])
+    only_a = run([a_interactive, a_interactive], [a_test, a_test])
+    only_b = run([b_interactive, b_interactive], [b_test, b_test])
+    per_order = [r["methods"]["bala"]["acc_per_order"] for r in (mixed, only_a, only_b)]
+    assert per_order[0] == [per_order[1][0], per_order[2][1]]
+    with pytest.raises(ValueError, match="one corpus per world"):
+        evaluate([a_interactive], [a_test, b_test], None, SCENES)

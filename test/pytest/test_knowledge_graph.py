@@ -331,3 +331,17 @@ def test_open_graph_seeds_new_and_recovered_databases(tmp_path):
     graph, notes = build.open_graph(str(tmp_path / "empty.db"))
     assert [level for level, _ in notes] == ["warn"] and len(graph) == 0
     graph.close()
+
+
+def test_the_graph_records_which_clips_made_its_cooccurrences(built_db):
+    """Provenance: the ids of the clips whose captions were counted (the shipped graph's test
+    reads them to prove that no novel scene type took part)."""
+    import json
+    graph_store = GraphStore(built_db[0])
+    try:
+        meta = graph_store.meta()
+    finally:
+        graph_store.close()
+    ids = json.loads(meta["clip_ids"])
+    assert len(ids) == int(meta["clips"]) == 12
+    assert ids == sorted(ids) and ids == sorted(c for c, _ in build.read_clips(FIXTURES))

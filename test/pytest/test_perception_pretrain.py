@@ -250,3 +250,40 @@ def test_top1_by_scene_counts_each_scene_and_its_most_named_word():
     result = pretrain.top1_by_scene(confidences, positives, ["a", "a", "a", "b", "b", "c"], words)
     assert result == {"a": {"top1": pytest.approx(2 / 3, abs=1e-4), "samples": 3, "most_named": "cut"},
                       "b": {"top1": 0.0, "samples": 2, "most_named": "wipe"}}
+
+
+def test_a_novel_scene_type_in_the_pretraining_corpus_is_refused(corpora, tmp_path):
+    """Pretraining sees the familiar world only: a corpus with a clip of a novel type of the
+    scene-type split is refused, naming the clip."""
+    other = str(tmp_path / "train")
+    shutil.copytree(corpora[0], other)
+    with open(os.path.join(other, "index.json")) as stream:
+        index = json.load(stream)
+    index["clips"][0]["scene"] = "open_door"  # a novel type of config/scene_types.yaml
+    with open(os.path.join(other, "index.json"), "w") as stream:
+        json.dump(index, stream)
+    with pytest.raises(pretrain.PretrainError, match="1 clips of novel scene types .e.g. %s" % index["clips"][0]["id"]):
+        pretrain.Pretrainer(tiny_config((other, corpora[1]), str(tmp_path)))
+
+
+def test_the_manifest_and_vocabularies_record_the_split_and_the_clips(trained):
+    _, _, manifest = trained
+    assert manifest["scene_types"]["novel"] and manifest["scene_types"]["familiar"]
+    ids = manifest["data"]["pretraining"]["clip_ids"]
+    assert len(ids) == manifest["data"]["pretraining"]["clips"]
+    models = model_files.ModelSet(os.path.dirname(trained[1]))
+    assert sorted(models.verbs.source_clips) == sorted(ids) == sorted(models.nouns.source_clips)
+
+
+def test_object_noun_metrics_score_the_handled_object_against_the_most_frequent_one():
+    words = ["door", "cup", "phone", "table"]
+    # four frames: two of drink_from_cup (cup in view), two of take_phone (phone in view); the door always in view
+    positives = torch.tensor([[1, 1, 0, 1], [1, 1, 0, 1], [1, 0, 1, 1], [1, 0, 1, 1]], dtype=torch.bool)
+    scenes = ["drink_from_cup", "drink_from_cup", "take_phone", "take_phone"]
+    right = torch.tensor([[9, 2, 1, 0], [9, 2, 1, 0], [9, 1, 2, 0], [9, 1, 2, 0]], dtype=torch.float)
+    result = pretrain.object_noun_metrics(right, positives, words, scenes)
+    assert result["noun_object_words"] == ["cup", "phone"]
+    assert result["noun_object_top1"] == 1.0 and result["noun_object_top1_majority_baseline"] == 0.5
+    wrong = torch.tensor([[9, 1, 2, 0]] * 4, dtype=torch.float)  # always "phone"
+    assert pretrain.object_noun_metrics(wrong, positives, words, scenes)["noun_object_top1"] == 0.5
+    assert pretrain.object_noun_metrics(right, positives, words, ["walk_across"] * 4) == {}

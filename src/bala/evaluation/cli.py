@@ -14,6 +14,7 @@ import time
 
 from bala.evaluation.runner import METHODS, evaluate, write_outputs
 from bala.evaluation.protocol import ProtocolParams
+from bala.scenes import SCENE_TYPES_FILE
 
 PAPER_SCENES = ["do_nothing", "wipe_table", "open_door", "take_phone"]
 # Seed ranges of the stand-in's clips, one per use, disjoint (doc/evaluation.md, "Splits").
@@ -33,9 +34,12 @@ def parse_args(argv):
     p.add_argument("--models", default="models", help="model set (manifest.json, cnn.pt, ...)")
     p.add_argument("--graph", default="", help="pretrained knowledge graph (default <models>/knowledge.db)")
     p.add_argument("--interactive", required=True,
-                   help="corpus of interactive-learning clips (seeds 400000-449999; with --tuning 200000-249999)")
-    p.add_argument("--test", required=True, help="corpus of test clips (seeds 450000-499999; with --tuning 250000-299999)")
-    p.add_argument("--scenes", default="paper4", help="paper4 (the paper's four), all, or a comma-separated list")
+                   help="corpus of interactive-learning clips (seeds 400000-449999; with --tuning 200000-249999); "
+                        "comma-separated: one per world (order i in world i mod W)")
+    p.add_argument("--test", required=True, help="corpus of test clips (seeds 450000-499999; with --tuning 250000-299999); "
+                                                 "comma-separated: one per world, paired with --interactive")
+    p.add_argument("--scenes", default="paper4", help="paper4 (the paper's four), all, familiar or novel (a group of config/scene_types.yaml), "
+                        "or a comma-separated list")
     p.add_argument("--orders", type=int, default=5, help="cross-validation scene orders (default 5)")
     p.add_argument("--methods", default=",".join(METHODS), help="comma-separated subset of %s" % ", ".join(METHODS))
     p.add_argument("--noise", default="0.05,0.10", help="wrong-answer rates for the robustness runs")
@@ -47,6 +51,10 @@ def parse_args(argv):
     p.add_argument("--suffix", default=None,
                    help="output names eval<SUFFIX>.json, table<SUFFIX>.md, *<SUFFIX>.png (default: '' for paper4, "
                         "'_full' for all, '_<N>' for N other scenes)")
+    p.add_argument("--shift-interactive", default="",
+                   help="BALA also runs on these corpora (one per world, comma-separated), rendered under wider "
+                        "variation ranges than training; its figures go to methods.bala.shift.<variations file>")
+    p.add_argument("--shift-test", default="", help="the test corpora paired with --shift-interactive")
     p.add_argument("--tuning", action="store_true",
                    help="a tuning run: both corpora from the tuning seed ranges (interactive 200000-249999, test "
                         "250000-299999); only a tuning run may change settings")
@@ -104,6 +112,46 @@ def check_seeds(name, corpus):
                              name.replace("_", " "), corpus.root, lo, hi, bad[0],
                              ", in the retired range %d-%d" % RETIRED_SEEDS if retired else ""))
     return [min(seeds), max(seeds)] if seeds else None
+
+
+def open_worlds(interactive, test, tuning):
+    """Comma-separated corpus folders, paired in order, one pair per world -> ([{"interactive":
+    Corpus, "test": Corpus}], {role: [lowest, highest seed]}); checks every corpus's seed range
+    for its role and that no two corpora share a clip id."""
+    from bala.perception.corpus import Corpus
+    folders = {"interactive": [f for f in interactive.split(",") if f], "test": [f for f in test.split(",") if f]}
+    if len(folders["interactive"]) != len(folders["test"]) or not folders["test"]:
+        raise SystemExit("evaluate: the interactive and test corpora need one folder per world each "
+                         "(comma-separated), got %d and %d" % (len(folders["interactive"]), len(folders["test"])))
+    worlds = [{"interactive": Corpus(i), "test": Corpus(t)} for i, t in zip(folders["interactive"], folders["test"])]
+    seed_ranges = {}
+    for pair in worlds:
+        for name, corpus in pair.items():
+            role = "tuning_" + name if tuning else name
+            low_high = check_seeds(role, corpus)
+            known = seed_ranges.get(role)
+            seed_ranges[role] = low_high if known is None else [min(known[0], low_high[0]), max(known[1], low_high[1])]
+    clips = [c for pair in worlds for corpus in pair.values() for c in corpus.clips]
+    if len({c.id for c in clips}) != len(clips):
+        raise SystemExit("evaluate: the worlds' corpora share clip ids; each world needs seeds of its own")
+    return worlds, seed_ranges
+
+
+def world_features(worlds, scenes, names, extractor, args, tqdm):
+    """{"interactive": [world's {name: [clip features]}], "test": [...]}: the perception outputs
+    of each world's clips of `scenes` (seed order; --interactive-clips / --test-clips per scene)."""
+    clips = {"interactive": [], "test": []}
+    for w, pair in enumerate(worlds):
+        for name, corpus in pair.items():
+            limit = args.interactive_clips if name == "interactive" else args.test_clips
+            chosen = []
+            for scene in scenes:
+                of_scene = sorted((c for c in corpus.clips if c.scene == scene), key=lambda c: c.seed)
+                chosen += of_scene[:limit] if limit else of_scene
+            label = "perception (%s clips%s)" % (name, ", world %d/%d" % (w + 1, len(worlds)) if len(worlds) > 1 else "")
+            features = [extractor.clip(corpus, c) for c in tqdm(chosen, desc=label)]
+            clips[name].append(renamed({s: [f for f in features if f["scene"] == s] for s in scenes}, names))
+    return clips
 
 
 def opaque_names(scenes):
@@ -189,7 +237,6 @@ def main(argv=None):
     from bala.perception.lstm import SettleRestart
     from bala.evaluation.learner import BalaLearner
     from bala.knowledge.scene_words import SceneWordsParams
-    from bala.perception.corpus import Corpus
     from bala.perception.model_files import ModelSet
     from bala.perception.runtime import set_threads
 
@@ -209,35 +256,36 @@ def main(argv=None):
         if args.budget_steps < 1:
             raise SystemExit("evaluate: --budget-steps must be at least 1")
         budget["steps"] = max(args.budget_steps, budget.get("steps", 0))
-    corpora = {"interactive": Corpus(args.interactive), "test": Corpus(args.test)}
+    worlds, seed_ranges = open_worlds(args.interactive, args.test, args.tuning)
+    corpora = worlds[0]
     roles = {name: ("tuning_" + name if args.tuning else name) for name in corpora}
-    seed_ranges = {roles[name]: check_seeds(roles[name], corpus) for name, corpus in corpora.items()}
     seed_ranges["pretraining"] = models.manifest.get("data", {}).get("seed_ranges", {}).get("pretraining")
-    available = sorted(set(c.scene for c in corpora["test"].clips) & set(c.scene for c in corpora["interactive"].clips))
+    available = sorted(set.intersection(*[set(c.scene for c in corpus.clips) for pair in worlds
+                                          for corpus in pair.values()]))
+    from bala.scenes import load_scene_types
+    scene_types = load_scene_types()
     if args.scenes == "paper4":
         scenes = PAPER_SCENES
     elif args.scenes == "all":
         scenes = available
+    elif args.scenes in ("familiar", "novel"):
+        scenes = list(scene_types[args.scenes])
     else:
         scenes = [s.strip() for s in args.scenes.split(",") if s.strip()]
     missing = [s for s in scenes if s not in available]
     if missing:
         raise SystemExit("evaluate: scenes %s have no clips in both corpora" % ", ".join(missing))
     suffix = args.suffix if args.suffix is not None else \
-        "" if args.scenes == "paper4" else "_full" if args.scenes == "all" else "_%d" % len(scenes)
+        "" if args.scenes == "paper4" else "_full" if args.scenes == "all" else \
+        "_" + args.scenes if args.scenes in ("familiar", "novel") else "_%d" % len(scenes)
 
     extractor = FeatureExtractor(models, top_k=args.top_k, cache_dir=args.cache)
-    clips = {}
-    for name, corpus in corpora.items():
-        limit = args.interactive_clips if name == "interactive" else args.test_clips
-        chosen = []
-        for scene in scenes:
-            of_scene = sorted((c for c in corpus.clips if c.scene == scene), key=lambda c: c.seed)
-            chosen += of_scene[:limit] if limit else of_scene
-        features = [extractor.clip(corpus, c) for c in tqdm(chosen, desc="perception (%s clips)" % name)]
-        clips[name] = {s: [f for f in features if f["scene"] == s] for s in scenes}
     names = opaque_names(scenes) if args.names == "opaque" else {s: s for s in scenes}
-    clips = {name: renamed(by_scene, names) for name, by_scene in clips.items()}
+    clips = world_features(worlds, scenes, names, extractor, args, tqdm)
+    shift = None
+    if args.shift_interactive or args.shift_test:
+        shift_worlds, _ = open_worlds(args.shift_interactive, args.shift_test, args.tuning)
+        shift = {"worlds": shift_worlds, "clips": world_features(shift_worlds, scenes, names, extractor, args, tqdm)}
 
     # A folder of this run's own: the learner's copy of the knowledge graph changes as it learns, and
     # two evaluations sharing one copy (run side by side on one cache) would learn into each other's.
@@ -254,11 +302,33 @@ def main(argv=None):
     def make_learner():  # a folder per process: parallel runs never share the graph's copy
         return BalaLearner(graph, os.path.join(workdir, str(os.getpid())), q_settings, SceneWordsParams(**words_settings))
 
-    results = evaluate(clips["interactive"], clips["test"], make_learner, [names[s] for s in scenes],
+    one = len(worlds) == 1
+    groups = {names[s]: ("novel" if s in scene_types["novel"] else "familiar") for s in scenes}
+    results = evaluate(clips["interactive"][0] if one else clips["interactive"],
+                       clips["test"][0] if one else clips["test"], make_learner, [names[s] for s in scenes],
                        orders=args.orders, methods=[m for m in args.methods.split(",") if m], noise=noise,
                        params=params, seed=args.seed, progress=lambda m: bar.set_description_str(m),
                        make_verbs=lambda: ContinuousVerbs(models, extractor.top_k, extractor.ranking, settle()),
-                       budget=budget, budget_checkpoints=sweep, workers=max(1, args.jobs))
+                       budget=budget, budget_checkpoints=sweep, workers=max(1, args.jobs),
+                       groups=groups)
+    if shift is not None:  # BALA again, the same settings, on corpora rendered under other variation ranges
+        shifted = evaluate(shift["clips"]["interactive"], shift["clips"]["test"], make_learner, [names[s] for s in scenes],
+                           orders=args.orders, methods=["bala"], noise=(), params=params, seed=args.seed,
+                           progress=lambda m: bar.set_description_str("shifted " + m),
+                           make_verbs=lambda: ContinuousVerbs(models, extractor.top_k, extractor.ranking, settle()),
+                           workers=max(1, args.jobs), groups=groups)
+        shifted.pop("_bala_runs", None)
+        entry = shifted["methods"]["bala"]
+        n = len(scenes)
+        test_corpus = shift["worlds"][0]["test"]
+        name = os.path.splitext(os.path.basename(test_corpus.index.get("variations") or "unknown"))[0]
+        results["methods"]["bala"]["shift"] = {name: dict(
+            {key: entry[key] for key in ("acc%d" % n, "cost%d" % n, "questions%d" % n, "forgetting", "novelty_auroc",
+                                         "acc_novel", "cost_novel", "acc_familiar", "cost_familiar",
+                                         "novelty_auroc_novel") if key in entry},
+            variations=provenance.variations_identity(test_corpus.index.get("variations")),
+            corpora={role: [provenance.corpus_identity(pair[role]) for pair in shift["worlds"]]
+                     for role in ("interactive", "test")})}
     bar.close()
     shutil.rmtree(workdir, ignore_errors=True)
     truth_of = {opaque: scene for scene, opaque in names.items()}
@@ -275,9 +345,19 @@ def main(argv=None):
                     models={part: models.id(part) for part in ("cnn", "lstm", "nouns", "verbs")},
                     graph={"file": graph, "sha256": provenance.file_sha256(graph)},
                     settings=effective_settings(q_settings, words_settings, args, params, budget),
-                    corpora={name: dict(provenance.corpus_identity(c), role=roles[name]) for name, c in corpora.items()},
+                    corpora={name: dict(provenance.corpus_identity(c), role=roles[name]) for name, c in corpora.items()}
+                    if one else {name: [dict(provenance.corpus_identity(pair[name]), role=roles[name], world=w)
+                                        for w, pair in enumerate(worlds)] for name in corpora},
+                    worlds=len(worlds), appearance=sorted({c.index.get("appearance", "per clip")
+                                                           for pair in worlds for c in pair.values()}),
                     variations=provenance.variations_identity(variations), seed_ranges=seed_ranges,
-                    names_map=names, command="evaluate " + " ".join(argv))
+                    names_map=names,
+                    scene_types={"familiar": [s for s in scenes if s in scene_types["familiar"]],
+                                 "novel": [s for s in scenes if s in scene_types["novel"]],
+                                 "file": "config/scene_types.yaml",
+                                 "sha256": provenance.file_sha256(SCENE_TYPES_FILE),
+                                 "models_pretrained_on": models.manifest.get("scene_types", {}).get("familiar")},
+                    command="evaluate " + " ".join(argv))
     results["protocol"] = protocol
     results["wall_seconds_total"] = time.time() - started
     sweeps = {m: e.pop("budget_sweep") for m, e in results["methods"].items() if "budget_sweep" in e}

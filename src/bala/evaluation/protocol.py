@@ -70,6 +70,7 @@ class RunResult:
     final_decisions: list          # (truth, decision) of the last test pass
     novelty_positive_all_frames: list = field(default_factory=list)  # with the frames without evidence
     novelty_negative_all_frames: list = field(default_factory=list)
+    novelty_positive_by_scene: dict = field(default_factory=dict)  # {unseen scene: its test frames' novelty (all frames)}
 
 
 class NoveltyTrace(list):
@@ -204,6 +205,7 @@ def run_protocol(player, order, interactive, test, params, trace=None, test_ever
     (the accuracy matrix then has that row only; novelty positives are not measured)."""
     rng = random.Random(params.seed)
     steps, rows, positives, negatives, positives_all, negatives_all = [], [], [], [], [], []
+    positives_by_scene = {}
     cursor = {s: 0 for s in order}
     final = []
 
@@ -260,5 +262,6 @@ def run_protocol(player, order, interactive, test, params, trace=None, test_ever
                 _, _, novelty = player.play(clip, learning=False)
                 positives.extend(novelty)
                 positives_all.extend(getattr(novelty, "all_frames", novelty))
+                positives_by_scene.setdefault(order[k + 1], []).extend(getattr(novelty, "all_frames", novelty))
     return RunResult(list(order), steps, rows, positives, negatives, trace if trace is not None else [], final,
-                     positives_all, negatives_all)
+                     positives_all, negatives_all, positives_by_scene)

@@ -249,7 +249,43 @@ class single_thread:
         torch.set_num_threads(self.before)
 
 
-def _bala_entry(n, runs, noisy):
+GROUPS = ("familiar", "novel")  # the scene-type groups of config/scene_types.yaml
+
+
+def group_figures(rows, costs, groups):
+    """Per scene-type group: {"acc_<g>": mean final accuracy over its scenes, "cost_<g>": mean
+    cost of teaching them}, one value per run. rows: the runs' final {scene: accuracy}; costs:
+    the runs' {scene: human acts} (or one number per run, the same for every scene); groups:
+    {scene: "familiar" | "novel"}. A group without scenes in the run is left out."""
+    figures = {}
+    for group in GROUPS:
+        members = [s for s, g in groups.items() if g == group]
+        accs = [np.mean([row[s] for s in members if s in row]) for row in rows if any(s in row for s in members)]
+        if not accs:
+            continue
+        figures["acc_%s" % group] = m.mean_std(accs)
+        figures["cost_%s" % group] = m.mean_std(
+            [c if not isinstance(c, dict) else np.mean([c[s] for s in members if s in c]) for c in costs])
+    return figures
+
+
+def novelty_by_group(runs, groups):
+    """Novelty AUROC (every frame) of each group's not-yet-taught scenes against the learned
+    scenes' frames: {"novelty_auroc_<g>": (mean, std) over the runs}."""
+    figures = {}
+    for group in GROUPS:
+        values = []
+        for run in runs:
+            positives = [v for s, frames in run.novelty_positive_by_scene.items() if groups.get(s) == group
+                         for v in frames]
+            if positives:
+                values.append(m.auroc(positives, run.novelty_negative_all_frames))
+        if values:
+            figures["novelty_auroc_%s" % group] = m.mean_std(values)
+    return figures
+
+
+def _bala_entry(n, runs, noisy, groups=None):
     acc, cost, questions, forget, stable = [], [], [], [], []
     aurocs, fprs, aurocs_evidence, fprs_evidence = [], [], [], []
     for run in runs:
@@ -271,6 +307,10 @@ def _bala_entry(n, runs, noisy):
              "stable_fraction": m.mean_std(stable)}
     for rate, accs in noisy.items():
         entry["acc%d_noise%02d" % (n, round(rate * 100))] = m.mean_std(accs)
+    if groups:
+        entry.update(group_figures([run.accuracy_rows[-1] for run in runs],
+                                   [{s.scene: s.acts for s in run.steps} for run in runs], groups))
+        entry.update(novelty_by_group(runs, groups))
     first = runs[0]
     entry["curve"] = {"scenes": list(range(1, n + 1)), "acts": [s.acts for s in first.steps],
                       "accuracy": [float(np.mean(list(r.values()))) for r in first.accuracy_rows]}
@@ -281,14 +321,25 @@ def _bala_entry(n, runs, noisy):
 
 def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS, noise=(0.05, 0.10),
              params=None, seed=0, progress=print, make_verbs=None, clips_per_scene=CLIPS_PER_SCENE, budget=None,
-             budget_checkpoints=(), workers=1):
-    """interactive / test: {scene: [clip features]}; make_verbs(): a fresh features.ContinuousVerbs,
+             budget_checkpoints=(), workers=1, groups=None):
+    """interactive / test: {scene: [clip features]}, or lists of them, one per world (order i is
+    played in world i mod W: one person, room and camera per stream); make_verbs(): a fresh features.ContinuousVerbs,
     required for the "continuous" stream (every method that uses the LSTM then reads one stream's
     verb vectors). budget: overrides of baselines.TRAINING_BUDGET; budget_checkpoints: step counts
     at which the supervised baselines are also tested (the tuning split's budget sweep);
-    workers: processes for BALA's protocol runs and the DQN's orders (the same figures with any count).
+    workers: processes for BALA's protocol runs and the DQN's orders (the same figures with any count);
+    groups: {scene: "familiar" | "novel"}, to report each scene-type group apart (group_figures).
     Returns the results dict (eval.json)."""
     params = params or ProtocolParams()
+    # One world per stream: interactive / test may be lists, world w's clips (its own person, room
+    # and camera); order i is played in world i mod W, its clips only.
+    worlds = list(zip(interactive, test)) if isinstance(interactive, (list, tuple)) else [(interactive, test)]
+    if isinstance(interactive, (list, tuple)) and (not worlds or len(interactive) != len(test)):
+        raise ValueError("interactive and test need one corpus per world each, got %d and %d"
+                         % (len(interactive), len(test)))
+
+    def world(i):
+        return worlds[i % len(worlds)]
     if params.stream == "continuous" and make_verbs is None:
         raise ValueError("the continuous stream needs make_verbs (the LSTM that runs over it)")
     stream_verbs = make_verbs if params.stream == "continuous" else None
@@ -299,23 +350,24 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
     results["scene_orders"] = orders_list
     bala_runs = []
     if "bala" in methods:
-        def bala_run(order, fields, keep_trace):
-            run = run_order(make_learner, order, interactive, test, ProtocolParams(**fields), make_verbs)
+        def bala_run(i, order, fields, keep_trace):
+            run = run_order(make_learner, order, *world(i), ProtocolParams(**fields), make_verbs)
             if not keep_trace:
                 run.confidence_trace = []  # only the first run's is drawn
             return run
         jobs = [("bala: order %d/%d" % (i + 1, orders),
-                 functools.partial(bala_run, order, {**vars(params), "seed": seed + i}, i == 0))
+                 functools.partial(bala_run, i, order, {**vars(params), "seed": seed + i}, i == 0))
                 for i, order in enumerate(orders_list)]
         for rate in noise:
             jobs += [("bala: %d%% wrong answers, order %d/%d" % (round(rate * 100), i + 1, orders),
-                      functools.partial(bala_run, order, {**vars(params), "seed": seed + i, "error_rate": rate}, False))
+                      functools.partial(bala_run, i, order, {**vars(params), "seed": seed + i, "error_rate": rate},
+                                        False))
                      for i, order in enumerate(orders_list)]
         runs = run_jobs(jobs, workers, progress)
         bala_runs = runs[:orders]
         noisy = {rate: [np.mean(list(run.accuracy_rows[-1].values()))
                         for run in runs[orders * (1 + r):orders * (2 + r)]] for r, rate in enumerate(noise)}
-        entry = _bala_entry(n, bala_runs, noisy)
+        entry = _bala_entry(n, bala_runs, noisy, groups)
         results["methods"]["bala"] = entry
         results["curves"]["bala"] = [[entry["cost%d" % n][0], entry["acc%d" % n][0]]]
     train_streams = {}
@@ -324,30 +376,35 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
         """Order i's interactive clips as one stream (the supervised baselines' labelled clips and the
         DQN's normaliser read it), computed once."""
         if i not in train_streams:
-            train_streams[i] = stream_rows([c for s in order for c in interactive[s]], stream_verbs, seed + i)
+            train_streams[i] = stream_rows([c for s in order for c in world(i)[0][s]], stream_verbs, seed + i)
         return train_streams[i]
 
     supervised = [kind for kind in SUPERVISED if kind in methods]
-    available = min(len(interactive[s]) for s in scenes)
+    available = min(len(w[0][s]) for w in worlds for s in scenes)
     ks = [k for k in clips_per_scene if k <= available]
     if supervised and ks:
         per = {kind: {k: [] for k in ks} for kind in supervised}
+        final_rows = {kind: [] for kind in supervised}  # at the largest k
         sweeps = {kind: {k: [] for k in ks} for kind in supervised}
         for i, order in enumerate(orders_list):
             progress("supervised baselines: order %d/%d" % (i + 1, orders))
             train_rows = train_rows_of(i, order)
-            test_rows = stream_rows([c for s in order for c in test[s]], stream_verbs, seed + 1000 + i)
+            test_rows = stream_rows([c for s in order for c in world(i)[1][s]], stream_verbs, seed + 1000 + i)
             for kind in supervised:
                 for k in ks:
-                    run = run_supervised(kind, order, interactive, test, params, seed + i, k, train_rows, test_rows,
+                    run = run_supervised(kind, order, *world(i), params, seed + i, k, train_rows, test_rows,
                                          budget, budget_checkpoints)
                     per[kind][k].append(run["accuracy"])
+                    if k == ks[-1]:
+                        final_rows[kind].append(run["row"])
                     sweeps[kind][k].append(run.get("by_steps", {}))
         for kind in supervised:
             top = ks[-1]
             entry = {"acc%d" % n: m.mean_std(per[kind][top]), "cost%d" % n: (float(top), 0.0),
                      "clips_per_scene": {str(k): {"acc%d" % n: m.mean_std(per[kind][k]), "cost%d" % n: float(k)}
                                          for k in ks}}
+            if groups:
+                entry.update(group_figures(final_rows[kind], [float(top)] * len(final_rows[kind]), groups))
             if budget_checkpoints:
                 entry["budget_sweep"] = {str(k): {str(steps): m.mean_std([sweep[steps] for sweep in sweeps[kind][k]])
                                                   for steps in budget_checkpoints} for k in ks}
@@ -356,7 +413,7 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
     if "dqn" in methods:
         def dqn_run(i, order):
             with single_thread():  # the same figures in a worker and here
-                return run_dqn(order, interactive, test, params, seed + i, make_verbs=stream_verbs,
+                return run_dqn(order, *world(i), params, seed + i, make_verbs=stream_verbs,
                                normalizer_rows=train_rows_of(i, order))
         acc, cost, forget = [], [], []
         dqn_runs = run_jobs([("dqn: order %d/%d" % (i + 1, orders), functools.partial(dqn_run, i, order))
@@ -367,6 +424,9 @@ def evaluate(interactive, test, make_learner, scenes, orders=5, methods=METHODS,
             forget.append(m.forgetting(m.accuracy_matrix(run["rows"])[1]))
         results["methods"]["dqn"] = {"acc%d" % n: m.mean_std(acc), "cost%d" % n: m.mean_std(cost),
                                      "forgetting": m.mean_std(forget)}
+        if groups:
+            results["methods"]["dqn"].update(group_figures([run["rows"][-1] for run in dqn_runs],
+                                                           [run["costs"] for run in dqn_runs], groups))
         results["curves"]["dqn"] = [[m.mean_std(cost)[0], m.mean_std(acc)[0]]]
     results["comparison"] = compare_at_bala_cost(n, results)
     results["wall_seconds"] = time.time() - started
@@ -401,6 +461,10 @@ TARGETS = {4: [("acc4", ">=", 0.97), ("cost4", "<=", 4), ("forgetting", "<=", 0.
                 ("novelty_auroc", ">=", 0.90)]}
 
 
+# On the novel scene types (issue "learning procedures the robot has never seen").
+GROUP_TARGETS = [("acc_novel", ">=", 0.90), ("cost_novel", "<=", 4), ("novelty_auroc_novel", ">=", 0.90)]
+
+
 def _met(value, comparison, target):
     return value >= target if comparison == ">=" else value <= target
 
@@ -413,7 +477,7 @@ def target_checks(n, results):
     if not bala:
         return []
     checks = []
-    for key, comparison, target in TARGETS.get(n, []):
+    for key, comparison, target in TARGETS.get(n, []) + GROUP_TARGETS:
         if key in bala:
             checks.append(("%s %s %g" % (key, comparison, target), bala[key][0], target,
                            _met(bala[key][0], comparison, target)))
@@ -454,6 +518,21 @@ def markdown_table(results):
         label = _name(method) + (" (%d clips per scene)" % int(cost[0]) if method in SUPERVISED else "")
         lines.append("| %s | %.4f ± %.4f | %.1f ± %.1f | %s | %s |" % (label, acc[0], acc[1], cost[0], cost[1],
                                                                        paper_acc, paper_cost))
+    grouped = [m_ for m_ in METHODS if "acc_novel" in results["methods"].get(m_, {})
+               or "acc_familiar" in results["methods"].get(m_, {})]
+    if grouped:
+        types = protocol.get("scene_types", {})
+        lines += ["", "By scene type (config/scene_types.yaml; the models are pretrained on the familiar types only): "
+                  "novel %s; familiar %s." % (", ".join(types.get("novel", [])) or "none",
+                                              ", ".join(types.get("familiar", [])) or "none"), "",
+                  "| method | Acc novel | Cost novel | Acc familiar | Cost familiar |", "|---|---|---|---|---|"]
+        for method in grouped:
+            entry = results["methods"][method]
+            cells = []
+            for group in GROUPS:
+                acc, cost = entry.get("acc_%s" % group), entry.get("cost_%s" % group)
+                cells += ["%.4f ± %.4f" % tuple(acc) if acc else "-", "%.1f ± %.1f" % tuple(cost) if cost else "-"]
+            lines.append("| %s | %s |" % (_name(method), " | ".join(cells)))
     ks = sorted({int(k) for method in SUPERVISED for k in results["methods"].get(method, {}).get("clips_per_scene", {})})
     if ks:
         lines += ["", "Label efficiency: accuracy of the supervised baselines on k labelled clips per scene.", "",
@@ -478,7 +557,8 @@ def markdown_table(results):
     if bala:
         lines += ["", "| BALA, more than the paper measured | value |", "|---|---|"]
         for key in ("questions%d" % n, "forgetting", "novelty_auroc", "novelty_fpr95", "novelty_auroc_with_evidence",
-                    "novelty_fpr95_with_evidence", "stable_fraction") + tuple(k for k in sorted(bala) if "_noise" in k):
+                    "novelty_fpr95_with_evidence", "stable_fraction", "novelty_auroc_novel", "novelty_auroc_familiar") \
+                + tuple(k for k in sorted(bala) if "_noise" in k):
             if key in bala:
                 lines.append("| %s | %.4f ± %.4f |" % (key, bala[key][0], bala[key][1]))
     checks = target_checks(n, results)

@@ -128,12 +128,13 @@ class Counts:
         self.word = collections.Counter()         # (kind, lemma) -> sum_k x_wk
         self.pair = collections.Counter()         # ((kind, lemma), (kind, lemma)) sorted -> sum_k x_a x_b
         self.pair_clips = collections.Counter()   # same keys -> clips with both
+        self.clip_ids = []                        # the clips counted (provenance)
 
 
 def count_clips(clips, caption_words=None):
     caption_words = caption_words or _cached_caption_words()
     counts = Counts()
-    for _, captions in clips:
+    for clip_id, captions in clips:
         presence = collections.Counter()
         for caption in captions:
             nouns, verbs = caption_words(caption)
@@ -141,6 +142,7 @@ def count_clips(clips, caption_words=None):
         if not presence:
             continue
         counts.clips += 1
+        counts.clip_ids.append(str(clip_id))
         counts.captions += len(captions)
         x = {w: c / len(captions) for w, c in presence.items()}
         counts.word.update(x)
@@ -316,6 +318,7 @@ def build_graph(graph_store, clips, params=None, source="", caption_words=None, 
         graph_store.set_meta(con, {
             "built_from": source, "built_at": time.strftime("%Y-%m-%dT%H:%M:%S"),
             "clips": str(counts.clips), "captions": str(counts.captions),
+            "clip_ids": json.dumps(sorted(counts.clip_ids)),  # which clips' captions made the co-occurrences
             "build_params": json.dumps(params.as_dict(), sort_keys=True)})
     kinds = collections.Counter(k for k, _ in counts.word)
     return {"clips": counts.clips, "captions": counts.captions, "nouns": kinds[NOUN], "verbs": kinds[VERB],

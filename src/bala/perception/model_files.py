@@ -191,8 +191,14 @@ def load_vocabulary_file(path, kind, dim):
             raise ModelFileError(path, "mismatched: directions must be a [words, M, %d] tensor with M >= 1" % dim)
         expected["directions"] = (len(words), per_word, dim)
     tensors = _check_state(path, {k: data.get(k) for k in expected}, expected)
-    return Vocabulary(kind, words, tensors["prototypes"], tensors["center"], tensors["calibration"],
-                      data.get("clip_counts"), tensors.get("directions"), _neighbour_vote(path, data, len(words), dim))
+    vocabulary = Vocabulary(kind, words, tensors["prototypes"], tensors["center"], tensors["calibration"],
+                            data.get("clip_counts"), tensors.get("directions"),
+                            _neighbour_vote(path, data, len(words), dim))
+    sources = data.get("source_clips")
+    if sources is not None and not (isinstance(sources, list) and all(isinstance(c, str) for c in sources)):
+        raise ModelFileError(path, "corrupt: source_clips must be a list of clip ids")
+    vocabulary.source_clips = sources
+    return vocabulary
 
 
 def _neighbour_vote(path, data, words, dim):

@@ -44,6 +44,7 @@ from bala.perception import model_files
 from bala.perception.corpus import Corpus, CorpusError
 from bala.perception.runtime import set_threads
 from bala.perception.vocabulary import build_vocabulary
+from bala.scenes import SCENE_TYPES_FILE, load_scene_types
 
 try:
     from tqdm import tqdm
@@ -139,6 +140,9 @@ class PretrainConfig:
     min_word_clips: int = 2  # a caption word needs this many clips to become a class / vocabulary word
     vocab_frame_stride: int = 2  # noun prototypes from every n-th frame
     store_dtype: str = "float32"
+    # The split of the scene types (config/scene_types.yaml): no clip of a novel type may train
+    # anything (the CNN, the LSTM, the vocabularies); held-out clips of every type are scored.
+    scene_types: str = SCENE_TYPES_FILE
     commands: tuple = ()  # commands that produced the corpora (recorded in the manifest)
 
     def stage_key(self, stage):
@@ -278,6 +282,16 @@ class Pretrainer:
         trained = [("pretraining", self.train, PRETRAIN_SEEDS)]
         if self.separate_cnn_corpus:
             trained.append(("CNN", self.cnn_corpus, PRETRAIN_SEEDS))
+        try:
+            self.scene_types = load_scene_types(self.config.scene_types)
+        except (OSError, ValueError) as e:
+            raise PretrainError("scene types: %s" % e)
+        for name, corpus, _ in trained:
+            novel = [c.id for c in corpus.clips if c.scene in self.scene_types["novel"]]
+            if novel:
+                raise PretrainError("the %s corpus %s holds %d clips of novel scene types (e.g. %s; %s): pretraining "
+                                    "sees the familiar world only (export it with --scenes familiar)"
+                                    % (name, corpus.root, len(novel), novel[0], self.config.scene_types))
             if _seed_ranges_overlap(self.train.seed_range, self.cnn_corpus.seed_range):
                 _log("warning: the CNN corpus' seeds %s overlap the pretraining corpus' %s (the LSTM then learns "
                      "from rooms the CNN has seen)" % (self.cnn_corpus.seed_range, self.train.seed_range))
@@ -655,6 +669,7 @@ class Pretrainer:
         verbs = build_vocabulary("verb", self.verb_words, verb_vectors, verb_positive, self.verb_counts, seed=cfg.seed,
                                  directions_per_word=cfg.verb_directions, neighbour_k=cfg.verb_neighbours,
                                  neighbour_stride=cfg.verb_neighbour_stride, groups=verb_clips)
+        nouns.source_clips = verbs.source_clips = [c.id for c in self.train.clips]  # provenance in the files
         majority = {"noun": nouns.words[int(torch.argmax(positives[:, [self.noun_words.index(w) for w in nouns.words]]
                                                          .sum(0)))],
                     "verb": verbs.words[int(torch.argmax(verb_positive[:, [self.verb_words.index(w) for w in verbs.words]]
@@ -669,7 +684,14 @@ class Pretrainer:
         metrics = {}
         vectors, positives = self._noun_samples(self.heldout_labels, features["heldout"], 1)
         positives = positives[:, [self.noun_words.index(w) for w in nouns.words]]
-        metrics.update(top1_metrics("noun", nouns.confidences(vectors), positives, nouns.words.index(majority["noun"])))
+        confidences = nouns.confidences(vectors)
+        metrics.update(top1_metrics("noun", confidences, positives, nouns.words.index(majority["noun"])))
+        # Chance level of the mAP: a score that knows nothing ranks a word's frames at its prevalence.
+        present = positives.any(0)
+        metrics["noun_map_prevalence_baseline"] = round(float(positives.float().mean(0)[present].mean()), 4)
+        frame_scenes = [self.heldout.clips[c].scene for c, clip_vectors in enumerate(features["heldout"])
+                        for _ in range(clip_vectors.shape[0])]
+        metrics.update(object_noun_metrics(confidences, positives, nouns.words, frame_scenes))
         recurrence = lstm_module.VerbRecurrence(lstm)
         variants = [("", False, None), ("_clip_end", True, None)]
         if recurrence.baseline_frames:  # each held-out clip after another one, as in a live stream
@@ -688,6 +710,12 @@ class Pretrainer:
                         "verb", verbs.direction_confidences(verb_vectors), verb_positive,
                         verbs.words.index(majority["verb"]))["verb_top1"]
             metrics.update({k.replace("verb_", "verb%s_" % suffix, 1) if suffix else k: v for k, v in result.items()})
+        for group in ("familiar", "novel"):  # held-out verbs of each scene-type group (window-weighted)
+            rows = [r for scene, r in metrics.get("verb_top1_by_scene", {}).items()
+                    if scene in self.scene_types[group]]
+            samples = sum(r["samples"] for r in rows)
+            if samples:
+                metrics["verb_top1_%s" % group] = round(sum(r["top1"] * r["samples"] for r in rows) / samples, 4)
         metrics["noun_majority_word"] = majority["noun"]
         metrics["verb_majority_word"] = majority["verb"]
         metrics["heldout_clips"] = len(self.heldout.clips)
@@ -730,7 +758,10 @@ class Pretrainer:
             "vocabularies": {"nouns": len(nouns), "verbs": len(verbs), "noun_readout": nouns.readout,
                              "verb_readout": verbs.readout + (" (k = %d of %d pretraining windows)" % (
                                  verbs.neighbours.k, verbs.neighbours.vectors.shape[0]) if verbs.neighbours else "")},
-            "data": {"pretraining": _corpus_record(self.train), "heldout": _corpus_record(self.heldout),
+            "scene_types": {"file": os.path.relpath(cfg.scene_types), "sha256": _file_sha256(cfg.scene_types),
+                            "familiar": list(self.scene_types["familiar"]), "novel": list(self.scene_types["novel"])},
+            "data": {"pretraining": dict(_corpus_record(self.train), clip_ids=[c.id for c in self.train.clips]),
+                     "heldout": _corpus_record(self.heldout),
                      "cnn": _corpus_record(self.cnn_corpus) if self.separate_cnn_corpus else None,
                      "seed_ranges": {"pretraining": list(PRETRAIN_SEEDS), "heldout": list(HELDOUT_SEEDS)}},
             "seed": cfg.seed,
@@ -768,6 +799,12 @@ def _this_command():
         elif not arg.startswith("--record-command="):
             args.append(arg)
     return shlex.join(["scripts/pretrain"] + args)
+
+
+def _file_sha256(path):
+    import hashlib
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
 
 
 def _corpus_record(corpus):
@@ -815,6 +852,27 @@ def top1_by_scene(confidences, positives, scenes, words):
         hits = positives[rows][torch.arange(len(named)), named].float().mean().item()
         most = int(torch.bincount(named, minlength=len(words)).argmax())  # ties: the lower index
         result[scene] = {"top1": round(hits, 4), "samples": int(rows.sum()), "most_named": words[most]}
+    return result
+
+
+def object_noun_metrics(confidences, positives, words, frame_scenes, scenes_file=None):
+    """What the person handles: on the frames of clips whose scene uses an object
+    (config/scenes.yaml `objects`: phone, cup, cloth, broom, ...) that is a vocabulary noun,
+    top-1 among the object nouns alone (a hit: the scene's own object, in view in the frame),
+    against always naming the most frequent one, with mAP and R-precision over the object nouns.
+    The plain noun top-1 is met by any noun that is always in view (the room's furniture); this
+    one is not. frame_scenes: each row's scene."""
+    from bala.scenes import SCENES_FILE, load_scenes
+    scene_objects = {name: set(s.get("objects") or ()) for name, s in load_scenes(scenes_file or SCENES_FILE).items()}
+    objects = sorted(set().union(*scene_objects.values()) & set(words))
+    rows = [i for i, scene in enumerate(frame_scenes) if scene_objects.get(scene, set()) & set(objects)]
+    if not objects or not rows:
+        return {}
+    columns = [words.index(w) for w in objects]
+    handled = torch.tensor([[w in scene_objects[frame_scenes[i]] for w in objects] for i in rows])
+    truth = positives[rows][:, columns] & handled
+    result = top1_metrics("noun_object", confidences[rows][:, columns], truth, int(torch.argmax(truth.sum(0))))
+    result["noun_object_words"] = objects
     return result
 
 
@@ -895,6 +953,9 @@ def parse_args(argv=None):
                         help="every n-th pretraining window votes (default %(default)s)")
     parser.add_argument("--min-word-clips", type=int, default=defaults.min_word_clips)
     parser.add_argument("--store-dtype", default=defaults.store_dtype, choices=["float32", "float16"])
+    parser.add_argument("--scene-types", default=defaults.scene_types,
+                        help="the scene-type split; the pretraining corpus may hold familiar types only "
+                             "(default %(default)s)")
     parser.add_argument("--record-command", action="append", default=[],
                         help="a command that made the corpora, recorded in the manifest (repeatable)")
     args = parser.parse_args(argv)
@@ -916,7 +977,7 @@ def parse_args(argv=None):
                           verb_directions=args.verb_directions, noun_directions=args.noun_directions,
                           verb_neighbours=args.verb_neighbours, verb_neighbour_stride=args.verb_neighbour_stride,
                           lstm_input_dropout=args.lstm_input_dropout, min_word_clips=args.min_word_clips,
-                          store_dtype=args.store_dtype,
+                          store_dtype=args.store_dtype, scene_types=args.scene_types,
                           commands=tuple(args.record_command))
 
 

@@ -141,6 +141,7 @@ class Vocabulary:
         self.center = center
         self.calibration = calibration
         self.clip_counts = list(clip_counts) if clip_counts is not None else [0] * len(self.words)
+        self.source_clips = None  # ids of the clips the vocabulary was built from (provenance), if known
         # [V, M, D] unit directions; None = the prototypes' own (M = 1, not stored in the file)
         self.fitted_directions = None
         if directions is not None:
@@ -216,15 +217,19 @@ class Vocabulary:
             data["directions"] = self.fitted_directions.to(dtype)
         if self.neighbours is not None:  # float16 vectors whatever dtype: NeighbourVote keeps them so
             data.update(self.neighbours.to_dict())
+        if self.source_clips is not None:
+            data["source_clips"] = [str(c) for c in self.source_clips]
         return data
 
     @classmethod
     def from_dict(cls, data):
         directions = data.get("directions")
         neighbours = NeighbourVote.from_dict(data) if "neighbour_k" in data else None
-        return cls(data["kind"], data["words"], data["prototypes"].float(), data["center"].float(),
-                   data["calibration"].float(), data.get("clip_counts"),
-                   directions.float() if directions is not None else None, neighbours)
+        vocabulary = cls(data["kind"], data["words"], data["prototypes"].float(), data["center"].float(),
+                         data["calibration"].float(), data.get("clip_counts"),
+                         directions.float() if directions is not None else None, neighbours)
+        vocabulary.source_clips = data.get("source_clips")
+        return vocabulary
 
 
 def direction_scores(centred, directions):
