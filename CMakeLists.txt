@@ -372,6 +372,8 @@ if(CATKIN_ENABLE_TESTING)
   # The person in the live node: set_scene, skeleton tf, demonstrate (the camera rate with the
   # person is standin_camera_rate.test: the person is on by default).
   add_rostest(test/rostest/standin_set_scene.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/rostest/standin_set_scene_performance.test DEPENDENCIES baxter_standin
+              ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/rostest/standin_skeleton.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/rostest/standin_demonstrate.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)
 

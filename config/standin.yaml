@@ -114,15 +114,21 @@ person:
   # true: every performance brings its own seed's person (appearance, build, pace); false:
   # one person for the whole stream (drawn from schedule/seed). Boolean. Default: false.
   appearance_per_clip: false
-  # true: every performance (scheduled, /standin/set_scene, /standin/demonstrate) gives the
-  # room its seed's variation exactly as the offline exporter's clip of that seed has it
-  # (config/variations.yaml: lighting, colours and placement of the objects and furniture,
-  # applied from the world file's nominal room when the performance is chosen, before the
-  # person walks over), and the head camera films it with the clip's camera pose perturbation,
-  # focal scale, image noise, blur and exposure. The robot, the hand, chest and observer
-  # cameras are not perturbed (they see the room's lighting and colours). false: the room keeps
-  # the world file's look and the head camera its nominal view. Boolean. Default: true.
-  vary_world: true
+  # Where the room's look and the head camera's view come from (config/variations.yaml:
+  # lighting, colours and placement of the objects and furniture, applied from the world file's
+  # nominal room; the head camera's pose perturbation, focal scale, image noise, blur and
+  # exposure). The robot, the hand, chest and observer cameras are not perturbed (they see the
+  # room's lighting and colours). A string, one of:
+  #   stream: one variation for the whole stream, drawn from schedule/seed (the seed of the
+  #     stream's person), taken at the start and kept for every performance (scheduled,
+  #     /standin/set_scene, /standin/demonstrate); the same seed gives the same look.
+  #   performance: every performance takes its own seed's variation, exactly as the offline
+  #     exporter's clip of that seed has it, when it is chosen (before the person walks over).
+  #     The picture then jumps at every performance's start: a scene-boundary cue a real camera
+  #     does not give, kept only to measure its effect.
+  #   none: the room keeps the world file's look and the head camera its nominal view.
+  # Default: stream.
+  world_variation: stream
   # Side in pixels of the square exported frames in which the variations' image noise and blur
   # are given (export_corpus --size; frame_capture's output, the CNN's input). frame_capture
   # resizes the camera image to this size, its shorter side min(width, height) to this many
@@ -146,6 +152,6 @@ person:
     first_seed: 200000
 
 # Randomisation ranges of the performances: timing, amplitudes, start pose, the person, and
-# with person/vary_world the room's look and the head camera's view (config/variations.yaml;
+# (person/world_variation) the room's look and the head camera's view (config/variations.yaml;
 # the offline exporter reads the same file). Path. Default: $(find bala)/config/variations.yaml.
 # variations_file: /path/to/variations.yaml

@@ -38,9 +38,11 @@
   <arg name="scenes" default="$(find bala)/config/scenes.yaml"/>
   <!-- variations: randomisation ranges of the performances (the offline exporter's file too) -->
   <arg name="variations" default="$(find bala)/config/variations.yaml"/>
-  <!-- vary_world: each performance gives the room and the head camera its seed's variation, as the
-       exported clip of that seed has them (false: the world file's look throughout) -->
-  <arg name="vary_world" default="true"/>
+  <!-- world_variation: the room's and the head camera's look: stream (one variation for the whole
+       stream, from schedule_seed), performance (each performance its seed's, as the exported clip
+       of that seed: a scene-boundary cue a real camera does not give, only to measure it) or none
+       (the world file's look throughout) -->
+  <arg name="world_variation" default="stream"/>
   <!-- output: where the stand-in logs: screen, or log (its log file) -->
   <arg name="output" default="screen"/>
 
@@ -58,7 +60,7 @@
     <param name="person/enabled" value="$(arg person)"/>
     <param name="person/scenes_file" value="$(arg scenes)"/>
     <param name="variations_file" value="$(arg variations)"/>
-    <param name="person/vary_world" value="$(arg vary_world)"/>
+    <param name="person/world_variation" type="str" value="$(arg world_variation)"/>
     <param name="person/schedule/mode" value="$(arg schedule)"/>
     <param name="person/schedule/seed" value="$(arg schedule_seed)"/>
     <rosparam param="person/schedule/scenes" subst_value="true">$(arg schedule_scenes)</rosparam>

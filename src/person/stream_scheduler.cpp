@@ -67,6 +67,31 @@ bool parseScheduleMode(const std::string& text, ScheduleSpec::Mode* mode) {
   return true;
 }
 
+bool parseWorldVariation(const std::string& text, ScheduleSpec::WorldVariation* variation) {
+  if (text == "stream") {
+    *variation = ScheduleSpec::WorldVariation::Stream;
+  } else if (text == "performance") {
+    *variation = ScheduleSpec::WorldVariation::Performance;
+  } else if (text == "none") {
+    *variation = ScheduleSpec::WorldVariation::None;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+const char* worldVariationName(ScheduleSpec::WorldVariation variation) {
+  switch (variation) {
+    case ScheduleSpec::WorldVariation::Stream:
+      return "stream";
+    case ScheduleSpec::WorldVariation::Performance:
+      return "performance";
+    case ScheduleSpec::WorldVariation::None:
+      return "none";
+  }
+  return "none";
+}
+
 // ---------------------------------------------------------------- ClipPlayer
 
 ClipPlayer::ClipPlayer(const SceneLibrary& library, const std::string& scene, std::uint32_t seed,
@@ -100,6 +125,7 @@ StreamScheduler::StreamScheduler(const SceneLibrary& library, const VariationRan
                                  const ScheduleSpec& schedule, AnchorProvider& anchors, InteractionSink& sink)
     : library_(library), ranges_(ranges), schedule_(schedule), anchors_(anchors), sink_(sink),
       stream_person_(samplePerson(ranges.person, schedule.person_seed)),
+      stream_variation_(sampleClipVariation(ranges, schedule.person_seed)),
       actor_(stream_person_.body, stream_person_.speed_scale, stream_person_.sway_m, schedule.person_seed) {
   for (const std::string& s : schedule_.scenes) library_.get(s);  // throws on unknown names
   if (schedule_.mode == ScheduleSpec::Mode::Repeat) {
@@ -108,6 +134,8 @@ StreamScheduler::StreamScheduler(const SceneLibrary& library, const VariationRan
   }
   if (schedule_.mode == ScheduleSpec::Mode::List && schedule_.scenes.empty())
     throw std::invalid_argument("schedule 'list' needs at least one scene");
+  // The stream's one look, before anything is placed: every performance's anchors are read in it.
+  if (schedule_.world_variation == ScheduleSpec::WorldVariation::Stream) sink_.beginClip(stream_variation_);
   // The first performance starts where it starts: no transition.
   const std::string scene = nextScheduledScene();
   prepare(scene, nextSeed());
@@ -156,9 +184,22 @@ void StreamScheduler::prepare(const std::string& scene, std::uint32_t seed) {
   truth_.clip_id = performance_->clip_id;
   truth_.seed = performance_->seed;
   previous_scene_ = scene;
-  // The world takes this performance's look and placement now, before the walk over is planned
-  // (so the person walks to the objects where they now are), as the exporter's clip of the seed.
-  sink_.beginClip(variation_);
+  // WorldVariation::Performance: the world takes this performance's look and placement now,
+  // before the walk over is planned (so the person walks to the objects where they now are), as
+  // the exporter's clip of the seed. Stream and None: the world keeps the look it has.
+  if (schedule_.world_variation == ScheduleSpec::WorldVariation::Performance) sink_.beginClip(variation_);
+}
+
+const ClipVariation* StreamScheduler::worldVariation() const {
+  switch (schedule_.world_variation) {
+    case ScheduleSpec::WorldVariation::Stream:
+      return &stream_variation_;
+    case ScheduleSpec::WorldVariation::Performance:
+      return &variation_;
+    case ScheduleSpec::WorldVariation::None:
+      return nullptr;
+  }
+  return nullptr;
 }
 
 std::vector<PhaseSpec> StreamScheduler::transitionPhases() {

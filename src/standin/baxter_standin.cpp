@@ -306,8 +306,16 @@ bool BaxterStandin::initialisePerson(const std::string& package) {
   pnh_.param("person/schedule/seed", order_seed, 0);
   pnh_.param("person/schedule/first_seed", first_seed, 200000);
   pnh_.param("person/appearance_per_clip", schedule.appearance_per_clip, false);
-  bool vary_world = true;
-  pnh_.param("person/vary_world", vary_world, true);
+  std::string world_variation = "stream";
+  if (pnh_.hasParam("person/world_variation") && !pnh_.getParam("person/world_variation", world_variation)) {
+    ROS_FATAL("baxter_standin: ~person/world_variation must be a string: stream, performance or none");
+    return false;
+  }
+  if (!person::parseWorldVariation(world_variation, &schedule.world_variation)) {
+    ROS_FATAL("baxter_standin: ~person/world_variation '%s' is not one of stream, performance, none",
+              world_variation.c_str());
+    return false;
+  }
   pnh_.param("person/variation_image_size", variation_image_size_, 227.0);
   if (order_seed < 0 || first_seed < 1) {
     ROS_FATAL("baxter_standin: ~person/schedule/seed (%d) must be >= 0 and ~person/schedule/first_seed (%d) >= 1",
@@ -325,18 +333,21 @@ bool BaxterStandin::initialisePerson(const std::string& package) {
   // ---- the person: its library, the variation ranges and the schedule; any error names its file or scene
   try {
     person_ = std::make_unique<standin::PersonStream>(*world_, person::SceneLibrary::load(scenes_file),
-                                                      person::loadVariationRanges(variations_file), schedule,
-                                                      vary_world);
+                                                      person::loadVariationRanges(variations_file), schedule);
   } catch (const std::invalid_argument& e) {
     ROS_FATAL("baxter_standin: ~person/schedule: %s", e.what());
     return false;
   }
   stream_epoch_ = ros::Time::now();
   const person::GroundTruth& g = person_->groundTruth();
-  ROS_INFO("baxter_standin: person from %s, variations %s (%s), schedule %s (seed %d), first %s; ground truth on "
-           "/standin/scene, skeleton on tf as %s*",
-           scenes_file.c_str(), variations_file.c_str(),
-           vary_world ? "the room and the head camera vary per performance" : "the room keeps the world file's look",
+  const char* look = "the room keeps the world file's look";  // none
+  if (schedule.world_variation == person::ScheduleSpec::WorldVariation::Stream)
+    look = "one look of the room and the head camera for the whole stream";
+  else if (schedule.world_variation == person::ScheduleSpec::WorldVariation::Performance)
+    look = "the room and the head camera take each performance's look (a scene-boundary cue)";
+  ROS_INFO("baxter_standin: person from %s, variations %s (world_variation %s: %s), schedule %s (seed %d), first %s; "
+           "ground truth on /standin/scene, skeleton on tf as %s*",
+           scenes_file.c_str(), variations_file.c_str(), person::worldVariationName(schedule.world_variation), look,
            mode_name.c_str(), order_seed, g.clip_id.c_str(), person_tf_prefix_.c_str());
   return true;
 }
@@ -746,15 +757,17 @@ void BaxterStandin::renderStream(CameraStream& stream, const ros::Time& now) {
   if (stream.name == "observer") {
     view.intrinsics = observer_intrinsics_;
     view.pose = observer_pose_;
-  } else if (stream.name == "head_camera" && person_ && person_->variesWorld()) {
-    // Filmed as the exporter films the performance's clip: its camera pose perturbation, focal
-    // scale, noise (seeded per frame of the performance), blur and exposure.
+  } else if (stream.name == "head_camera" && person_ && person_->worldVariation()) {
+    // Filmed under the world's variation (~person/world_variation; stream: the stream's one,
+    // performance: the performance's, as the exporter films its clip): its camera pose
+    // perturbation, focal scale, noise (seeded per frame since the world took the variation:
+    // the stream's start, or the performance's), blur and exposure.
     const std::uint64_t clip = person_->personWorld().variedClips();
     if (clip != head_clip_) {
       head_clip_ = clip;
       head_clip_frame_ = 0;
     }
-    view = standin::variedCameraView(*world_, stream.name, stream.width, stream.height, person_->variation(),
+    view = standin::variedCameraView(*world_, stream.name, stream.width, stream.height, *person_->worldVariation(),
                                      head_clip_frame_++, std::min(stream.width, stream.height) / variation_image_size_);
   } else {
     view.intrinsics = world_->cameraIntrinsics(stream.name, stream.width, stream.height);
@@ -764,7 +777,7 @@ void BaxterStandin::renderStream(CameraStream& stream, const ros::Time& now) {
   view.options.depth = want_depth;
   standin::renderVariedView(*world_, view, &target_);
   // camera_info keeps the nominal calibration: the perturbation plays an unknown mounting and
-  // zoom error (and per-performance intrinsics would tell a listener which clip is playing).
+  // zoom error (and varied intrinsics would give the variation away to a listener).
   const sensor_msgs::CameraInfo info =
       cameraInfo(stream.name == "observer" ? observer_intrinsics_
                                            : world_->cameraIntrinsics(stream.name, stream.width, stream.height),

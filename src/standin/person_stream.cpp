@@ -6,9 +6,8 @@ namespace bala {
 namespace standin {
 
 PersonStream::PersonStream(World& world, person::SceneLibrary library, const person::VariationRanges& ranges,
-                           const person::ScheduleSpec& schedule, bool vary_world)
-    : library_(std::move(library)), person_world_(world) {
-  person_world_.vary_world = vary_world;
+                           const person::ScheduleSpec& schedule)
+    : library_(std::move(library)), person_world_(world), world_variation_(schedule.world_variation) {
   // StreamScheduler reports an unknown scene as std::out_of_range from the library; make
   // every schedule problem one kind of error for the caller.
   try {

@@ -84,7 +84,6 @@ PersonWorld::PersonWorld(World& world) : world_(world), variation_(world) {
 }
 
 void PersonWorld::beginClip(const person::ClipVariation& variation) {
-  if (!vary_world) return;
   variation_.apply(variation);
   for (const auto& placed : variation_.placements())
     if (homes_.count(placed.first)) homes_[placed.first] = placed.second;

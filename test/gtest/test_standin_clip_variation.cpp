@@ -1,10 +1,15 @@
-// The live stand-in renders a performance like the offline exporter's clip of the same seed:
+// The world's variation in the live stand-in (ScheduleSpec::world_variation, the node's
+// ~person/world_variation).
+// Stream (the default): the world takes one variation, the schedule seed's, for the whole
+// stream; consecutive performances, set_scene and demonstrate keep the same lighting, colours,
+// placement and head-camera view, unlike the nominal world; the same seed gives the same look.
+// Performance: a performance is rendered like the offline exporter's clip of the same seed:
 // the live path (PersonStream: scheduled start, set_scene, demonstrate) and the exporter's
 // (ClipRenderer) give the world the same variation (lighting, colours, object and chair poses,
 // homes) and the head camera the same view (pose perturbation, focal scale, noise, blur,
 // exposure); the first performance of a stream is filmed bit for bit like the exported clip;
-// variations start from the nominal world and never accumulate; ~person/vary_world false
-// keeps the nominal room; recolouring every performance does not grow the texture cache.
+// variations start from the nominal world and never accumulate; consecutive performances differ.
+// None: the nominal room. Recolouring every performance does not grow the texture cache.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,6 +29,7 @@
 using namespace bala::standin;
 using bala::person::ClipVariation;
 using bala::person::ScheduleSpec;
+using WorldLook = bala::person::ScheduleSpec::WorldVariation;
 
 namespace {
 using namespace bala::person::test;   // library(), ranges()
@@ -62,6 +68,24 @@ void expectSameLighting(const World& a, const World& b) {
     EXPECT_EQ(la.lights[i].direction, lb.lights[i].direction) << "light " << i;
     EXPECT_EQ(la.lights[i].position, lb.lights[i].position) << "light " << i;
   }
+}
+
+// The look a variation sets: lighting and every varied body's main colour, exactly.
+void expectSameLook(World& a, World& b) {
+  expectSameLighting(a, b);
+  for (const std::string& name : variedBodies(a)) {
+    const std::uint16_t ia = a.findBody(name), ib = b.findBody(name);
+    ASSERT_TRUE(ia && ib) << name;
+    EXPECT_EQ(mainColourOf(a, ia), mainColourOf(b, ib)) << name;
+  }
+}
+
+// The objects a hand holds now (they stay in the hand whatever the variation).
+std::vector<std::string> heldObjects(const World& world) {
+  std::vector<std::string> held;
+  for (const auto& o : world.settings().objects)
+    if (world.isHeld(world.findBody(o.name))) held.push_back(o.name);
+  return held;
 }
 
 // The world state a variation sets, compared body by body: lighting and colours exactly;
@@ -110,7 +134,8 @@ void expectSameView(const VariedCameraView& a, const VariedCameraView& b) {
 std::vector<std::uint8_t> liveFrame(World& world, const PersonStream& stream, std::uint64_t frame) {
   const ClipRenderOptions o = exportOptions();
   RenderTarget target;
-  renderVariedView(world, variedCameraView(world, o.camera, o.width, o.height, stream.variation(), frame), &target);
+  renderVariedView(world, variedCameraView(world, o.camera, o.width, o.height, *stream.worldVariation(), frame),
+                   &target);
   return target.rgb;
 }
 
@@ -124,6 +149,29 @@ void stepUntilPerforming(World& world, const PersonStream& stream, double max_se
   const double until = world.time() + max_seconds;
   while (stream.groundTruth().phase == "transition" && world.time() < until) world.step();
 }
+
+// Steps until the next scheduled performance (another clip id) has started (past its walk over).
+void stepUntilNextPerformance(World& world, const PersonStream& stream, double max_seconds) {
+  const std::string clip = stream.groundTruth().clip_id;
+  const double until = world.time() + max_seconds;
+  while ((stream.groundTruth().clip_id == clip || stream.groundTruth().phase == "transition") && world.time() < until)
+    world.step();
+}
+
+// The head camera's view under a variation at frame `frame`, at the exporter's size.
+VariedCameraView headView(const World& world, const ClipVariation& variation, std::uint64_t frame) {
+  const ClipRenderOptions o = exportOptions();
+  return variedCameraView(world, o.camera, o.width, o.height, variation, frame);
+}
+
+// A world as built under `variation` alone (what beginClip gives it), nothing performed in it.
+struct ReferenceWorld {
+  explicit ReferenceWorld(const ClipVariation& variation) : world(settings(), robot()), person(world) {
+    person.beginClip(variation);
+  }
+  World world;
+  PersonWorld person;
+};
 }  // namespace
 
 // The stream's first performance starts where the clip starts (no walk over): with the clip's
@@ -139,14 +187,16 @@ TEST(ClipVariation, FirstLivePerformanceIsTheExportedClipBitForBit) {
   schedule.first_seed = seed;
   schedule.order_seed = schedule.person_seed = seed;
   schedule.appearance_per_clip = true;
+  schedule.world_variation = WorldLook::Performance;
   World world(settings(), robot());
   PersonStream stream(world, library(), ranges(), schedule);
   ASSERT_EQ(stream.groundTruth().clip_id, clip.player().groundTruth().clip_id);
+  ASSERT_EQ(stream.worldVariation(), &stream.variation());
 
   expectSameWorld(world, clip.world(), 0.0);
   expectSameHomes(stream.personWorld(), clip.personWorld(), world);
   const ClipRenderOptions o = exportOptions();
-  expectSameView(variedCameraView(world, o.camera, o.width, o.height, stream.variation(), 0),
+  expectSameView(variedCameraView(world, o.camera, o.width, o.height, *stream.worldVariation(), 0),
                  variedCameraView(clip.world(), o.camera, o.width, o.height, variationOf(seed), 0));
   // The variation is really there: not the nominal light, the phone not at its nominal place.
   World nominal(settings(), robot());
@@ -177,6 +227,7 @@ TEST(ClipVariation, SetSceneAndDemonstrateApplyTheExportersVariationWithoutAccum
   ScheduleSpec schedule;
   schedule.mode = ScheduleSpec::Mode::List;
   schedule.scenes = {"pour_water", "take_phone"};
+  schedule.world_variation = WorldLook::Performance;
   World world(settings(), robot());
   PersonStream stream(world, library(), ranges(), schedule);
   for (int i = 0; i < static_cast<int>(9.0 / world.stepSize()); ++i) world.step();  // things have moved
@@ -207,7 +258,7 @@ TEST(ClipVariation, SetSceneAndDemonstrateApplyTheExportersVariationWithoutAccum
     }
     expectSameHomes(stream.personWorld(), clip.personWorld(), world);
     const ClipRenderOptions o = exportOptions();
-    expectSameView(variedCameraView(world, o.camera, o.width, o.height, stream.variation(), 3),
+    expectSameView(variedCameraView(world, o.camera, o.width, o.height, *stream.worldVariation(), 3),
                    variedCameraView(clip.world(), o.camera, o.width, o.height, variationOf(seeds[n]), 3));
     stepUntilPerforming(world, stream, 25.0);
     ASSERT_NE(stream.groundTruth().phase, "transition");
@@ -226,17 +277,167 @@ TEST(ClipVariation, SetSceneAndDemonstrateApplyTheExportersVariationWithoutAccum
   }
 }
 
-TEST(ClipVariation, VaryWorldFalseKeepsTheNominalRoom) {
+// Scheduled performances one after another: each takes its own seed's look (the exporter's
+// clip of that seed), so the room and the head camera's view jump at the performance's start.
+TEST(ClipVariation, PerformanceVariationChangesTheLookAtEveryPerformance) {
+  ScheduleSpec schedule;
+  schedule.mode = ScheduleSpec::Mode::List;
+  schedule.scenes = {"take_phone", "pour_water"};
+  schedule.world_variation = WorldLook::Performance;
+  World world(settings(), robot());
+  PersonStream stream(world, library(), ranges(), schedule);
+  ASSERT_EQ(stream.groundTruth().seed, 200000u);
+  ReferenceWorld first(variationOf(200000));
+  expectSameWorld(world, first.world, 0.0, heldObjects(world));
+  expectSameHomes(stream.personWorld(), first.person, world);
+  const VariedCameraView first_view = headView(world, *stream.worldVariation(), 5);
+  expectSameView(first_view, headView(first.world, variationOf(200000), 5));
+
+  stepUntilNextPerformance(world, stream, 60.0);
+  ASSERT_EQ(stream.groundTruth().seed, 200001u);
+  ASSERT_NE(stream.groundTruth().phase, "transition");
+  ReferenceWorld second(variationOf(200001));
+  expectSameWorld(world, second.world, 0.003, heldObjects(world));
+  expectSameHomes(stream.personWorld(), second.person, world);
+  const VariedCameraView second_view = headView(world, *stream.worldVariation(), 5);
+  expectSameView(second_view, headView(second.world, variationOf(200001), 5));
+  // The jump: another light, other colours, the camera elsewhere.
+  EXPECT_NE(world.lighting().lights[0].colour, first.world.lighting().lights[0].colour);
+  EXPECT_NE(mainColourOf(world, world.findBody("phone")), mainColourOf(first.world, first.world.findBody("phone")));
+  EXPECT_NE(second_view.pose.matrix(), first_view.pose.matrix());
+  EXPECT_NE(second_view.options.noise_seed, first_view.options.noise_seed);
+  EXPECT_EQ(stream.personWorld().variedClips(), 2u);
+}
+
+// The default: one variation for the whole stream, the schedule seed's, from the first frame
+// on; the next scheduled performance, set_scene and demonstrate keep its lighting, colours,
+// placement (homes, and every free object there when a performance starts) and head-camera
+// view, which are not the nominal world's.
+TEST(ClipVariation, StreamVariationKeepsOneLookForEveryPerformance) {
+  ScheduleSpec schedule;
+  schedule.mode = ScheduleSpec::Mode::List;
+  schedule.scenes = {"take_phone", "pour_water"};
+  schedule.order_seed = schedule.person_seed = 17;
+  ASSERT_EQ(schedule.world_variation, WorldLook::Stream);  // the default
+  World world(settings(), robot());
+  PersonStream stream(world, library(), ranges(), schedule);
+  ASSERT_NE(stream.worldVariation(), nullptr);
+  const ClipVariation look = bala::person::sampleClipVariation(ranges(), 17);
+  ReferenceWorld reference(look);
+  expectSameWorld(world, reference.world, 0.0, heldObjects(world));
+  expectSameHomes(stream.personWorld(), reference.person, world);
+  const VariedCameraView view = headView(world, *stream.worldVariation(), 5);
+  expectSameView(view, headView(reference.world, look, 5));
+
+  // Not the nominal world: another light, the phone elsewhere, the camera perturbed.
+  World nominal(settings(), robot());
+  EXPECT_NE(world.lighting().lights[0].colour, nominal.lighting().lights[0].colour);
+  EXPECT_GT((world.bodyPose(world.findBody("phone")).translation() -
+             nominal.bodyPose(nominal.findBody("phone")).translation()).norm(), 1e-3);
+  EXPECT_NE(view.pose.matrix(), nominal.cameraPose(exportOptions().camera).matrix());
+  EXPECT_NE(view.intrinsics.fx, nominal.cameraIntrinsics(exportOptions().camera, 227, 227).fx);
+
+  auto expectTheStreamsLook = [&](double pose_tolerance) {
+    expectSameWorld(world, reference.world, pose_tolerance, heldObjects(world));
+    expectSameHomes(stream.personWorld(), reference.person, world);
+    expectSameView(headView(world, *stream.worldVariation(), 5), view);
+    EXPECT_EQ(stream.personWorld().variedClips(), 1u);  // taken once, at the stream's start
+  };
+  // The next scheduled performance (another seed, which would have given another look).
+  stepUntilNextPerformance(world, stream, 60.0);
+  ASSERT_EQ(stream.groundTruth().seed, 200001u);
+  ASSERT_NE(stream.groundTruth().phase, "transition");
+  {
+    SCOPED_TRACE("second scheduled performance");
+    expectTheStreamsLook(0.003);
+    ReferenceWorld own(variationOf(200001));
+    EXPECT_NE(world.lighting().lights[0].colour, own.world.lighting().lights[0].colour);
+  }
+  // set_scene and demonstrate: the look stays at once, and when the performance starts.
+  std::string error;
+  ASSERT_TRUE(stream.setScene("answer_phone", 310011, &error)) << error;
+  {
+    SCOPED_TRACE("set_scene");
+    expectSameLook(world, reference.world);
+    expectSameHomes(stream.personWorld(), reference.person, world);
+    expectSameView(headView(world, *stream.worldVariation(), 5), view);
+    stepUntilPerforming(world, stream, 25.0);
+    ASSERT_NE(stream.groundTruth().phase, "transition");
+    expectTheStreamsLook(0.003);
+  }
+  double start = 0.0, end = 0.0;
+  ASSERT_TRUE(stream.demonstrate("drink_from_cup", 310012, &start, &end, &error)) << error;
+  {
+    SCOPED_TRACE("demonstrate");
+    expectSameLook(world, reference.world);
+    expectSameHomes(stream.personWorld(), reference.person, world);
+    stepUntilPerforming(world, stream, 25.0);
+    ASSERT_NE(stream.groundTruth().phase, "transition");
+    expectTheStreamsLook(0.003);
+  }
+  EXPECT_TRUE(stream.errors().empty());
+}
+
+// The stream's look comes from the schedule seed alone: the same seed gives the same look
+// whatever the performances (other scenes, other performance seeds); another seed another.
+TEST(ClipVariation, SameScheduleSeedSameStreamLook) {
+  ScheduleSpec a;
+  a.mode = ScheduleSpec::Mode::Random;
+  a.order_seed = a.person_seed = 23;
+  ScheduleSpec b = a;
+  b.mode = ScheduleSpec::Mode::Repeat;
+  b.scenes = {"wave_hand"};
+  b.first_seed = 250000;
+  ScheduleSpec c = a;
+  c.order_seed = c.person_seed = 24;
+  World wa(settings(), robot()), wb(settings(), robot()), wc(settings(), robot());
+  PersonStream sa(wa, library(), ranges(), a), sb(wb, library(), ranges(), b), sc(wc, library(), ranges(), c);
+  ASSERT_NE(sa.groundTruth().clip_id, sb.groundTruth().clip_id);
+
+  expectSameLook(wa, wb);
+  expectSameHomes(sa.personWorld(), sb.personWorld(), wa);
+  expectSameView(headView(wa, *sa.worldVariation(), 7), headView(wb, *sb.worldVariation(), 7));
+  EXPECT_NE(wa.lighting().lights[0].colour, wc.lighting().lights[0].colour);
+  EXPECT_NE(headView(wa, *sa.worldVariation(), 7).pose.matrix(), headView(wc, *sc.worldVariation(), 7).pose.matrix());
+  // Another World, the same seed: the same look again (deterministic).
+  World wa2(settings(), robot());
+  PersonStream sa2(wa2, library(), ranges(), a);
+  expectSameWorld(wa, wa2, 0.0);
+  expectSameView(headView(wa, *sa.worldVariation(), 7), headView(wa2, *sa2.worldVariation(), 7));
+}
+
+TEST(ClipVariation, NoWorldVariationKeepsTheNominalRoom) {
   ScheduleSpec schedule;
   schedule.mode = ScheduleSpec::Mode::Repeat;
   schedule.scenes = {"take_phone"};
+  schedule.world_variation = WorldLook::None;
   World world(settings(), robot()), nominal(settings(), robot());
-  PersonStream stream(world, library(), ranges(), schedule, /*vary_world=*/false);
+  PersonStream stream(world, library(), ranges(), schedule);
+  EXPECT_EQ(stream.worldVariation(), nullptr);
+  expectSameWorld(world, nominal, 0.0, heldObjects(world));
   std::string error;
   ASSERT_TRUE(stream.setScene("answer_phone", 310007, &error)) << error;
-  EXPECT_FALSE(stream.variesWorld());
+  EXPECT_EQ(stream.worldVariation(), nullptr);
   EXPECT_EQ(stream.personWorld().variedClips(), 0u);
-  expectSameWorld(world, nominal, 0.0);
+  expectSameWorld(world, nominal, 0.0, heldObjects(world));
+}
+
+TEST(ClipVariation, WorldVariationNames) {
+  const struct {
+    const char* name;
+    WorldLook value;
+  } names[] = {{"stream", WorldLook::Stream}, {"performance", WorldLook::Performance}, {"none", WorldLook::None}};
+  for (const auto& n : names) {
+    WorldLook parsed = n.value == WorldLook::None ? WorldLook::Stream : WorldLook::None;
+    ASSERT_TRUE(bala::person::parseWorldVariation(n.name, &parsed)) << n.name;
+    EXPECT_EQ(parsed, n.value) << n.name;
+    EXPECT_STREQ(bala::person::worldVariationName(n.value), n.name);
+  }
+  WorldLook untouched = WorldLook::Performance;
+  for (const char* bad : {"", "true", "false", "Stream", "per_performance", "clip"}) {
+    EXPECT_FALSE(bala::person::parseWorldVariation(bad, &untouched)) << bad;
+    EXPECT_EQ(untouched, WorldLook::Performance) << bad;
+  }
 }
 
 TEST(ClipVariation, RecolouringEveryPerformanceKeepsTheTextureCacheBounded) {

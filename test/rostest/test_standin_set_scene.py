@@ -88,24 +88,32 @@ class SetSceneTest(unittest.TestCase):
         self.assertGreaterEqual(truth.seed, 200000)
         self.assertEqual(truth.clip_id, "wave_hand-%06d" % truth.seed)
 
-    def test_3_each_performance_brings_its_seeds_room_and_view(self):
-        # ~person/vary_world (default true): from the first frame after the call the head camera
-        # films the room under the performance's variation, as the exporter's clip of that seed.
+    def test_3_the_room_and_view_follow_world_variation(self):
+        # ~person/world_variation as the launch file gives it (this test's ~world_variation).
         # Of 300 seeds of config/variations.yaml, 260191 gives the darkest empty-room view (mean
-        # pixel 72 at 160x100) and 260066 the brightest (152); the world file's room alone would
-        # look the same for both.
+        # pixel 72 at 160x100) and 260066 the brightest (152) as performance seeds; the world
+        # file's room alone would look the same for both.
+        mode = rospy.get_param("~world_variation", "stream")
         means = {}
         for seed in (260191, 260066, 260191):
             result = self.set_scene(scene="do_nothing", seed=seed)
             answered = rospy.Time.now()
             self.assertTrue(result.success, result.message)
             means.setdefault(seed, []).append(self.brightness_after(answered, 10))
-        rospy.loginfo("head camera mean pixel value: seed 260191 %s, seed 260066 %s", means[260191], means[260066])
-        self.assertGreater(means[260066][0] - means[260191][0], 30.0)
+        rospy.loginfo("world_variation %s: head camera mean pixel value: seed 260191 %s, seed 260066 %s", mode,
+                      means[260191], means[260066])
+        if mode == "performance":
+            # From the first frame after the call the head camera films the room under the
+            # performance's variation, as the exporter's clip of that seed: the picture jumps.
+            self.assertGreater(means[260066][0] - means[260191][0], 30.0)
+        else:
+            # stream: the room keeps the stream's one look whatever the performance's seed; only
+            # the person, walking over, differs.
+            self.assertEqual(mode, "stream")
+            self.assertLess(abs(means[260066][0] - means[260191][0]), 8.0)
         # The same seed again: the same room (from the nominal world, nothing accumulates); only
         # the person, walking over from elsewhere, differs.
         self.assertLess(abs(means[260191][1] - means[260191][0]), 8.0)
-
 
 if __name__ == "__main__":
     rospy.init_node("test_standin_set_scene")

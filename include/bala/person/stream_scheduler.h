@@ -61,9 +61,26 @@ struct ScheduleSpec {
   std::uint64_t order_seed = 0;       // Random: seed of the order
   std::uint64_t person_seed = 0;      // the stream's one person (appearance, pace)
   bool appearance_per_clip = false;   // true: each performance brings its seed's person instead
+  // Where the world's look comes from (InteractionSink::beginClip: lighting, colours, placement;
+  // the camera view a node films it with: StreamScheduler::worldVariation()).
+  //   Stream: one variation for the whole stream, drawn from person_seed
+  //     (sampleClipVariation(ranges, person_seed), like the stream's person), given to the world
+  //     once, before the first performance, and kept for every performance (scheduled,
+  //     setScene, demonstrate). Same person_seed, same look.
+  //   Performance: each performance its own seed's variation (as the exporter's clip of that
+  //     seed), given to the world when the performance is chosen. The look then jumps at every
+  //     performance's start, a scene-boundary cue a real camera does not give: kept only to
+  //     measure that cue's effect.
+  //   None: beginClip is never called; the world keeps its nominal look.
+  enum class WorldVariation { None, Stream, Performance };
+  WorldVariation world_variation = WorldVariation::Stream;
 };
 // "list", "random", "repeat" -> Mode; false for anything else.
 bool parseScheduleMode(const std::string& text, ScheduleSpec::Mode* mode);
+// "stream", "performance", "none" -> WorldVariation; false for anything else.
+bool parseWorldVariation(const std::string& text, ScheduleSpec::WorldVariation* variation);
+// The name parseWorldVariation reads: "stream", "performance" or "none".
+const char* worldVariationName(ScheduleSpec::WorldVariation variation);
 
 class StreamScheduler {
  public:
@@ -79,6 +96,10 @@ class StreamScheduler {
   const PersonActor& actor() const { return actor_; }
   const Performance& performance() const { return *performance_; }  // current or walked to
   const ClipVariation& variation() const { return variation_; }    // of that performance
+  // The variation the world shows now and a camera films it with (ScheduleSpec::world_variation):
+  // Stream: the stream's (drawn from person_seed, the same for every performance);
+  // Performance: variation(); None: nullptr (the world's nominal look and camera view).
+  const ClipVariation* worldVariation() const;
 
   // /standin/set_scene: walk over to `scene` and perform it now; the schedule then continues
   // from it (List: after its place in the list, if it is in it; Repeat: repeats it). seed 0:
@@ -104,6 +125,7 @@ class StreamScheduler {
   AnchorProvider& anchors_;
   InteractionSink& sink_;
   PersonSample stream_person_;
+  ClipVariation stream_variation_;  // WorldVariation::Stream: the world's look for the whole stream
   PersonActor actor_;
   std::unique_ptr<Performance> performance_;
   ClipVariation variation_;

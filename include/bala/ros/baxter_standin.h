@@ -125,9 +125,10 @@ class BaxterStandin {
   // The person (nullptr when ~person/enabled is false); declared after world_, destroyed first.
   std::unique_ptr<standin::PersonStream> person_;
   std::string person_tf_prefix_ = "person/";
-  // ~person/vary_world: the head camera films each performance under its variation; frames
-  // are counted per performance (the noise seed), the noise and blur scaled from the exported
-  // frames' pixels (~person/variation_image_size) to the camera's.
+  // ~person/world_variation (stream, performance): the head camera films under the world's
+  // variation; frames are counted from when the world took it (the noise seed: from the
+  // stream's start, or per performance), the noise and blur scaled from the exported frames'
+  // pixels (~person/variation_image_size) to the camera's.
   double variation_image_size_ = 227.0;
   std::uint64_t head_clip_ = ~std::uint64_t{0}, head_clip_frame_ = 0;
   ros::Time stream_epoch_;          // ROS time at which the person's stream clock read 0

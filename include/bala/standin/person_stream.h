@@ -57,17 +57,20 @@ using SkeletonFrame = std::pair<std::string, Eigen::Isometry3d>;
 // person for the whole stream (unless the schedule says appearance_per_clip); each
 // performance gets its seed's timing, amplitude and start pose from the variation ranges.
 // Same library, ranges and schedule: the same sequence of performances (scene, seed, phases).
-// With vary_world, every performance (scheduled, setScene, demonstrate) also gives the world
-// its seed's look and placement as the exporter's clip of that seed has them
-// (PersonWorld::beginClip, from the nominal world, when the performance is chosen, before the
-// person walks over); the head camera films it as variedCameraView(..., variation(), ...).
+// The world's look follows schedule.world_variation (person::ScheduleSpec): Stream (the
+// default) gives the world one variation for the whole stream, drawn from the schedule's
+// person_seed, before the first performance, and keeps it for every performance (scheduled,
+// setScene, demonstrate); Performance gives every performance its seed's look and placement as
+// the exporter's clip of that seed has them (PersonWorld::beginClip, from the nominal world,
+// when the performance is chosen, before the person walks over); None keeps the world file's.
+// The head camera films it as variedCameraView(..., *worldVariation(), ...) (nominal when null).
 class PersonStream {
  public:
   // Throws std::invalid_argument for a schedule with unknown scenes (naming the known ones)
   // or a malformed schedule (repeat without exactly one scene, an empty list). `world` must be
   // as built (its nominal look is saved here).
   PersonStream(World& world, person::SceneLibrary library, const person::VariationRanges& ranges,
-               const person::ScheduleSpec& schedule, bool vary_world = true);
+               const person::ScheduleSpec& schedule);
   PersonStream(const PersonStream&) = delete;
   PersonStream& operator=(const PersonStream&) = delete;
 
@@ -84,9 +87,14 @@ class PersonStream {
   bool setScene(const std::string& scene, std::uint32_t seed, std::string* error);
   bool demonstrate(const std::string& scene, std::uint32_t seed, double* start, double* end, std::string* error);
 
-  // The current performance's variation (or the one walked to), as drawn for its seed.
+  // The current performance's variation (or the one walked to), as drawn for its seed: its
+  // timing, start pose and (appearance_per_clip) person; its world part is the world's only in
+  // WorldVariation::Performance.
   const person::ClipVariation& variation() const { return scheduler_->variation(); }
-  bool variesWorld() const { return person_world_.vary_world; }
+  // The variation the world shows and the head camera films with: the stream's (Stream), the
+  // performance's (Performance), nullptr (None: the nominal look and view).
+  const person::ClipVariation* worldVariation() const { return scheduler_->worldVariation(); }
+  person::ScheduleSpec::WorldVariation worldVariationMode() const { return world_variation_; }
 
   const person::SceneLibrary& library() const { return library_; }
   const person::StreamScheduler& scheduler() const { return *scheduler_; }
@@ -96,6 +104,7 @@ class PersonStream {
  private:
   person::SceneLibrary library_;  // the scheduler keeps a reference
   PersonWorld person_world_;
+  person::ScheduleSpec::WorldVariation world_variation_;
   std::unique_ptr<person::StreamScheduler> scheduler_;
   std::unique_ptr<PersonEngineAttachment> attachment_;
 };

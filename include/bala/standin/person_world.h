@@ -35,14 +35,13 @@ class PersonWorld : public person::AnchorProvider, public person::InteractionSin
   // The world must have the catalog's objects the scripts use (doc/standin.md, "Anchors").
   explicit PersonWorld(World& world);
 
-  // A clip begins (ClipPlayer, StreamScheduler): unless vary_world is false, the world takes
-  // the clip's variation from its nominal state (WorldVariation::apply: lighting, colours,
-  // placement; held objects stay in the hand) and the varied placements become the homes.
+  // A clip begins (ClipPlayer; StreamScheduler as its ScheduleSpec::world_variation says: once
+  // per stream, once per performance or never): the world takes the variation from its nominal
+  // state (WorldVariation::apply: lighting, colours, placement; held objects stay in the hand)
+  // and the varied placements become the homes.
   void beginClip(const person::ClipVariation& variation) override;
-  // false: the world keeps its nominal look and placement for every clip (the live node's
-  // ~person/vary_world).
-  bool vary_world = true;
-  // How many clips began with the world varied (the live head camera counts its frames per clip).
+  // How many times the world took a variation (the live head camera counts its noise frames
+  // from the last one: from the stream's start, or from the performance's).
   std::uint64_t variedClips() const { return varied_clips_; }
 
   // AnchorProvider.
