@@ -45,7 +45,9 @@ class SkeletonTest(unittest.TestCase):
             self.assertEqual(t.header.frame_id, "world")
             self.assertTrue(np.all(np.isfinite(position(t))))
         # person/head is not the robot's head link (robot_state_publisher's), which is ~1.5 m away.
-        self.assertTrue(wait_for(lambda: self.tf.can_transform("world", "head", rospy.Time(0)), 10))
+        # Wait for the lookup itself: "world" -> "head" alone may hold one robot_state_publisher
+        # sample, which the two chains' latest common time can miss (extrapolation error).
+        self.assertTrue(wait_for(lambda: self.tf.can_transform("head", "person/head", rospy.Time(0)), 10))
         gap = position(self.tf.lookup_transform("head", "person/head", rospy.Time(0)))
         self.assertGreater(np.linalg.norm(gap), 0.5)
         # Every skeleton on /tf carries exactly the stamp of a ground-truth message, i.e. of a
