@@ -157,8 +157,9 @@ EVAL_TEST ?= $(call WORLD_FOLDERS,data/corpus/eval-test$(EVAL_TAG))
 TUNING_INTERACTIVE ?= $(call WORLD_FOLDERS,data/corpus/tuning-interactive$(EVAL_TAG))
 TUNING_TEST ?= $(call WORLD_FOLDERS,data/corpus/tuning-test$(EVAL_TAG))
 commas = $(subst $(space),$(comma),$(strip $(1)))
-# SHIFT: `make eval` also runs BALA on corpora rendered under these wider-than-training ranges
-# (never trained on), into methods.bala.shift.<file> of the same results file; SHIFT= runs none.
+# SHIFT: `make eval` also runs BALA on the paper's four scenes rendered under these
+# wider-than-training ranges (never trained on), into methods.bala.shift.<file> of
+# results/eval.json; SHIFT= runs none.
 SHIFT ?= config/variations_wide.yaml
 SHIFT_TAG := $(if $(SHIFT),-$(notdir $(basename $(SHIFT))))
 SHIFT_INTERACTIVE = $(if $(SHIFT),$(call WORLD_FOLDERS,data/corpus/eval-interactive$(SHIFT_TAG)))
@@ -192,10 +193,10 @@ readme-results:
 
 eval: build $(EVAL_CORPORA) $(SHIFT_CORPORA)
 	$(EVALUATE_TEST) --scenes paper4 $(SHIFT_ARGS)
-	$(EVALUATE_TEST) --scenes novel $(SHIFT_ARGS)
+	$(EVALUATE_TEST) --scenes novel
 
-eval-full: build $(EVAL_CORPORA) $(SHIFT_CORPORA)
-	$(EVALUATE_TEST) --scenes all $(SHIFT_ARGS)
+eval-full: build $(EVAL_CORPORA)
+	$(EVALUATE_TEST) --scenes all
 
 eval-tuning: build $(TUNING_CORPORA)
 	$(EVALUATE_TUNING) --scenes $(SCENES) $(TUNING_ARGS)
