@@ -186,13 +186,17 @@ EVALUATE_TUNING = $(EVALUATE) --tuning --interactive $(call commas,$(TUNING_INTE
 EVAL_CORPORA = $(call indexes,$(EVAL_INTERACTIVE) $(EVAL_TEST))
 TUNING_CORPORA = $(call indexes,$(TUNING_INTERACTIVE) $(TUNING_TEST))
 
-.PHONY: eval eval-full eval-tuning eval-budget readme-results
+.PHONY: eval eval-paper4 eval-novel eval-full eval-tuning eval-budget readme-results
 # The README's results block, generated from results/eval.json and results/eval_full.json.
 readme-results:
 	$(PYTHON) tools/readme_results.py
 
-eval: build $(EVAL_CORPORA) $(SHIFT_CORPORA)
+eval: eval-paper4 eval-novel
+
+eval-paper4: build $(EVAL_CORPORA) $(SHIFT_CORPORA)
 	$(EVALUATE_TEST) --scenes paper4 $(SHIFT_ARGS)
+
+eval-novel: build $(EVAL_CORPORA)
 	$(EVALUATE_TEST) --scenes novel
 
 eval-full: build $(EVAL_CORPORA)
