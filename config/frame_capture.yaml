@@ -41,5 +41,15 @@ interpolation: area
 # Boolean. Default: true.
 lazy: true
 
+# Seconds a header stamp may lie ahead of the ROS clock (simulated time under use_sim_time, e.g.
+# rosbag play --clock) before the image is refused as stamp_future, with a throttled warning and
+# counted in ~stats. A stamp that no clock has reached yet is not a camera's; refusing it keeps
+# it from becoming the reference of the "stamp went backwards" check, so the good frames after
+# it flow on. The tolerance covers the lag between a camera's clock and this node's (another
+# host, /clock messages arriving between two images); a frame accepted within it is that
+# reference, so one stamped up to this far ahead can hold the output back for that long. Not
+# checked before the first /clock under use_sim_time. s, 0 to 10. Default: 1.0.
+max_future_stamp: 1.0
+
 # Minimum seconds between two warnings about rejected images. s, >= 0. Default: 5.0.
 warn_throttle: 5.0

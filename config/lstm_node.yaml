@@ -53,6 +53,16 @@ settle_lag: 5
 # another CNN's vectors mean nothing to this LSTM. Boolean. Default: true.
 check_feature_model: true
 
+# The largest magnitude of a noun vector's value accepted; a vector with a larger one, or with
+# NaN or inf, is dropped (throttled warning) before it changes the window or the running
+# baseline. The CNN's noun vectors follow a ReLU and a max pool: >= 0, and at most 13.4 in the
+# shipped CNN's vectors of the 724 pretraining and held-out clips. A value like 1e38 overflows
+# the LSTM's input projection and would give NaN verb vectors until the window and the baseline
+# forget it. The node refuses to start outside the range; 1e6 is above anything an 8-bit frame
+# can give through the shipped CNN (2.7e5, interval arithmetic). Value, > 0 and <= 1e6.
+# Default: 1e4.
+max_noun_value: 1.0e+4
+
 # Number of verb candidates per frame (best first, confidences in [0, 1]). Words, integer >= 1.
 # Default: 5.
 top_k: 5

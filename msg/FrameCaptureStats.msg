@@ -5,7 +5,7 @@ uint64 received          # camera images received
 uint64 published         # normalised frames published on the output topic
 uint64 skipped           # valid images dropped by the cadence (one frame per period is kept)
 uint64 rejected          # images rejected as bad input (sum of reject_counts)
-string[] reject_reasons  # reason names: zero_size, step_mismatch, unsupported_encoding, stamp_backwards
+string[] reject_reasons  # reason names: zero_size, step_mismatch, unsupported_encoding, stamp_backwards, stamp_future
 uint64[] reject_counts   # rejections per reason, parallel to reject_reasons
 float64 period           # current cadence period, seconds
 uint32 width             # current output width, pixels

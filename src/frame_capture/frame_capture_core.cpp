@@ -1,6 +1,8 @@
 #include "bala/frame_capture/frame_capture_core.h"
 
+#include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace bala {
 
@@ -10,10 +12,30 @@ std::uint64_t FrameCaptureCounters::rejectedTotal() const {
   return total;
 }
 
+std::string settingsProblem(const FrameCaptureSettings& config) {
+  std::ostringstream why;
+  if (!(config.period_s > 0.0) || !std::isfinite(config.period_s)) {
+    why << "period " << config.period_s << " s is not a positive number";
+  } else if (!(config.max_future_stamp_s >= kMaxFutureStampMin && config.max_future_stamp_s <= kMaxFutureStampMax)) {
+    why << "max_future_stamp " << config.max_future_stamp_s << " s is outside [" << kMaxFutureStampMin << ", "
+        << kMaxFutureStampMax << "] s";
+  }
+  return why.str();
+}
+
+namespace {
+const FrameCaptureSettings& checked(const FrameCaptureSettings& config) {
+  const std::string problem = settingsProblem(config);
+  if (!problem.empty()) throw std::invalid_argument("FrameCaptureCore: " + problem);
+  return config;
+}
+}  // namespace
+
 FrameCaptureCore::FrameCaptureCore(const FrameCaptureSettings& config)
-    : config_(config), cadence_(config.period_s), normalizer_(config.normalizer) {}
+    : config_(checked(config)), cadence_(config.period_s), normalizer_(config.normalizer) {}
 
 void FrameCaptureCore::configure(const FrameCaptureSettings& config) {
+  checked(config);
   if (config.period_s != config_.period_s) cadence_.setPeriod(config.period_s);
   normalizer_.setConfig(config.normalizer);
   config_ = config;
@@ -24,7 +46,7 @@ void FrameCaptureCore::resetTime() {
   cadence_.reset();
 }
 
-FrameResult FrameCaptureCore::process(const ImageView& image, double stamp_s, cv::Mat* rgb_out) {
+FrameResult FrameCaptureCore::process(const ImageView& image, double stamp_s, double now_s, cv::Mat* rgb_out) {
   FrameResult result;
   ++counters_.received;
   auto reject = [&](RejectReason reason, const std::string& detail) {
@@ -38,6 +60,15 @@ FrameResult FrameCaptureCore::process(const ImageView& image, double stamp_s, cv
   std::string detail;
   RejectReason reason;
   if (!validateImage(image, &reason, &detail)) return reject(reason, detail);
+  // Refused before it can become the reference of the backwards check: one frame stamped far
+  // ahead would otherwise make every later good frame "not after the previous" one.
+  if (now_s > 0.0 && stamp_s - now_s > config_.max_future_stamp_s) {
+    std::ostringstream why;
+    why.precision(3);
+    why << std::fixed << "stamp " << stamp_s << " s is " << stamp_s - now_s << " s ahead of the clock ("
+        << now_s << " s; max_future_stamp " << config_.max_future_stamp_s << " s)";
+    return reject(RejectReason::kStampFuture, why.str());
+  }
   if (have_last_stamp_ && !(stamp_s > last_stamp_s_)) {
     std::ostringstream why;
     why.precision(9);

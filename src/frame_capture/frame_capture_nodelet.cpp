@@ -39,15 +39,20 @@ void FrameCaptureNodelet::onInit() {
   pnh.param("height", height, 227);
   pnh.param<std::string>("interpolation", interpolation, "area");
   pnh.param<std::string>("framing", framing, "stretch");
+  pnh.param("max_future_stamp", core_config.max_future_stamp_s, 1.0);
   pnh.param("warn_throttle", warn_throttle_s_, 5.0);
   std::string output_topic;
   pnh.param<std::string>("output_topic", output_topic, "frame");
 
-  if (!(core_config.period_s > 0.0) || width < 8 || height < 8 || queue_size_ < 1 ||
+  const std::string settings_problem = settingsProblem(core_config);
+  if (!settings_problem.empty() || width < 8 || height < 8 || queue_size_ < 1 ||
       (interpolation != "area" && interpolation != "linear") || (framing != "stretch" && framing != "crop")) {
-    NODELET_FATAL("frame_capture: invalid parameters (period %.3f s, width %d, height %d, queue_size %d, "
-                  "interpolation '%s', framing '%s'); see config/frame_capture.yaml",
-                  core_config.period_s, width, height, queue_size_, interpolation.c_str(), framing.c_str());
+    NODELET_FATAL("frame_capture: invalid parameters (period %.3f s, max_future_stamp %.3f s (allowed %.0f to %.0f s), "
+                  "width %d, height %d, queue_size %d, interpolation '%s', framing '%s')%s%s; "
+                  "see config/frame_capture.yaml",
+                  core_config.period_s, core_config.max_future_stamp_s, kMaxFutureStampMin, kMaxFutureStampMax,
+                  width, height, queue_size_, interpolation.c_str(), framing.c_str(),
+                  settings_problem.empty() ? "" : ": ", settings_problem.c_str());
     ros::shutdown();
     return;
   }
@@ -118,7 +123,19 @@ void FrameCaptureNodelet::imageCallback(const sensor_msgs::ImageConstPtr& msg) {
   auto frame = boost::make_shared<sensor_msgs::Image>();
   cv::Mat rgb;
   const auto t0 = std::chrono::steady_clock::now();
-  const FrameResult result = core_.process(viewOf(*msg), stamp.toSec(), &rgb);
+  // The stamps are on ROS time (simulated under use_sim_time); zero: no /clock yet, not checked.
+  const FrameResult result = core_.process(viewOf(*msg), stamp.toSec(), now.isZero() ? 0.0 : now.toSec(), &rgb);
+  if (result.outcome == FrameOutcome::kRejected && result.reason == RejectReason::kStampFuture) {
+    // A throttle of its own, so that other rejections cannot hide it: the camera's clock may be off.
+    NODELET_WARN_THROTTLE(warn_throttle_s_,
+                          "frame_capture: refused an image from %s stamped in the future: %s; the frames after it "
+                          "are not held back. Is the camera's clock (or use_sim_time) in step with this node's? "
+                          "%lu refused so far (stamp_future)",
+                          image_topic_.c_str(), result.detail.c_str(),
+                          static_cast<unsigned long>(
+                              core_.counters().rejected[static_cast<int>(RejectReason::kStampFuture)]));
+    return;
+  }
   if (result.outcome == FrameOutcome::kRejected) {
     NODELET_WARN_THROTTLE(warn_throttle_s_, "frame_capture: rejected an image from %s: %s (%s); %lu rejected so far",
                           image_topic_.c_str(), rejectReasonName(result.reason), result.detail.c_str(),

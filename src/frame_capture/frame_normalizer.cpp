@@ -13,6 +13,7 @@ const char* rejectReasonName(RejectReason reason) {
     case RejectReason::kStepMismatch: return "step_mismatch";
     case RejectReason::kUnsupportedEncoding: return "unsupported_encoding";
     case RejectReason::kStampBackwards: return "stamp_backwards";
+    case RejectReason::kStampFuture: return "stamp_future";
     case RejectReason::kCount: break;
   }
   return "unknown";

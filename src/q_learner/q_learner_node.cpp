@@ -220,7 +220,18 @@ TransferPriors QLearnerNode::mergePriors(const TransferPriors& a, const Transfer
 void QLearnerNode::verbVectorCallback(const FeatureVector::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!verb_vectors_.empty() && msg->header.stamp < verb_vectors_.back().first) verb_vectors_.clear();  // time went back
-  verb_vectors_.emplace_back(msg->header.stamp, msg->data);
+  std::string reason;
+  if (!validateVerbVector(msg->data, &reason)) {
+    // Costs this frame's memory signal only: its words are still learned from, without a vector.
+    ++bad_verb_vectors_;
+    ROS_WARN_THROTTLE(warn_throttle_s_,
+                      "q_learner: verb vector stamped %.3f s refused (%s); its frame is used without one "
+                      "(%lu refused so far)",
+                      msg->header.stamp.toSec(), reason.c_str(), static_cast<unsigned long>(bad_verb_vectors_));
+    verb_vectors_.emplace_back(msg->header.stamp, std::vector<float>());
+  } else {
+    verb_vectors_.emplace_back(msg->header.stamp, msg->data);
+  }
   while (verb_vectors_.size() > 20) verb_vectors_.pop_front();  // 2 s at 10 Hz: words follow their vector closely
 }
 

@@ -61,21 +61,26 @@ bool validateWordsFrame(const WordsFrame& frame, std::string* reason) {
   if (!std::isfinite(frame.window_start_s) || !std::isfinite(frame.window_end_s))
     return fail(reason, "the window stamps are not finite");
   if (frame.window_start_s > frame.window_end_s) return fail(reason, "window_start is after window_end");
-  if (frame.verb_vector.size() > kMaxVerbVectorLength) {
+  return frame.verb_vector.empty() || validateVerbVector(frame.verb_vector, reason);
+}
+
+bool validateVerbVector(const std::vector<float>& verb_vector, std::string* reason) {
+  if (verb_vector.size() > kMaxVerbVectorLength) {
     std::ostringstream os;
-    os << "the verb vector has " << frame.verb_vector.size() << " values (at most " << kMaxVerbVectorLength << ")";
+    os << "the verb vector has " << verb_vector.size() << " values (at most " << kMaxVerbVectorLength << ")";
     return fail(reason, os.str());
   }
+  if (verb_vector.empty()) return fail(reason, "the verb vector is empty");
   bool any = false;
-  for (std::size_t i = 0; i < frame.verb_vector.size(); ++i) {
-    if (!std::isfinite(frame.verb_vector[i])) {
+  for (std::size_t i = 0; i < verb_vector.size(); ++i) {
+    if (!std::isfinite(verb_vector[i])) {
       std::ostringstream os;
       os << "the verb vector's value " << i << " is not finite";
       return fail(reason, os.str());
     }
-    any = any || frame.verb_vector[i] != 0.0f;
+    any = any || verb_vector[i] != 0.0f;
   }
-  if (!frame.verb_vector.empty() && !any) return fail(reason, "the verb vector is all zeros");
+  if (!any) return fail(reason, "the verb vector is all zeros");
   return true;
 }
 

@@ -249,9 +249,10 @@ TEST(FrameNormalizer, ResizeMapsAQuadrantToAQuadrant) {
 // ------------------------------------------------------------------ bad input
 
 namespace {
-FrameResult processOnce(FrameCaptureCore& core, const ImageView& view, double stamp) {
+// now < 0: the image arrives at its stamp's time.
+FrameResult processOnce(FrameCaptureCore& core, const ImageView& view, double stamp, double now = -1.0) {
   cv::Mat out;
-  return core.process(view, stamp, &out);
+  return core.process(view, stamp, now < 0.0 ? stamp : now, &out);
 }
 }  // namespace
 
@@ -296,6 +297,75 @@ TEST(FrameCaptureCore, RejectsStampGoingBackwards) {
   EXPECT_EQ(processOnce(core, img.view, 1.0).outcome, FrameOutcome::kPublished);
 }
 
+TEST(FrameCaptureCore, FutureStampIsRefusedAndDoesNotHoldBackLaterFrames) {
+  FrameCaptureCore core;  // max_future_stamp 1 s
+  auto img = uniformImage(16, 16, "rgb8", {1, 2, 3});
+  double t = 1000.0;
+  EXPECT_EQ(processOnce(core, img.view, t).outcome, FrameOutcome::kPublished);
+  // One image stamped 4e9 s (year 2096) arriving now.
+  const FrameResult bad = processOnce(core, img.view, 4e9, t + 0.01);
+  EXPECT_EQ(bad.outcome, FrameOutcome::kRejected);
+  EXPECT_EQ(bad.reason, RejectReason::kStampFuture);
+  EXPECT_NE(bad.detail.find("ahead of the clock"), std::string::npos) << bad.detail;
+  EXPECT_NE(bad.detail.find("max_future_stamp 1.000"), std::string::npos) << bad.detail;
+  // The good frames after it flow at once: 50 frames at 30 Hz, one kept per 0.1 s.
+  int published = 0;
+  for (int i = 1; i <= 50; ++i) {
+    const FrameResult r = processOnce(core, img.view, t + i / 30.0);
+    EXPECT_NE(r.outcome, FrameOutcome::kRejected) << "frame " << i << ": " << r.detail;
+    published += r.outcome == FrameOutcome::kPublished;
+  }
+  EXPECT_NEAR(published, 17, 1);
+  const FrameCaptureCounters& c = core.counters();
+  EXPECT_EQ(c.rejected[static_cast<int>(RejectReason::kStampFuture)], 1u);
+  EXPECT_EQ(c.rejected[static_cast<int>(RejectReason::kStampBackwards)], 0u);
+  EXPECT_EQ(c.rejectedTotal(), 1u);
+}
+
+TEST(FrameCaptureCore, FutureToleranceIsMaxFutureStamp) {
+  FrameCaptureSettings config;
+  config.max_future_stamp_s = 0.5;
+  FrameCaptureCore core(config);
+  auto img = uniformImage(16, 16, "rgb8", {1, 2, 3});
+  EXPECT_EQ(processOnce(core, img.view, 10.6, 10.0).reason, RejectReason::kStampFuture);
+  EXPECT_EQ(processOnce(core, img.view, 10.5, 10.0).outcome, FrameOutcome::kPublished);  // at the tolerance
+  config.max_future_stamp_s = 0.0;
+  core.configure(config);
+  EXPECT_EQ(processOnce(core, img.view, 20.001, 20.0).reason, RejectReason::kStampFuture);
+  EXPECT_EQ(processOnce(core, img.view, 20.0, 20.0).outcome, FrameOutcome::kPublished);
+  // A stamp in the past is no future stamp (only the backwards check applies).
+  EXPECT_EQ(processOnce(core, img.view, 20.5, 30.0).outcome, FrameOutcome::kPublished);
+}
+
+TEST(FrameCaptureCore, NoFutureCheckBeforeTheClockStarts) {
+  // Simulated time before the first /clock: ROS time is 0, so no stamp can be judged.
+  FrameCaptureCore core;
+  auto img = uniformImage(16, 16, "rgb8", {1, 2, 3});
+  EXPECT_EQ(processOnce(core, img.view, 1.7e9, 0.0).outcome, FrameOutcome::kPublished);
+}
+
+TEST(FrameCaptureCore, MaxFutureStampIsBounded) {
+  FrameCaptureSettings config;
+  EXPECT_EQ(settingsProblem(config), "");
+  EXPECT_DOUBLE_EQ(config.max_future_stamp_s, 1.0);
+  for (double ok : {kMaxFutureStampMin, 0.25, kMaxFutureStampMax}) {
+    config.max_future_stamp_s = ok;
+    EXPECT_EQ(settingsProblem(config), "") << ok;
+  }
+  FrameCaptureCore core;
+  for (double bad : {-0.1, kMaxFutureStampMax + 0.1, 1e9, std::nan(""), HUGE_VAL}) {
+    config.max_future_stamp_s = bad;
+    const std::string problem = settingsProblem(config);
+    EXPECT_NE(problem.find("max_future_stamp"), std::string::npos) << bad << ": " << problem;
+    EXPECT_THROW(FrameCaptureCore{config}, std::invalid_argument) << bad;
+    EXPECT_THROW(core.configure(config), std::invalid_argument) << bad;
+    EXPECT_DOUBLE_EQ(core.config().max_future_stamp_s, 1.0) << "a refused configuration changed the core";
+  }
+  config.max_future_stamp_s = 1.0;
+  config.period_s = 0.0;
+  EXPECT_NE(settingsProblem(config).find("period"), std::string::npos);
+}
+
 TEST(FrameCaptureCore, CountsEachReasonAndKeepsGoodFramesFlowing) {
   FrameCaptureCore core;
   auto good = uniformImage(64, 40, "bgr8", {1, 2, 3});
@@ -325,7 +395,7 @@ TEST(FrameCaptureCore, ReconfigureChangesPeriodAndSize) {
   int published = 0;
   cv::Mat out;
   for (int i = 0; i < 60; ++i) {
-    if (core.process(img.view, i / 30.0, &out).outcome == FrameOutcome::kPublished) {
+    if (core.process(img.view, i / 30.0, i / 30.0, &out).outcome == FrameOutcome::kPublished) {
       ++published;
       EXPECT_EQ(out.cols, 20);
       EXPECT_EQ(out.rows, 10);
@@ -339,6 +409,7 @@ TEST(RejectReasons, HaveStableNames) {
   EXPECT_STREQ(rejectReasonName(RejectReason::kStepMismatch), "step_mismatch");
   EXPECT_STREQ(rejectReasonName(RejectReason::kUnsupportedEncoding), "unsupported_encoding");
   EXPECT_STREQ(rejectReasonName(RejectReason::kStampBackwards), "stamp_backwards");
+  EXPECT_STREQ(rejectReasonName(RejectReason::kStampFuture), "stamp_future");
 }
 
 int main(int argc, char** argv) {

@@ -104,6 +104,25 @@ TEST(Validation, BadVerbVectorsAreRefusedAndChangeNothing) {
   EXPECT_TRUE(core.lastWindow().empty()) << "a refused frame changes nothing";
 }
 
+TEST(Validation, VerbVectorAlone) {
+  // What q_learner_node checks on each verb_vector message: a refused one is kept as none, so its
+  // frame's words are still learned from.
+  std::string why;
+  EXPECT_TRUE(validateVerbVector({0.5f, -0.25f, 0.0f}, &why)) << why;
+  EXPECT_FALSE(validateVerbVector({0.5f, std::numeric_limits<float>::infinity()}, &why));
+  EXPECT_NE(why.find("value 1 is not finite"), std::string::npos) << why;
+  EXPECT_FALSE(validateVerbVector({std::nanf(""), 0.5f}, &why));
+  EXPECT_NE(why.find("value 0 is not finite"), std::string::npos) << why;
+  EXPECT_FALSE(validateVerbVector({0.0f, 0.0f}, &why));
+  EXPECT_NE(why.find("all zeros"), std::string::npos) << why;
+  EXPECT_FALSE(validateVerbVector({}, &why));
+  EXPECT_NE(why.find("empty"), std::string::npos) << why;
+  EXPECT_FALSE(validateVerbVector(std::vector<float>(kMaxVerbVectorLength + 1, 1.0f), &why));
+  // A frame without a verb vector is valid (the one the node pairs with a refused vector).
+  WordsFrame frame;
+  EXPECT_TRUE(validateWordsFrame(frame, &why)) << why;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -54,7 +54,7 @@ def test_verb_window_resets(models):
     assert len(stream.window) == 1
     stream.push(5.1, vector)
     assert stream.push(7.0, vector) is None and stream.reset == "gap"  # lost frames
-    assert stream.resets == {"backwards": 1, "gap": 1}
+    assert stream.resets == {"backwards": 1, "gap": 1, "non_finite": 0}
 
 
 def test_bad_noun_vectors(models):
@@ -66,3 +66,5 @@ def test_bad_noun_vectors(models):
     bad[7] = np.nan
     assert "NaN" in stream.vector_problem(bad, good_model)
     assert "trained on CNN" in stream.vector_problem(np.zeros(4096, np.float32), "other/cnn@0123456789ab")
+    bad[7] = 1e38  # finite, but no CNN gives it
+    assert "max_noun_value" in stream.vector_problem(bad, good_model)

@@ -1,6 +1,8 @@
 #!/usr/bin/python3
-"""rostest for frame_capture: rate, size, encoding, stamps, bad input, lazy subscription,
-dynamic_reconfigure. A publisher thread plays a 640x400 bgr8 camera at 30 Hz."""
+"""rostest for frame_capture: rate, size, encoding, stamps, bad input (a frame stamped in the
+future among them), lazy subscription, dynamic_reconfigure, the bounds of max_future_stamp.
+A publisher thread plays a 640x400 bgr8 camera at 30 Hz."""
+import subprocess
 import threading
 import time
 import unittest
@@ -15,6 +17,7 @@ from bala.msg import FrameCaptureStats
 
 CAMERA = "/test_camera/image"
 BUFF = 8 * 1024 * 1024
+FUTURE_STAMP = rospy.Time(4000000000)
 
 
 class SyntheticCamera(threading.Thread):
@@ -28,6 +31,8 @@ class SyntheticCamera(threading.Thread):
         self.bad_every = 0  # publish a malformed image after every n-th good one (0 = none)
         self.bad_kinds = ["zero_size", "step_mismatch", "unsupported_encoding"]
         self.bad_sent = {k: 0 for k in self.bad_kinds}
+        self.future_pending = threading.Event()  # set: publish one frame stamped FUTURE_STAMP next
+        self.future_sent_at = None  # time.monotonic() when it went out
         pixels = np.zeros((400, 640, 3), np.uint8)
         pixels[:, :, 0] = (np.arange(640) * 255 // 639).astype(np.uint8)[None, :]  # blue ramps left to right
         self.good_bytes = pixels.tobytes()
@@ -53,6 +58,10 @@ class SyntheticCamera(threading.Thread):
                 self.stamps.add(stamp.to_nsec())
             self.pub.publish(self.make(stamp))
             n += 1
+            if self.future_pending.is_set():  # a good image, stamped far in the future (year 2096)
+                self.pub.publish(self.make(FUTURE_STAMP))
+                self.future_sent_at = time.monotonic()
+                self.future_pending.clear()
             if self.bad_every and n % self.bad_every == 0:
                 kind = self.bad_kinds[(n // self.bad_every) % len(self.bad_kinds)]
                 self.pub.publish(self.make(stamp + rospy.Duration(0.001), kind))
@@ -170,6 +179,50 @@ class TestFrameCapture(unittest.TestCase):
             client.update_configuration({"period": 0.1})
         frames = self.measure("/bala/frame", 4.0)
         self.assertGreaterEqual(len(frames) / 4.0, 9.0)
+
+    def test_4_future_stamp_refused_and_good_frames_flow_on(self):
+        collector = Collector("/bala/frame")
+        deadline = time.monotonic() + 10.0
+        while not collector.frames and time.monotonic() < deadline:
+            time.sleep(0.05)
+        self.assertTrue(collector.frames, "no frame on /bala/frame within 10 s")
+        time.sleep(1.5)
+        before = latest_stats("/bala/frame_capture/stats")
+        collector.take()
+        self.camera.future_pending.set()
+        deadline = time.monotonic() + 5.0
+        while self.camera.future_pending.is_set() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        self.assertFalse(self.camera.future_pending.is_set(), "the camera did not send the future frame")
+        sent_at = self.camera.future_sent_at
+        time.sleep(4.0)
+        frames = collector.take()
+        time.sleep(1.5)
+        after = latest_stats("/bala/frame_capture/stats")
+        collector.close()
+        later = [(t, m) for t, m in frames if t > sent_at]
+        self.assertTrue(later, "no frame at all after the one stamped in the future")
+        self.assertLess(later[0][0] - sent_at, 0.5, "the output paused after the future frame")
+        rate = len([1 for t, _ in later if t <= sent_at + 4.0]) / 4.0
+        self.assertGreaterEqual(rate, 9.0, "good frames stopped flowing after a future stamp: %.2f Hz" % rate)
+        self.assertNotIn(FUTURE_STAMP, [m.header.stamp for _, m in frames])
+        counts_before = dict(zip(before.reject_reasons, before.reject_counts))
+        counts_after = dict(zip(after.reject_reasons, after.reject_counts))
+        self.assertEqual(counts_after["stamp_future"] - counts_before["stamp_future"], 1)
+        self.assertEqual(counts_after["stamp_backwards"], counts_before["stamp_backwards"])
+        self.assertEqual(after.rejected, sum(after.reject_counts))
+
+    def test_5_max_future_stamp_out_of_bounds_stops_the_node(self):
+        proc = subprocess.Popen(["rosrun", "bala", "frame_capture", "__name:=frame_capture_bounds",
+                                 "_max_future_stamp:=20.0", "_image_topic:=/nowhere/image"],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        try:
+            output, _ = proc.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            output, _ = proc.communicate()
+            self.fail("frame_capture kept running with max_future_stamp 20 s (allowed: 0 to 10 s):\n" + output)
+        self.assertIn("max_future_stamp 20 s is outside [0, 10] s", output)
 
 
 if __name__ == "__main__":

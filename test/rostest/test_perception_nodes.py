@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """rostest of cnn_node and lstm_node: a frame in gives a noun vector with the frame's stamp and
 noun candidates; once the window (5 frames) fills, a verb vector with the newest frame's stamp;
-malformed frames change nothing; a missing model stops the node with a message naming the file."""
+malformed frames change nothing; a missing model stops the node with a message naming the file;
+a noun vector of +-1e38 gives no verb vector, no non-finite one follows, and good vectors go on
+giving verb vectors."""
 import os
 import shutil
 import signal
@@ -151,6 +153,45 @@ class TestPerceptionNodes(unittest.TestCase):
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
         self.assertNotEqual(proc.returncode, 0)
         self.assertIn(os.path.join(missing, "manifest.json") + ": missing", proc.stdout)
+
+    def test_4_impossible_noun_vector_gives_no_non_finite_verb_vector(self):
+        base = self.t0 + rospy.Duration(200.0)  # far after the other tests' stamps: the window starts here
+        self.send(0, base)
+        noun = self.recorder.wait_for("noun_vector", base)
+        self.assertIsNotNone(noun, "no noun vector from cnn_node")
+        pub = rospy.Publisher("/bala/noun_vector", numpy_msg(FeatureVector), queue_size=100)
+        deadline = time.monotonic() + 20
+        while pub.get_num_connections() < 2 and time.monotonic() < deadline:  # lstm_node and our recorder
+            time.sleep(0.05)
+        rng = np.random.default_rng(5)
+        huge = np.full(4096, 1e38, np.float32)
+        huge[::2] = -1e38  # finite, but +inf and -inf in the LSTM's input projection
+        bad_at = (WINDOW + 2, WINDOW + 4)
+        stamps, bad_stamps = [], []
+        for i in range(1, 3 * WINDOW + 4):
+            stamp = base + rospy.Duration(0.1 * i)
+            if i in bad_at:
+                data = huge if i == bad_at[0] else -huge
+                bad_stamps.append(stamp)
+            else:
+                data = (noun.data * rng.uniform(0.9, 1.1, 4096)).astype(np.float32)
+                stamps.append(stamp)
+            msg = FeatureVector(model=noun.model, data=data)
+            msg.header.stamp = stamp
+            pub.publish(msg)
+            if i >= WINDOW - 1 and i not in bad_at:
+                self.assertIsNotNone(self.recorder.wait_for("verb_vector", stamp),
+                                     "no verb vector for the good noun vector %d (the bad ones at %s)" % (i, bad_at))
+            else:
+                time.sleep(0.3)
+        pub.unregister()
+        time.sleep(0.5)
+        verbs = [m for m in self.recorder.messages["verb_vector"] if m.header.stamp >= base]
+        self.assertTrue(all(np.all(np.isfinite(m.data)) for m in verbs), "a non-finite verb vector was published")
+        published = [m.header.stamp for m in verbs]
+        for stamp in bad_stamps:
+            self.assertNotIn(stamp, published)
+        self.assertEqual(len([s for s in stamps if s in published]), len(stamps) - (WINDOW - 2))
 
 
 if __name__ == "__main__":

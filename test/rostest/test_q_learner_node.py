@@ -2,7 +2,8 @@
 """rostest for q_learner: learns two synthetic scenes from a ground-truth teacher within a few
 interactions and then stops asking; a bad /bala/label is refused and changes nothing; a teacher
 that never answers changes nothing and the beliefs keep their rate; after kill -9 the respawned
-q_learner still has every learned scene."""
+q_learner still has every learned scene; non-finite verb vectors cost their frames' memory
+signal, not the beliefs."""
 import os
 import random
 import shutil
@@ -46,6 +47,7 @@ class Player(threading.Thread):
         self.pub = rospy.Publisher("/bala/words", SceneWords, queue_size=10)
         self.vector_pub = rospy.Publisher("/bala/verb_vector", FeatureVector, queue_size=10)
         self.vector_scene = None  # set: publish this scene's direction whatever is played
+        self.poison_vectors = False  # True: every verb vector holds a NaN
         self.lock = threading.Lock()
         self.scene, self.previous, self.blend = "wipe_table", None, 1.0
         self.switched_at = time.monotonic()
@@ -81,9 +83,11 @@ class Player(threading.Thread):
         now = rospy.Time.now()
         vector = [self.rng.uniform(-0.02, 0.02) for _ in range(80)]
         with self.lock:
-            override = self.vector_scene
+            override, poison = self.vector_scene, self.poison_vectors
         for scene, share in ([(override, 1.0)] if override else parts):
             vector[DIRECTION[scene]] += share
+        if poison:
+            vector[7] = float("nan")
         self.vector_pub.publish(FeatureVector(header=rospy.Header(stamp=now), model="test", data=vector))
         msg.header.stamp = now
         msg.window_start, msg.window_end = now - rospy.Duration(1.0), now
@@ -317,6 +321,30 @@ class TestQLearner(unittest.TestCase):
         finally:
             with self.player.lock:
                 self.player.vector_scene = None
+            self.teacher.hang = False
+
+    def test_6_non_finite_verb_vectors_cost_the_memory_signal_not_the_belief(self):
+        """Every verb vector with a NaN: each words message still gets its belief (without the
+        memory's "far from memory" part), at the words' rate."""
+        self.player.play("wipe_table")
+        time.sleep(2.5)
+        self.teacher.hang = True  # whatever is asked now must not teach anything
+        with self.player.lock:
+            self.player.poison_vectors = True
+        try:
+            time.sleep(0.5)
+            t1 = time.monotonic()
+            published0 = self.player.published
+            time.sleep(3.0)
+            beliefs = self.beliefs.since(t1)
+            rate = len(beliefs) / (time.monotonic() - t1)
+            self.assertGreaterEqual(rate, 9.0, "beliefs dropped to %.1f Hz with non-finite verb vectors" % rate)
+            self.assertGreaterEqual(len(beliefs), self.player.published - published0 - 3)
+            decisions = [b.decision for b in beliefs]
+            self.assertGreaterEqual(decisions.count("wipe_table"), 0.8 * len(decisions), decisions)
+        finally:
+            with self.player.lock:
+                self.player.poison_vectors = False
             self.teacher.hang = False
 
 

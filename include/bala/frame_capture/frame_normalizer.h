@@ -18,6 +18,7 @@ enum class RejectReason : int {
   kStepMismatch,         // step * height differs from the data length, or step < width * bytes per pixel
   kUnsupportedEncoding,  // encoding is not one of supportedEncodings()
   kStampBackwards,       // header stamp not later than the previous frame's
+  kStampFuture,          // header stamp further ahead of the clock than FrameCaptureSettings::max_future_stamp_s
   kCount
 };
 constexpr int kRejectReasonCount = static_cast<int>(RejectReason::kCount);

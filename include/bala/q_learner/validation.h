@@ -30,6 +30,9 @@ constexpr std::uint8_t kKindNoun = 0;
 constexpr std::uint8_t kKindVerb = 1;
 constexpr std::uint8_t kKindAssociated = 2;
 
+// A verb vector (non-empty): finite, not all zero and at most kMaxVerbVectorLength long.
+bool validateVerbVector(const std::vector<float>& verb_vector, std::string* reason);
+
 // Parallel arrays of equal length, kinds known, weights finite and in [0, 1], stamps finite
 // and ordered (window_start <= window_end), a verb vector (if any) finite, not all zero and at
 // most kMaxVerbVectorLength long.

@@ -36,6 +36,8 @@ class QLearnerNode {
   void verbVectorCallback(const FeatureVector::ConstPtr& msg);
   // The verb vector of the frame the words are stamped with (lstm_node publishes both from one
   // frame): the newest one not after the stamp and at most verb_vector_max_age older; else empty.
+  // A verb vector validateVerbVector() refuses is kept as an empty one at its stamp, so that its
+  // frame's words are learned from without a verb vector (no memory signal) instead of refused.
   std::vector<float> verbVectorFor(const ros::Time& stamp) const;
   void tickCallback(const ros::TimerEvent&);
   void qMatrixCallback(const ros::TimerEvent&);  // QMatrixView on q_matrix_view, only while subscribed
@@ -74,6 +76,7 @@ class QLearnerNode {
   std::unordered_map<std::uint32_t, std::string> word_of_id_;
   std::unordered_map<std::string, std::vector<std::uint32_t>> ids_of_word_;
   std::uint64_t rejected_ = 0;
+  std::uint64_t bad_verb_vectors_ = 0;  // verb vectors refused by validateVerbVector (guarded by mutex_)
   std::string associate_service_;  // knowledge_node's associate service ("" = no graph priors)
   double associate_wait_s_ = 0.2;
 

@@ -3,7 +3,8 @@
 Subscribes `frame` (sensor_msgs/Image, rgb8 227x227); publishes `noun_vector` (bala/FeatureVector,
 the frame's header) and `noun_candidates` (bala/WordCandidates, kind NOUN). Parameters are private
 and documented in config/cnn_node.yaml. A model file that is missing, corrupt or mismatched stops
-the node (ModelFileError, naming the file); a malformed frame gets a throttled warning and is dropped.
+the node (ModelFileError, naming the file); a malformed frame gets a throttled warning and is dropped,
+and so does a frame whose noun vector comes out NaN or infinite (nothing of it is published).
 """
 import os
 
@@ -37,6 +38,7 @@ class CnnNode:
         rospy.loginfo("cnn_node: model %s (%s CNN, %s backend), %d nouns, from %s", self.stream.model_id,
                       models.cnn.variant, self.stream.encoder.backend, len(models.nouns), model_dir)
         self.rejected = 0
+        self.non_finite = 0  # frames whose noun vector came out NaN or infinite (not published)
         self.vector_pub = rospy.Publisher(rospy.get_param("~vector_topic", "noun_vector"),
                                           numpy_msg(FeatureVector), queue_size=rospy.get_param("~publish_queue_size", 10))
         self.candidates_pub = rospy.Publisher(rospy.get_param("~candidates_topic", "noun_candidates"),
@@ -54,6 +56,12 @@ class CnnNode:
             return
         rgb = np.frombuffer(msg.data, np.uint8).reshape(msg.height, msg.width, 3)
         vector = self.stream.vector(rgb)
+        problem = self.stream.vector_problem(vector)
+        if problem:
+            self.non_finite += 1
+            rospy.logwarn_throttle(self.warn_throttle, "cnn_node: %s for the frame stamped %.3f s; not published "
+                                   "(%d such frames so far)" % (problem, msg.header.stamp.to_sec(), self.non_finite))
+            return
         # The vector first: lstm_node waits for it; the candidates follow within a fraction of a ms.
         self.vector_pub.publish(FeatureVector(header=msg.header, model=self.stream.model_id, data=vector.numpy()))
         ids, words, confidences = self.stream.candidates(vector)

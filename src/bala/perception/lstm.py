@@ -37,15 +37,67 @@ It stays cheap: each frame's input projection (4096 -> 4x80, the only large prod
 once when the frame arrives and kept; a new window costs only the 80-unit recurrence over W
 cached projections (VerbWindow). The window is cleared when stamps go backwards or jump by more
 than a gap (see bala.perception.streams, max_gap).
+
+Inputs that cannot be true (noun_vector_problem): a noun vector of the wrong length, with NaN or
+infinite values, or with a value beyond MAX_NOUN_VALUE in magnitude is refused by VerbWindow
+before it touches any state (the window, the running baseline, the settle restart), so the next
+good vector gives the verb vector it would have given had the bad one never come. Why a bound on
+finite values: the CNN's noun vectors come after a ReLU and a max pool, so they are >= 0, and on
+the shipped CNN their largest element over the 724 pretraining and held-out clips is 13.4 (norm
+50 to 116; black, white and noise frames: at most 11.3); 1e4 is ~750 times that. A value like
+1e38 overflows the float32 input projection (a 4096-term sum) to inf, whose NaN then sits in the
+window for W frames and in the running baseline until it restarts. If a verb vector, a cached
+projection or the baseline is ever non-finite all the same, VerbWindow clears its state and gives
+no verb vector for that frame (`cleared`), so no non-finite verb vector leaves it.
 """
 import collections
 
+import numpy as np
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
 INPUT_DIM = 4096
 HIDDEN = 80
+
+# The largest magnitude of a noun vector's value that VerbWindow accepts (lstm_node's
+# max_noun_value); see the module docstring for the shipped CNN's real range (at most 13.4).
+MAX_NOUN_VALUE = 1e4
+# The highest bound that may be set: no 8-bit frame can give a value above 2.7e5 through the
+# shipped CNN (interval arithmetic over inputs 0..255), and at 1e6 the shipped input projection
+# (row sums of |W| up to 3.2e3) stays below 1e10, far inside float32.
+MAX_NOUN_VALUE_LIMIT = 1e6
+
+
+def check_max_noun_value(max_value):
+    """max_value as a float, or ValueError unless 0 < max_value <= MAX_NOUN_VALUE_LIMIT."""
+    value = float(max_value)
+    if not 0.0 < value <= MAX_NOUN_VALUE_LIMIT:  # NaN fails too
+        raise ValueError("max_noun_value must be > 0 and <= %g (the largest noun-vector value accepted), got %r"
+                         % (MAX_NOUN_VALUE_LIMIT, max_value))
+    return value
+
+
+def noun_vector_problem(noun_vector, max_value=MAX_NOUN_VALUE, dim=INPUT_DIM):
+    """Why a noun vector (numpy array or CPU tensor, 1-d or [1, D]) cannot be one, or None: the
+    wrong length, NaN or infinite values, or a value beyond +-max_value."""
+    x = np.asarray(noun_vector, np.float32).reshape(-1)
+    if x.shape[0] != dim:
+        return "length %d, expected %d" % (x.shape[0], dim)
+    finite = np.isfinite(x)
+    if not finite.all():
+        bad = np.flatnonzero(~finite)
+        return "holds NaN or infinite values (%d of them, the first %r at index %d)" % (len(bad), float(x[bad[0]]),
+                                                                                       bad[0])
+    peak = int(np.argmax(np.abs(x)))
+    if abs(float(x[peak])) > max_value:
+        return ("holds %.3g at index %d, beyond the largest magnitude a noun vector can have (max_noun_value %g)"
+                % (float(x[peak]), peak, max_value))
+    return None
+
+
+def all_finite(tensor):
+    return tensor is None or bool(torch.isfinite(tensor).all())
 
 
 def advance_baseline(baseline, x, frames):
@@ -186,6 +238,7 @@ class VerbRecurrence:
         self.baseline_frames = model.baseline_frames
         with torch.no_grad():
             dim = model.input_dim
+            self.input_dim = dim
             w_ih = model.lstm.weight_ih_l0[:, :dim] * model.input_scale[None, :]
             b_proj = model.lstm.bias_ih_l0 + model.lstm.bias_hh_l0 - w_ih @ model.input_mean
             if self.motion:  # the change of standardised vectors: the mean cancels, the scale stays
@@ -325,16 +378,30 @@ class VerbWindow:
     """Streaming state of the sliding-window policy: push one noun vector, get the verb vector
     once W frames are in the window (None before). The running baseline (if the model has one)
     goes on over the whole stream until reset(), or until `settle` (a SettleRestart, optional)
-    says the view settled after motion."""
+    says the view settled after motion.
 
-    def __init__(self, recurrence, window, settle=None):
+    A noun vector noun_vector_problem() refuses (max_value: its bound on magnitudes) gives None
+    and changes nothing; `refused` then says why (None after an accepted one), `refusals` counts
+    them. A non-finite projection, baseline or verb vector clears the state and gives None;
+    `cleared` is then "non_finite" (else None), `non_finite_resets` counts them."""
+
+    def __init__(self, recurrence, window, settle=None, max_value=MAX_NOUN_VALUE):
         if window < 1:
             raise ValueError("window must be >= 1 frame, got %d" % window)
         self.recurrence = recurrence
         self.window = int(window)
+        self.max_value = check_max_noun_value(max_value)
         self.projections = collections.deque(maxlen=self.window)
         self.baseline = None  # running mean of the projections (models with a baseline)
         self.settle = settle
+        self.refused = None
+        self.refusals = 0
+        self.cleared = None
+        self.non_finite_resets = 0
+
+    def problem(self, noun_vector):
+        """Why push() would refuse this noun vector, or None."""
+        return noun_vector_problem(noun_vector, self.max_value, getattr(self.recurrence, "input_dim", INPUT_DIM))
 
     def __len__(self):
         return len(self.projections)
@@ -346,10 +413,26 @@ class VerbWindow:
             self.settle.reset()
 
     def push(self, noun_vector):
+        self.refused = self.problem(noun_vector)
+        self.cleared = None
+        if self.refused:  # before any state changes: the settle restart's, the baseline's, the window's
+            self.refusals += 1
+            return None
         restart = self.settle is not None and self.settle.update(noun_vector)  # as at a clip's first frame
         projection, self.baseline = self.recurrence.continue_baseline(
             self.recurrence.project(noun_vector.reshape(1, -1)), self.baseline, (0,) if restart else ())
+        if not (all_finite(projection) and all_finite(self.baseline)):
+            return self._clear_non_finite()
         self.projections.append(projection[0])
         if len(self.projections) < self.window:
             return None
-        return self.recurrence.recur(torch.stack(tuple(self.projections)).unsqueeze(0))[0].cpu()
+        verb = self.recurrence.recur(torch.stack(tuple(self.projections)).unsqueeze(0))[0].cpu()
+        if not all_finite(verb):
+            return self._clear_non_finite()
+        return verb
+
+    def _clear_non_finite(self):
+        self.reset()
+        self.cleared = "non_finite"
+        self.non_finite_resets += 1
+        return None

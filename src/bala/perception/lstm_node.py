@@ -3,6 +3,8 @@
 Subscribes `noun_vector` (bala/FeatureVector from cnn_node); once the sliding window holds W
 frames, publishes per frame `verb_vector` (bala/FeatureVector, the newest frame's header) and
 `verb_candidates` (bala/WordCandidates, kind VERB). Window policy: bala.perception.streams.
+Noun vectors that cannot be true (NaN, inf, a value beyond ~max_noun_value) are dropped with a
+throttled warning, and no verb vector that is not finite is published.
 Parameters are private and documented in config/lstm_node.yaml.
 """
 import numpy as np
@@ -13,7 +15,7 @@ from bala.msg import FeatureVector, WordCandidates
 from bala.perception.cnn_node import default_model_dir
 from bala.perception.model_files import ModelSet
 from bala.perception.runtime import select_device, set_threads
-from bala.perception.lstm import SETTLE_DEFAULTS, SettleRestart
+from bala.perception.lstm import MAX_NOUN_VALUE, SETTLE_DEFAULTS, SettleRestart
 from bala.perception.streams import VerbStream
 
 
@@ -31,7 +33,8 @@ class LstmNode:
                                float(rospy.get_param("~settle_motion", SETTLE_DEFAULTS["motion"])),
                                int(rospy.get_param("~settle_lag", SETTLE_DEFAULTS["lag"])))
         self.stream = VerbStream(models, device, rospy.get_param("~window", 0), rospy.get_param("~max_gap", 1.0),
-                                 rospy.get_param("~top_k", 5), rospy.get_param("~ranking", "evidence"), settle)
+                                 rospy.get_param("~top_k", 5), rospy.get_param("~ranking", "evidence"), settle,
+                                 float(rospy.get_param("~max_noun_value", MAX_NOUN_VALUE)))
         if not self.check_feature_model:
             self.stream.feature_sha = ""
         rospy.loginfo("lstm_node: model %s, window %d frames, %d verbs, from %s", self.stream.model_id,
@@ -60,6 +63,10 @@ class LstmNode:
         elif self.stream.reset == "gap":
             rospy.loginfo_throttle(self.warn_throttle, "lstm_node: more than %.2f s between frames; window cleared"
                                    % self.stream.max_gap)
+        elif self.stream.reset == "non_finite":
+            rospy.logwarn_throttle(self.warn_throttle, "lstm_node: the LSTM gave a NaN or infinite value; window and "
+                                   "running baseline cleared, no verb vector for this frame (%d times so far)"
+                                   % self.stream.resets["non_finite"])
         if result is None:
             return
         verb, ids, words, confidences = result

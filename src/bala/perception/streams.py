@@ -5,7 +5,9 @@ VerbStream: one noun vector (with its stamp) -> after W frames, a verb vector + 
 candidates per frame, under the sliding-window policy of bala.perception.lstm. The window is
 cleared when a stamp is older than the previous one (a bag looped, or time was reset), and when
 the gap to the previous frame exceeds max_gap seconds (frames were lost: the window would mix
-moments that are far apart). A repeated stamp is ignored.
+moments that are far apart). A repeated stamp is ignored. A noun vector that cannot be one
+(lstm.noun_vector_problem: wrong length, NaN or inf, a value beyond max_noun_value) is refused
+before anything changes, and a verb vector or noun vector that is not finite is never given out.
 """
 import numpy as np
 import torch
@@ -43,6 +45,14 @@ class NounStream:
         """uint8 [227, 227, 3] -> float32 [4096] noun vector (a tensor)."""
         return self.encoder.encode(rgb[None])[0]
 
+    @staticmethod
+    def vector_problem(vector):
+        """Why the CNN's output cannot be published, or None: NaN or infinite values (cnn_node skips it)."""
+        finite = torch.isfinite(vector)
+        if bool(finite.all()):
+            return None
+        return "the CNN gave %d NaN or infinite values of %d" % (int((~finite).sum()), finite.numel())
+
     def candidates(self, vector):
         """noun vector -> (ids, words, confidences) of the top-k nouns."""
         return self.nouns.top_k(vector, self.top_k, self.ranking)
@@ -55,10 +65,11 @@ class NounStream:
 
 class VerbStream:
     def __init__(self, models, device=torch.device("cpu"), window=0, max_gap=1.0, top_k=5, ranking="evidence",
-                 settle=None):
-        """settle: a lstm.SettleRestart (when the running baseline starts again), None: never."""
+                 settle=None, max_noun_value=lstm_module.MAX_NOUN_VALUE):
+        """settle: a lstm.SettleRestart (when the running baseline starts again), None: never.
+        max_noun_value: the largest magnitude of a noun vector's value accepted (lstm.MAX_NOUN_VALUE)."""
         self.recurrence = lstm_module.VerbRecurrence(models.lstm, device)
-        self.window = lstm_module.VerbWindow(self.recurrence, int(window) or models.window, settle)
+        self.window = lstm_module.VerbWindow(self.recurrence, int(window) or models.window, settle, max_noun_value)
         self.verbs = models.verbs
         self.top_k = int(top_k)
         self.verbs.ranked(torch.zeros(1, self.verbs.dim), ranking)  # refuses an unknown ranking now
@@ -67,15 +78,16 @@ class VerbStream:
         self.model_id = models.id("lstm")
         self.feature_sha = (models.feature_sha or "")[:12]
         self.last_stamp = None
-        self.reset = None  # why the window was cleared before the last pushed frame, or None
-        self.resets = {"backwards": 0, "gap": 0}
+        # why the window was cleared before the last pushed frame ("backwards", "gap") or at it
+        # ("non_finite": the recurrence gave a non-finite value; no verb vector for that frame), or None
+        self.reset = None
+        self.resets = {"backwards": 0, "gap": 0, "non_finite": 0}
 
     def vector_problem(self, data, model):
         """Why an incoming noun vector cannot be used, or None."""
-        if len(data) != lstm_module.INPUT_DIM:
-            return "length %d, expected %d" % (len(data), lstm_module.INPUT_DIM)
-        if not np.all(np.isfinite(data)):
-            return "holds NaN or infinite values"
+        problem = self.window.problem(data)
+        if problem:
+            return problem
         if self.feature_sha and sha_of_model_id(model) != self.feature_sha:
             return "from CNN %r, but the LSTM was trained on CNN @%s (check model_dir of both nodes)" % (
                 model, self.feature_sha)
@@ -83,8 +95,12 @@ class VerbStream:
 
     def push(self, stamp, data):
         """Returns (verb vector float32 [80], ids, words, confidences) once the window is full,
-        else None. `reset` tells why the window was cleared before this frame, if it was."""
+        else None. `reset` tells why the window was cleared before this frame, if it was.
+        A noun vector vector_problem() refuses for its values gives None and changes nothing
+        (not even the last stamp); the node drops it before."""
         self.reset = None
+        if self.window.problem(data):
+            return None
         if self.last_stamp is not None:
             if stamp == self.last_stamp:
                 return None
@@ -97,6 +113,9 @@ class VerbStream:
                 self.window.reset()
         self.last_stamp = stamp
         verb = self.window.push(torch.from_numpy(np.array(data, np.float32)))  # a copy: message buffers are read-only
+        if self.window.cleared:
+            self.reset = self.window.cleared
+            self.resets[self.reset] += 1
         if verb is None:
             return None
         ids, words, confidences = self.verbs.top_k(verb, self.top_k, self.ranking)
