@@ -160,10 +160,14 @@ def block(runs, options=()):
     lines.append("")
     for name, command, r in runs + [(name, command, r) for name, command, _, r in options]:
         p = r.get("protocol", {})
-        lines.append("- `results/%s` (`%s`; its runs %.0f min): commit `%s`%s, stream %s, names %s, role %s, %d orders." % (
-            name, command, r.get("wall_seconds_total", 0) / 60.0, (p.get("commit") or "unknown")[:10],
-            " (dirty tree)" if p.get("dirty") else "", p.get("stream"), p.get("names"), p.get("role"),
-            r.get("orders", 0)))
+        models = p.get("models", {})
+        lines.append("- `results/%s` (`%s`; its runs %.0f min): commit `%s`%s, models cnn `%s` lstm `%s`, "
+                     "stream %s, names %s, role %s, %d orders%s." % (
+                         name, command, r.get("wall_seconds_total", 0) / 60.0, (p.get("commit") or "unknown")[:10],
+                         " (dirty tree)" if p.get("dirty") else "", models.get("cnn", "?").rpartition("@")[2][:8],
+                         models.get("lstm", "?").rpartition("@")[2][:8], p.get("stream"), p.get("names"),
+                         p.get("role"), r.get("orders", 0),
+                         ", %d worlds" % p["worlds"] if p.get("worlds", 1) > 1 else ", every clip its own look"))
     lines += ["", END]
     return "\n".join(lines)
 

@@ -181,8 +181,12 @@ def test_scene_type_groups_are_reported_apart(tmp_path):
     final = results["_bala_runs"][0].accuracy_rows[-1]
     assert bala["acc_novel"][0] == pytest.approx(np.mean([final["open_door"], final["take_phone"]]))
     assert 0.0 <= bala["novelty_auroc_novel"][0] <= 1.0 or np.isnan(bala["novelty_auroc_novel"][0])
-    assert "| Acc novel |" in markdown_table(json.loads(json.dumps({k: v for k, v in results.items()
-                                                                     if k != "_bala_runs"}, default=float)))
+    data = json.loads(json.dumps({k: v for k, v in results.items() if k != "_bala_runs"}, default=float))
+    data["methods"]["cnn"].update(acc_novel=[0.25, 0.0], cost_novel=[1.0, 0.0], acc_familiar=[0.75, 0.0],
+                                  cost_familiar=[2.0, 0.0])
+    table = markdown_table(data)
+    assert "| Acc novel | Cost novel | Acc familiar | Cost familiar |" in table
+    assert "| CNN | 0.2500 ± 0.0000 | 1.0 ± 0.0 | 0.7500 ± 0.0000 | 2.0 ± 0.0 |" in table
 
 
 def test_each_order_is_played_in_its_own_world(tmp_path):

@@ -529,7 +529,7 @@ def markdown_table(results):
         for method in grouped:
             entry = results["methods"][method]
             cells = []
-            for group in GROUPS:
+            for group in ("novel", "familiar"):  # the header's order
                 acc, cost = entry.get("acc_%s" % group), entry.get("cost_%s" % group)
                 cells += ["%.4f ± %.4f" % tuple(acc) if acc else "-", "%.1f ± %.1f" % tuple(cost) if cost else "-"]
             lines.append("| %s | %s |" % (_name(method), " | ".join(cells)))
