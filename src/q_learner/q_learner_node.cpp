@@ -11,6 +11,7 @@
 #include "bala/SceneBelief.h"
 #include "bala/SceneEvent.h"
 #include "bala/q_learner/settings_table.h"
+#include "bala/q_learner/validation.h"
 
 namespace bala {
 
@@ -53,7 +54,29 @@ QLearnerNode::~QLearnerNode() {
   for (auto& call : calls_) call.wait();
 }
 
+// The node's own private parameters (beside the core's settings, qLearnerSettingNames()).
+static const std::vector<std::string>& nodeParameterNames() {
+  static const std::vector<std::string> names = {
+      "associate_service", "associate_wait", "ask_enabled", "max_pending_calls", "warn_throttle", "words_queue_size",
+      "use_verb_vectors", "verb_vector_max_age", "tick_period", "q_matrix_rate", "q_matrix_rows", "q_matrix_order",
+      "database_path"};
+  return names;
+}
+
 bool QLearnerNode::start(std::string* error) {
+  std::vector<std::string> known = qLearnerSettingNames();
+  known.insert(known.end(), nodeParameterNames().begin(), nodeParameterNames().end());
+  std::vector<std::string> all;
+  if (ros::param::getParamNames(all)) {
+    const std::vector<std::string> unknown = unknownParameters(all, pnh_.getNamespace(), known);
+    if (!unknown.empty()) {
+      std::string list;
+      for (const std::string& key : unknown) list += (list.empty() ? "~" : ", ~") + key;
+      *error = "unknown parameter" + std::string(unknown.size() > 1 ? "s " : " ") + list +
+               " (misspelt? every parameter is listed in config/q_learner.yaml)";
+      return false;
+    }
+  }
   QLearnerSettings s;
   for (const std::string& name : qLearnerSettingNames()) {
     double value = 0.0;

@@ -1,5 +1,6 @@
 #include "bala/q_learner/validation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -94,6 +95,21 @@ bool validatePriors(const TransferPriors& priors, std::string* reason) {
     }
   }
   return true;
+}
+
+std::vector<std::string> unknownParameters(const std::vector<std::string>& names, const std::string& ns,
+                                           const std::vector<std::string>& known) {
+  const std::string prefix = ns.empty() || ns.back() != '/' ? ns + "/" : ns;
+  std::vector<std::string> unknown;
+  for (const std::string& name : names) {
+    if (name.compare(0, prefix.size(), prefix) != 0 || name.size() == prefix.size()) continue;
+    const std::string key = name.substr(prefix.size(), name.find('/', prefix.size()) - prefix.size());
+    if (std::find(known.begin(), known.end(), key) == known.end() &&
+        std::find(unknown.begin(), unknown.end(), key) == unknown.end())
+      unknown.push_back(key);
+  }
+  std::sort(unknown.begin(), unknown.end());
+  return unknown;
 }
 
 }  // namespace bala

@@ -125,6 +125,17 @@ TEST(Validation, VerbVectorAlone) {
 
 }  // namespace
 
+TEST(Validation, UnknownParametersNameTheMisspeltKeysOnly) {
+  const std::vector<std::string> names = {"/bala/q_learner/learning_rate", "/bala/q_learner/learnig_rate",
+                                          "/bala/q_learner/database_path", "/bala/q_learner/extra/nested",
+                                          "/bala/q_learner/extra/other", "/bala/knowledge_node/window",
+                                          "/bala/q_learner_other/x", "/rosdistro"};
+  const std::vector<std::string> known = {"learning_rate", "database_path"};
+  EXPECT_EQ(unknownParameters(names, "/bala/q_learner", known), (std::vector<std::string>{"extra", "learnig_rate"}));
+  EXPECT_EQ(unknownParameters(names, "/bala/q_learner/", known), (std::vector<std::string>{"extra", "learnig_rate"}));
+  EXPECT_TRUE(unknownParameters({"/bala/q_learner/learning_rate"}, "/bala/q_learner", known).empty());
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

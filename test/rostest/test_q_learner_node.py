@@ -3,11 +3,12 @@
 interactions and then stops asking; a bad /bala/label is refused and changes nothing; a teacher
 that never answers changes nothing and the beliefs keep their rate; after kill -9 the respawned
 q_learner still has every learned scene; non-finite verb vectors cost their frames' memory
-signal, not the beliefs."""
+signal, not the beliefs; a misspelt private parameter stops the node with its name."""
 import os
 import random
 import shutil
 import signal
+import subprocess
 import threading
 import time
 import unittest
@@ -346,6 +347,19 @@ class TestQLearner(unittest.TestCase):
             with self.player.lock:
                 self.player.poison_vectors = False
             self.teacher.hang = False
+
+    def test_7_a_misspelt_parameter_stops_the_node_naming_it(self):
+        """A key that no setting answers to (learnig_rate) is refused, not ignored for its default."""
+        proc = subprocess.Popen(["rosrun", "bala", "q_learner", "__name:=q_learner_misspelt", "_learnig_rate:=0.3",
+                                 "_database_path:="], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        try:
+            output, _ = proc.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            output, _ = proc.communicate()
+            self.fail("q_learner kept running with the misspelt ~learnig_rate:\n" + output)
+        self.assertNotEqual(proc.returncode, 0, output)
+        self.assertIn("unknown parameter ~learnig_rate", output)
 
 
 if __name__ == "__main__":

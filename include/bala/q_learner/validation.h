@@ -42,4 +42,11 @@ bool validateWordsFrame(const WordsFrame& frame, std::string* reason);
 using TransferPriors = std::vector<std::pair<std::uint32_t, float>>;
 bool validatePriors(const TransferPriors& priors, std::string* reason);
 
+// The node's private parameter keys that no setting or node parameter answers to (a misspelt
+// key would otherwise be ignored and its default used without a word): `names` are full
+// parameter names as the parameter server lists them, `ns` the node's private namespace
+// ("/bala/q_learner"), `known` the first key below it that may be set. Sorted, each once.
+std::vector<std::string> unknownParameters(const std::vector<std::string>& names, const std::string& ns,
+                                           const std::vector<std::string>& known);
+
 }  // namespace bala
