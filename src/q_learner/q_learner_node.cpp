@@ -122,7 +122,12 @@ bool QLearnerNode::start(std::string* error) {
 
   core_.configure(s);
   OpenReport report;
-  if (!core_.open(path, &report, error)) return false;
+  // A memory locked by another process is waited for, never taken for a damaged one.
+  while (!core_.open(path, &report, error)) {
+    if (!report.locked || !ros::ok()) return false;
+    ROS_WARN_THROTTLE(10.0, "q_learner: %s; waiting for the lock to be released", error->c_str());
+    ros::Duration(1.0).sleep();
+  }
   if (report.moved_aside) {
     ROS_ERROR("q_learner: the memory %s was unusable (%s); it was moved to %s and an empty memory was started",
               path.c_str(), report.problem.c_str(), report.moved_to.c_str());

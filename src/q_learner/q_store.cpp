@@ -163,7 +163,16 @@ bool QStore::open(const std::string& path, StoredMemory* memory, OpenReport* rep
   if (fileNonEmpty(path)) {
     std::string problem;
     if (openExisting(memory, &problem)) return prepareStatements(error);
+    // A lock held by another connection (past the busy timeout) is no sign of damage: the file
+    // is left as it is and the caller may wait and try again.
+    const int code = db_ ? (sqlite3_extended_errcode(db_) & 0xff) : SQLITE_OK;
     close();
+    if (code == SQLITE_BUSY || code == SQLITE_LOCKED) {
+      *memory = StoredMemory();
+      report->locked = true;
+      if (error) *error = "the memory " + path + " is locked by another process (" + problem + "); it is left untouched";
+      return false;
+    }
     *memory = StoredMemory();
     const std::string aside = asideName(path, "corrupt");
     fs::rename(path, aside, ec);

@@ -175,6 +175,41 @@ std::string movedAsideFile(const TempDir& dir) {
   return "";
 }
 
+TEST(Persistence, ALockedMemoryIsLeftUntouchedNotTakenForACorruptOne) {
+  TempDir dir;
+  const std::string path = dir.file("q.sqlite");
+  {
+    QLearnerCore core;
+    OpenReport report;
+    openOrFail(&core, path, &report);
+    double now = 0.0;
+    feed(&core, frameOf(kScenes.at("wipe_table")), 1, &now);
+    ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  }
+  sqlite3* holder = nullptr;  // another process's connection, holding an exclusive lock
+  ASSERT_EQ(sqlite3_open(path.c_str(), &holder), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(holder, "PRAGMA locking_mode=EXCLUSIVE; BEGIN EXCLUSIVE;", nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  {
+    QLearnerCore core;
+    OpenReport report;
+    std::string error;
+    EXPECT_FALSE(core.open(path, &report, &error));
+    EXPECT_TRUE(report.locked) << error;
+    EXPECT_FALSE(report.moved_aside);
+    EXPECT_NE(error.find("locked"), std::string::npos) << error;
+    EXPECT_EQ(movedAsideFile(dir), "") << "nothing is moved aside";
+  }
+  sqlite3_exec(holder, "COMMIT;", nullptr, nullptr, nullptr);
+  sqlite3_close(holder);
+  QLearnerCore core;  // the lock released: the memory opens with its scene
+  OpenReport report;
+  openOrFail(&core, path, &report);
+  EXPECT_FALSE(report.created);
+  ASSERT_EQ(core.scenes().size(), 1u);
+  EXPECT_EQ(core.scenes()[0].name, "wipe_table");
+}
+
 TEST(Persistence, AGarbageFileIsMovedAsideNeverOverwritten) {
   TempDir dir;
   const std::string path = dir.file("q.sqlite");

@@ -71,6 +71,7 @@ struct OpenReport {
   bool moved_aside = false;  // an unusable file was renamed to moved_to
   std::string moved_to;
   std::string problem;       // why the file was unusable (when moved_aside)
+  bool locked = false;       // another connection holds the file's lock: open failed, nothing touched
 };
 
 class QStore {
