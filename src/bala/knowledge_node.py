@@ -18,7 +18,11 @@ from bala.knowledge.graph import AssociationParams
 from bala.knowledge.scene_words import ASSOCIATED, BadInput, SceneWordsCore, SceneWordsParams, node_position
 from bala.knowledge.store import NOUN, SCENE, VERB, StoreError, default_database_path
 from bala.msg import SceneEvent, SceneWords, WordCandidates
-from bala.srv import Associate, AssociateResponse, Forget, ForgetResponse, LearnScene, LearnSceneResponse
+from bala.srv import (Associate, AssociateResponse, Forget, ForgetResponse, LearnScene, LearnSceneResponse,
+                      ListScenes)
+
+# How long a FORGOTTEN or RESET scene event waits for q_learner's list_scenes to confirm it, s.
+CONFIRM_TIMEOUT_S = 2.0
 
 _COLOURS = {NOUN: (0.2, 0.45, 1.0), VERB: (0.2, 0.8, 0.25), ASSOCIATED: (1.0, 0.6, 0.1), SCENE: (0.7, 0.3, 0.9)}
 
@@ -184,9 +188,21 @@ class KnowledgeNode:
 
     # ------------------------------------------------------------------ the learner's scene changes
     def on_scene_event(self, msg):
-        """Keeps the graph's scene nodes in step with q_learner's columns (its scene_events)."""
+        """Keeps the graph's scene nodes in step with q_learner's columns (its scene_events). A
+        FORGOTTEN or RESET event is checked against the learner's own list of scenes first
+        (its list_scenes service): anyone may publish on the topic."""
+        learner_scenes = None
+        if msg.event in (SceneEvent.FORGOTTEN, SceneEvent.RESET):
+            try:
+                rospy.wait_for_service("list_scenes", timeout=CONFIRM_TIMEOUT_S)
+                learner_scenes = list(rospy.ServiceProxy("list_scenes", ListScenes)().scenes)
+            except (rospy.ROSException, rospy.ServiceException) as e:
+                self.warn("scene_events", "scene event %d for %r not applied: the learner's list_scenes did not "
+                                          "answer (%s), so it cannot be confirmed" % (msg.event, msg.scene_name, e))
+                return
         try:
-            note = self.core.apply_scene_event(msg.event, msg.scene_name, list(msg.ids), list(msg.weights))
+            note = self.core.apply_scene_event(msg.event, msg.scene_name, list(msg.ids), list(msg.weights),
+                                               learner_scenes)
             if note and msg.event != SceneEvent.REINFORCED:
                 rospy.loginfo("knowledge_node: %s", note)
         except BadInput as e:

@@ -218,6 +218,26 @@ def test_scene_events_keep_the_graph_in_step_with_the_learner(core):
         core.apply_scene_event(9, "x")
 
 
+def test_destructive_scene_events_take_nothing_the_learner_still_holds(core):
+    """A stale or forged FORGOTTEN / RESET (anyone may publish on the topic) is checked against
+    the learner's own scenes: FORGOTTEN of a held scene is refused, RESET removes only the
+    scenes the learner no longer holds."""
+    ids = [core.graph.lookup(NOUN, "table"), core.graph.lookup(VERB, "wipe")]
+    for name in ("a", "b", "c"):
+        core.apply_scene_event(core.LEARNED, name, ids, [1.0, 1.0])
+    with pytest.raises(BadInput, match="still holds scene 'a'"):
+        core.apply_scene_event(core.FORGOTTEN, "a", learner_scenes=["a", "b", "c"])
+    assert set(core.graph.scenes()) == {"a", "b", "c"}
+    core.apply_scene_event(core.FORGOTTEN, "a", learner_scenes=["b", "c"])
+    assert set(core.graph.scenes()) == {"b", "c"}
+    note = core.apply_scene_event(core.RESET, "", learner_scenes=["b", "c"])
+    assert set(core.graph.scenes()) == {"b", "c"} and "kept the 2" in note
+    core.apply_scene_event(core.RESET, "", learner_scenes=["c"])
+    assert set(core.graph.scenes()) == {"c"}
+    core.apply_scene_event(core.RESET, "", learner_scenes=[])
+    assert not core.graph.scenes()
+
+
 def test_transfer_priors_are_the_name_words_and_their_associations(core):
     priors = core.transfer_priors("wipe_table")
     names = {core.graph.node(i).name: w for i, w in priors}

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """rostest for knowledge_node: SceneWords per frame with exact window stamps and graph
-associations, markers, bad input ignored, learn / associate / forget services."""
+associations, markers, bad input ignored, learn / associate / forget services; a FORGOTTEN or
+RESET scene event takes only what the learner's list_scenes no longer holds."""
 import functools
 import os
 import sys
@@ -12,8 +13,8 @@ import rospy
 import rostest
 from visualization_msgs.msg import Marker, MarkerArray
 
-from bala.msg import SceneWords, WordCandidates
-from bala.srv import Associate, Forget, LearnScene
+from bala.msg import SceneEvent, SceneWords, WordCandidates
+from bala.srv import Associate, Forget, LearnScene, ListScenes, ListScenesResponse
 
 # test/support: helpers of the tests, not in the installed bala package
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
@@ -145,6 +146,34 @@ class KnowledgeNodeTest(unittest.TestCase):
         self.assertFalse(self.forget(scene_name="wipe_table").success)
         again = self.associate(text="clean_floor", ids=[], weights=[])
         self.assertNotIn(learned.scene_id, list(again.ids))
+
+    def test_5_destructive_scene_events_are_checked_with_the_learner(self):
+        """A fake q_learner's list_scenes: a RESET published while it holds the scene (a forged or
+        stale event) forgets nothing; once the learner no longer lists it, RESET forgets it."""
+        held = ["open_door"]
+        service = rospy.Service("/bala/list_scenes", ListScenes, lambda req: ListScenesResponse(scenes=list(held)))
+        events = rospy.Publisher("/bala/scene_events", SceneEvent, queue_size=10)
+        try:
+            self.assertTrue(wait_for(lambda: events.get_num_connections()))
+            for k in range(12):
+                self.frame(self.t0 + FRAME * (80 + k), {"door": 0.9}, {"open": 0.8})
+            time.sleep(0.3)
+            learned = self.learn(scene_name="open_door", word_ids=[], weights=[])
+            self.assertTrue(learned.success, learned.message)
+
+            def scene_known():  # the scene node is among the associations of its own name's words
+                return learned.scene_id in list(self.associate(text="open_door", ids=[], weights=[]).ids)
+            self.assertTrue(scene_known())
+            events.publish(SceneEvent(event=SceneEvent.RESET, scene_name=""))
+            events.publish(SceneEvent(event=SceneEvent.FORGOTTEN, scene_name="open_door"))
+            time.sleep(1.5)
+            self.assertTrue(scene_known(), "a RESET the learner does not confirm took the scene")
+            held[:] = []
+            events.publish(SceneEvent(event=SceneEvent.RESET, scene_name=""))
+            self.assertTrue(wait_for(lambda: not scene_known()), "a confirmed RESET left the scene")
+        finally:
+            service.shutdown()
+            events.unregister()
 
 
 if __name__ == "__main__":

@@ -222,23 +222,36 @@ class SceneWordsCore:
     # place this glue lives, for knowledge_node and the offline evaluation alike.
     LEARNED, REINFORCED, FORGOTTEN, RESET = 0, 1, 2, 3  # SceneEvent constants
 
-    def apply_scene_event(self, event, name, ids=(), weights=()):
+    def apply_scene_event(self, event, name, ids=(), weights=(), learner_scenes=None):
         """Keeps the graph's scene nodes in step with the Q matrix's columns. Returns a note,
         or None when nothing changed. LEARNED / REINFORCED link the scene to the rewarded
         window's word nodes (scene nodes and non-positive weights are skipped), FORGOTTEN
-        removes it, RESET removes every scene. Raises BadInput for a refused change."""
+        removes it, RESET removes every scene. Raises BadInput for a refused change.
+
+        learner_scenes: the scenes the learner holds now (its list_scenes), to check the
+        destructive events against: FORGOTTEN is refused for a scene the learner still holds,
+        and RESET removes only the scenes it no longer holds. So a stale or forged event on
+        the topic (anyone may publish one) takes nothing the learner still knows."""
         with self._lock:
             if event in (self.LEARNED, self.REINFORCED):
                 links = [(i, w) for i, w in zip(ids, weights)
                          if w > 0.0 and self.graph.has(i) and self.graph.node(i).kind != SCENE]
                 _, _, note = self.learn_scene(name, [i for i, _ in links], [min(1.0, float(w)) for _, w in links])
                 return note
+            held = set(learner_scenes) if learner_scenes is not None else set()
             if event == self.FORGOTTEN:
+                if name in held:
+                    raise BadInput("the learner still holds scene %r: a stale or forged event; nothing forgotten"
+                                   % name)
                 self.forget_scene(name)
                 return "forgot scene %r with the learner" % name
             if event == self.RESET:
-                for scene in list(self.graph.scenes()):
+                gone = [scene for scene in self.graph.scenes() if scene not in held]
+                for scene in gone:
                     self.forget_scene(scene)
+                kept = len(self.graph.scenes())
+                if kept:
+                    return "the learner was reset: forgot %d scenes, kept the %d it still holds" % (len(gone), kept)
                 return "the learner was reset: forgot every scene"
             raise BadInput("unknown scene event %r" % (event,))
 
