@@ -158,8 +158,8 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
     frames = sum(c["frames"] for c in clips)
     index = {
         "format": FORMAT, "source": "standin", "rate_hz": float(rate_hz), "width": int(size),
-        "height": int(size), "variations": _variations_record(variations),
-        "variations_sha256": _variations_sha256(variations),  # the ranges' content: a file name alone can be edited
+        "height": int(size), "variations": _package_relative(variations),
+        "variations_sha256": _file_sha256(variations),  # the ranges' content: a file name alone can be edited
         "seed_range": [first_seed, last_seed], "scenes": scenes,
         "appearance": appearance_mode(shared_appearance, world_seed),
         "clips": [{k: c[k] for k in ("id", "scene", "seed", "appearance_seed", "path", "frames", "captions")}
@@ -197,17 +197,11 @@ def scene_selection(text, scene_types_file=SCENE_TYPES_FILE):
             split = load_scene_types(scene_types_file)
         except (OSError, ValueError) as e:
             raise ExportError("--scenes %s: %s" % (text, e))
-        with open(scene_types_file, "rb") as f:
-            digest = hashlib.sha256(f.read()).hexdigest()
-        return list(split[text]), {"group": text, "file": _package_relative(scene_types_file), "sha256": digest}
+        return list(split[text]), {"group": text, "file": _package_relative(scene_types_file),
+                                   "sha256": _file_sha256(scene_types_file)}
     if text == "all":
         return None, None
     return [s for s in text.split(",") if s], None
-
-
-def _package_relative(path):
-    path = os.path.abspath(path)
-    return os.path.relpath(path, PACKAGE_ROOT) if path.startswith(PACKAGE_ROOT + os.sep) else path
 
 
 def _corpus_to_extend(out, rate_hz, size, variations, shared_appearance):
@@ -223,23 +217,24 @@ def _corpus_to_extend(out, rate_hz, size, variations, shared_appearance):
     for key, value in expected.items():
         if index.get(key, "per clip" if key == "appearance" else None) != value:
             raise ExportError("--append: %s has %s %r, this export %r" % (path, key, index.get(key), value))
-    if index.get("variations") != _variations_record(variations) or \
-            index.get("variations_sha256", _variations_sha256(variations)) != _variations_sha256(variations):
+    if index.get("variations") != _package_relative(variations) or \
+            index.get("variations_sha256", _file_sha256(variations)) != _file_sha256(variations):
         raise ExportError("--append: %s was rendered with variations %s, this export with %s"
-                          % (path, index.get("variations"), _variations_record(variations)))
+                          % (path, index.get("variations"), _package_relative(variations)))
     return index
 
 
-def _variations_sha256(variations):
-    """The variations file's content hash (the feature cache and the results tell corpora apart by it)."""
-    with open(variations, "rb") as f:
+def _file_sha256(path):
+    """A file's content hash (the variations file's: the feature cache and the results tell corpora
+    apart by it; the scene-type split's)."""
+    with open(path, "rb") as f:
         return hashlib.sha256(f.read()).hexdigest()
 
 
-def _variations_record(variations):
-    """The variations file as an index names it: relative to the package when inside it, else absolute."""
-    variations = os.path.abspath(variations)
-    return os.path.relpath(variations, PACKAGE_ROOT) if variations.startswith(PACKAGE_ROOT + os.sep) else variations
+def _package_relative(path):
+    """A config file as an index names it: relative to the package when inside it, else absolute."""
+    path = os.path.abspath(path)
+    return os.path.relpath(path, PACKAGE_ROOT) if path.startswith(PACKAGE_ROOT + os.sep) else path
 
 
 def main(argv=None):

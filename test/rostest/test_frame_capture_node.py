@@ -2,7 +2,8 @@
 """rostest for frame_capture: rate, size, encoding, stamps, bad input (a frame stamped in the
 future among them), lazy subscription, dynamic_reconfigure, the bounds of max_future_stamp.
 A publisher thread plays a 640x400 bgr8 camera at 30 Hz."""
-import subprocess
+import os
+import sys
 import threading
 import time
 import unittest
@@ -14,6 +15,10 @@ from dynamic_reconfigure.client import Client as ReconfigureClient
 from sensor_msgs.msg import Image
 
 from bala.msg import FrameCaptureStats
+
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from rostest_support import run_to_exit  # noqa: E402
 
 CAMERA = "/test_camera/image"
 BUFF = 8 * 1024 * 1024
@@ -213,14 +218,9 @@ class TestFrameCapture(unittest.TestCase):
         self.assertEqual(after.rejected, sum(after.reject_counts))
 
     def test_5_max_future_stamp_out_of_bounds_stops_the_node(self):
-        proc = subprocess.Popen(["rosrun", "bala", "frame_capture", "__name:=frame_capture_bounds",
-                                 "_max_future_stamp:=20.0", "_image_topic:=/nowhere/image"],
-                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        try:
-            output, _ = proc.communicate(timeout=30)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            output, _ = proc.communicate()
+        status, output = run_to_exit(["rosrun", "bala", "frame_capture", "__name:=frame_capture_bounds",
+                                      "_max_future_stamp:=20.0", "_image_topic:=/nowhere/image"])
+        if status is None:
             self.fail("frame_capture kept running with max_future_stamp 20 s (allowed: 0 to 10 s):\n" + output)
         self.assertIn("max_future_stamp 20 s is outside [0, 10] s", output)
 

@@ -8,7 +8,7 @@ import os
 import random
 import shutil
 import signal
-import subprocess
+import sys
 import threading
 import time
 import unittest
@@ -22,6 +22,10 @@ import rostest
 from bala.msg import FeatureVector, SceneBelief, SceneEvent, SceneWords
 from bala.srv import AskHuman, AskHumanResponse, Forget, Label, ListScenes, Reset
 from std_srvs.srv import Trigger
+
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from rostest_support import run_to_exit  # noqa: E402
 
 NOUN, VERB, ASSOCIATED = SceneWords.NOUN, SceneWords.VERB, SceneWords.ASSOCIATED
 # (id, lemma, kind, weight): the knowledge node's bag of words for each synthetic scene.
@@ -350,15 +354,11 @@ class TestQLearner(unittest.TestCase):
 
     def test_7_a_misspelt_parameter_stops_the_node_naming_it(self):
         """A key that no setting answers to (learnig_rate) is refused, not ignored for its default."""
-        proc = subprocess.Popen(["rosrun", "bala", "q_learner", "__name:=q_learner_misspelt", "_learnig_rate:=0.3",
-                                 "_database_path:="], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        try:
-            output, _ = proc.communicate(timeout=30)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            output, _ = proc.communicate()
+        status, output = run_to_exit(["rosrun", "bala", "q_learner", "__name:=q_learner_misspelt",
+                                      "_learnig_rate:=0.3", "_database_path:="])
+        if status is None:
             self.fail("q_learner kept running with the misspelt ~learnig_rate:\n" + output)
-        self.assertNotEqual(proc.returncode, 0, output)
+        self.assertNotEqual(status, 0, output)
         self.assertIn("unknown parameter ~learnig_rate", output)
 
 

@@ -1,9 +1,22 @@
 """Helpers shared by bala's rostest nodes (test/rostest/)."""
+import subprocess
 import threading
 import time
 import types
 
 import rospy
+
+
+def run_to_exit(command, timeout=30.0):
+    """Runs `command` (a node that is to refuse to start) -> (exit status, its output); the status
+    is None when it was still running after `timeout` seconds (it is then killed)."""
+    proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        output, _ = proc.communicate(timeout=timeout)
+        return proc.returncode, output
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        return None, proc.communicate()[0]
 
 
 def wait_for(predicate, timeout=15.0, poll=0.05):

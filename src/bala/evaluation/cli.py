@@ -114,6 +114,11 @@ def check_seeds(name, corpus):
     return [min(seeds), max(seeds)] if seeds else None
 
 
+def role_of(name, tuning):
+    """A corpus's role in SEED_RANGES: "interactive" / "test", or "tuning_..." in a tuning run."""
+    return "tuning_" + name if tuning else name
+
+
 def open_worlds(interactive, test, tuning):
     """Comma-separated corpus folders, paired in order, one pair per world -> ([{"interactive":
     Corpus, "test": Corpus}], {role: [lowest, highest seed]}); checks every corpus's seed range
@@ -127,7 +132,7 @@ def open_worlds(interactive, test, tuning):
     seed_ranges = {}
     for pair in worlds:
         for name, corpus in pair.items():
-            role = "tuning_" + name if tuning else name
+            role = role_of(name, tuning)
             low_high = check_seeds(role, corpus)
             known = seed_ranges.get(role)
             seed_ranges[role] = low_high if known is None else [min(known[0], low_high[0]), max(known[1], low_high[1])]
@@ -258,7 +263,7 @@ def main(argv=None):
         budget["steps"] = max(args.budget_steps, budget.get("steps", 0))
     worlds, seed_ranges = open_worlds(args.interactive, args.test, args.tuning)
     corpora = worlds[0]
-    roles = {name: ("tuning_" + name if args.tuning else name) for name in corpora}
+    roles = {name: role_of(name, args.tuning) for name in corpora}
     seed_ranges["pretraining"] = models.manifest.get("data", {}).get("seed_ranges", {}).get("pretraining")
     available = sorted(set.intersection(*[set(c.scene for c in corpus.clips) for pair in worlds
                                           for corpus in pair.values()]))
@@ -302,21 +307,21 @@ def main(argv=None):
     def make_learner():  # a folder per process: parallel runs never share the graph's copy
         return BalaLearner(graph, os.path.join(workdir, str(os.getpid())), q_settings, SceneWordsParams(**words_settings))
 
+    def make_verbs():
+        return ContinuousVerbs(models, extractor.top_k, extractor.ranking, settle())
+
     one = len(worlds) == 1
     groups = {names[s]: ("novel" if s in scene_types["novel"] else "familiar") for s in scenes}
-    results = evaluate(clips["interactive"][0] if one else clips["interactive"],
-                       clips["test"][0] if one else clips["test"], make_learner, [names[s] for s in scenes],
+    results = evaluate(clips["interactive"], clips["test"], make_learner, [names[s] for s in scenes],
                        orders=args.orders, methods=[m for m in args.methods.split(",") if m], noise=noise,
                        params=params, seed=args.seed, progress=lambda m: bar.set_description_str(m),
-                       make_verbs=lambda: ContinuousVerbs(models, extractor.top_k, extractor.ranking, settle()),
-                       budget=budget, budget_checkpoints=sweep, workers=max(1, args.jobs),
+                       make_verbs=make_verbs, budget=budget, budget_checkpoints=sweep, workers=max(1, args.jobs),
                        groups=groups)
     if shift is not None:  # BALA again, the same settings, on corpora rendered under other variation ranges
         shifted = evaluate(shift["clips"]["interactive"], shift["clips"]["test"], make_learner, [names[s] for s in scenes],
                            orders=args.orders, methods=["bala"], noise=(), params=params, seed=args.seed,
                            progress=lambda m: bar.set_description_str("shifted " + m),
-                           make_verbs=lambda: ContinuousVerbs(models, extractor.top_k, extractor.ranking, settle()),
-                           workers=max(1, args.jobs), groups=groups)
+                           make_verbs=make_verbs, workers=max(1, args.jobs), groups=groups)
         shifted.pop("_bala_runs", None)
         entry = shifted["methods"]["bala"]
         n = len(scenes)

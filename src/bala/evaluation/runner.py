@@ -249,7 +249,7 @@ class single_thread:
         torch.set_num_threads(self.before)
 
 
-GROUPS = ("familiar", "novel")  # the scene-type groups of config/scene_types.yaml
+GROUPS = ("novel", "familiar")  # the scene-type groups of config/scene_types.yaml, in the tables' order
 
 
 def group_figures(rows, costs, groups):
@@ -529,7 +529,7 @@ def markdown_table(results):
         for method in grouped:
             entry = results["methods"][method]
             cells = []
-            for group in ("novel", "familiar"):  # the header's order
+            for group in GROUPS:
                 acc, cost = entry.get("acc_%s" % group), entry.get("cost_%s" % group)
                 cells += ["%.4f ± %.4f" % tuple(acc) if acc else "-", "%.1f ± %.1f" % tuple(cost) if cost else "-"]
             lines.append("| %s | %s |" % (_name(method), " | ".join(cells)))

@@ -758,7 +758,7 @@ class Pretrainer:
             "vocabularies": {"nouns": len(nouns), "verbs": len(verbs), "noun_readout": nouns.readout,
                              "verb_readout": verbs.readout + (" (k = %d of %d pretraining windows)" % (
                                  verbs.neighbours.k, verbs.neighbours.vectors.shape[0]) if verbs.neighbours else "")},
-            "scene_types": {"file": os.path.relpath(cfg.scene_types), "sha256": _file_sha256(cfg.scene_types),
+            "scene_types": {"file": os.path.relpath(cfg.scene_types), "sha256": model_files.file_sha256(cfg.scene_types),
                             "familiar": list(self.scene_types["familiar"]), "novel": list(self.scene_types["novel"])},
             "data": {"pretraining": dict(_corpus_record(self.train), clip_ids=[c.id for c in self.train.clips]),
                      "heldout": _corpus_record(self.heldout),
@@ -799,12 +799,6 @@ def _this_command():
         elif not arg.startswith("--record-command="):
             args.append(arg)
     return shlex.join(["scripts/pretrain"] + args)
-
-
-def _file_sha256(path):
-    import hashlib
-    with open(path, "rb") as f:
-        return hashlib.sha256(f.read()).hexdigest()
 
 
 def _corpus_record(corpus):
