@@ -14,6 +14,9 @@ rm -rf "$results"
 mkdir -p "$results/bala"
 
 start=$(date +%s)
+# The suite writes about 2 GB (build, logs, temporary model files): say what the disk holds, so a
+# run that ends in "No space left on device" is told apart from a failing test.
+df -h "$build" "${TMPDIR:-/tmp}" | awk 'NR == 1 || !seen[$0]++' | sed 's/^/disk: /'
 # run_tests exits 0 when tests fail (catkin's design) and non-zero when a test does not build.
 make --no-print-directory -C "$pkg_build" -j2 tests >"$build/build_tests.log" 2>&1 \
   || { tail -40 "$build/build_tests.log"; echo "run_tests: building the tests failed (log: $build/build_tests.log)"; }
