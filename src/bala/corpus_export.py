@@ -40,7 +40,9 @@ def plan_clips(scenes, clips_per_scene, first_seed, shared_appearance=False, wor
 
     world_seed: every clip gets the look of that seed: one person in one room filmed by one
     camera, as a robot's own stream is. Played back to back, such clips have no jump in the
-    picture where one ends and the next begins (a cue a real camera does not give)."""
+    picture where one ends and the next begins (a cue a real camera does not give). The person
+    still starts each clip where its own seed puts them (export_corpus: start_from_seed), as in
+    every performance of the live stream."""
     if shared_appearance and world_seed is not None:
         raise ExportError("shared appearance and one world exclude each other")
     plan = []
@@ -72,7 +74,8 @@ def _init_worker(settings):
 def _render_one(job):
     scene, seed, appearance_seed = job
     s = _settings
-    result = _source.render(scene, seed, s["rate_hz"], s["width"], s["height"], appearance_seed)
+    result = _source.render(scene, seed, s["rate_hz"], s["width"], s["height"], appearance_seed,
+                            s["start_from_seed"])
     meta = result["meta"]
     clip_dir = os.path.join(s["out"], "clips", meta["id"])
     os.makedirs(clip_dir, exist_ok=True)
@@ -120,7 +123,9 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
     os.makedirs(out, exist_ok=True)
     settings = {"world": os.path.abspath(world), "urdf": os.path.abspath(urdf),
                 "scenes_file": os.path.abspath(scenes_file), "variations": os.path.abspath(variations),
-                "rate_hz": float(rate_hz), "width": int(size), "height": int(size), "out": os.path.abspath(out)}
+                "rate_hz": float(rate_hz), "width": int(size), "height": int(size), "out": os.path.abspath(out),
+                # One world: the look is the world's, the start pose the clip's own (as live).
+                "start_from_seed": world_seed is not None}
     plan = plan_clips(scenes, clips_per_scene, first_seed, shared_appearance, world_seed)
     last_seed = first_seed + len(plan) - 1
     if earlier is not None:
@@ -172,6 +177,7 @@ def export_corpus(out, scenes=None, clips_per_scene=1, first_seed=0, rate_hz=10.
         index["scene_types"] = dict(scene_group)
     if world_seed is not None:
         index["world_seed"] = int(world_seed)
+        index["start_pose"] = "clip seed"
     if earlier is not None:
         if earlier.get("scene_types") != index.get("scene_types"):
             index.pop("scene_types", None)  # a mixed corpus is no single group

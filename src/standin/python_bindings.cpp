@@ -40,8 +40,11 @@ class ClipSource {
   // appearance_seed < 0: the clip's look (person, lighting, camera, objects, image noise)
   // is drawn from `seed` like its performance; >= 0: from appearance_seed, so that clips of
   // different scenes can share one person in one room (bala.corpus_export, shared appearance).
+  // start_from_seed: with an appearance seed, the person still starts the performance where
+  // `seed` puts them (start offset and heading), as every performance of the live stream does
+  // (person::StreamScheduler::prepare): one world, a new start each time.
   py::dict render(const std::string& scene, std::uint32_t seed, double rate_hz, int width, int height,
-                  std::int64_t appearance_seed) {
+                  std::int64_t appearance_seed, bool start_from_seed) {
     if (appearance_seed > static_cast<std::int64_t>(UINT32_MAX))
       throw std::invalid_argument("appearance_seed must be < 2^32 (or negative: the clip's seed)");
     const std::uint32_t look_seed = appearance_seed < 0 ? seed : static_cast<std::uint32_t>(appearance_seed);
@@ -64,7 +67,12 @@ class ClipSource {
     person::BodyParams body;
     {
       py::gil_scoped_release release;
-      const person::ClipVariation variation = person::sampleClipVariation(ranges_, look_seed);
+      person::ClipVariation variation = person::sampleClipVariation(ranges_, look_seed);
+      if (start_from_seed) {
+        const person::PersonSample own = person::samplePerson(ranges_.person, seed);
+        variation.person.start_offset_m = own.start_offset_m;
+        variation.person.start_yaw_rad = own.start_yaw_rad;
+      }
       standin::ClipRenderer clip(settings_, robot_, library_, scene, seed, variation, options);
       standin::ClipFrame g;
       while (clip.next(&frame, &g)) {
@@ -85,6 +93,7 @@ class ClipSource {
     meta["scene"] = scene;
     meta["seed"] = seed;
     meta["appearance_seed"] = look_seed;
+    meta["start_seed"] = start_from_seed ? seed : look_seed;
     meta["rate_hz"] = rate_hz;
     meta["variant"] = variant;
     meta["captions"] = captions_.captions(spec, variant, body, seed);
@@ -125,5 +134,6 @@ PYBIND11_MODULE(_standin, m) {
            py::arg("world_file"), py::arg("urdf_file"), py::arg("scenes_file"), py::arg("variations_file"))
       .def("scenes", &ClipSource::scenes)
       .def("render", &ClipSource::render, py::arg("scene"), py::arg("seed"), py::arg("rate_hz") = 10.0,
-           py::arg("width") = 227, py::arg("height") = 227, py::arg("appearance_seed") = -1);
+           py::arg("width") = 227, py::arg("height") = 227, py::arg("appearance_seed") = -1,
+           py::arg("start_from_seed") = false);
 }

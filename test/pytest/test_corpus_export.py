@@ -48,6 +48,13 @@ def test_same_seed_same_frames_and_refuses_a_non_empty_folder(tmp_path):
     assert not np.array_equal(a["frames"][:5], c["frames"][:5])
     with pytest.raises(ValueError, match="unknown scene"):
         source.render("juggle", 1, 2.0, 40, 40)
+    # In another's look, start_from_seed moves the person to where the clip's own seed starts
+    # them: the first frame changes with the start pose; with its own look it changes nothing.
+    own = source.render("wipe_table", 300777, 2.0, 40, 40, 300778, False)
+    moved = source.render("wipe_table", 300777, 2.0, 40, 40, 300778, True)
+    assert own["meta"]["start_seed"] == 300778 and moved["meta"]["start_seed"] == 300777
+    assert not np.array_equal(own["frames"][0], moved["frames"][0])
+    assert np.array_equal(source.render("wipe_table", 300777, 2.0, 40, 40, -1, True)["frames"], a["frames"])
     (tmp_path / "keep.txt").write_text("x")
     with pytest.raises(corpus_export.ExportError, match="not empty"):
         corpus_export.export_corpus(str(tmp_path), ["wipe_table"], progress=False, jobs=1)
@@ -136,6 +143,12 @@ def test_one_world_gives_every_clip_the_look_of_the_world_seed(tmp_path):
     assert index["appearance"] == "one world" and index["world_seed"] == 300950
     assert [c["seed"] for c in index["clips"]] == [300900, 300901, 300902, 300903]
     assert {c["appearance_seed"] for c in index["clips"]} == {300950}
+    # The look is the world's, the start pose each clip's own (as every live performance's).
+    assert index["start_pose"] == "clip seed"
+    for clip in index["clips"]:
+        with open(os.path.join(out, clip["path"], "meta.json")) as f:
+            meta = json.load(f)
+        assert meta["appearance_seed"] == 300950 and meta["start_seed"] == clip["seed"]
     with pytest.raises(corpus_export.ExportError, match="exclude"):
         corpus_export.export_corpus(str(tmp_path / "both"), ["take_phone"], first_seed=300960, jobs=1, progress=False,
                                     shared_appearance=True, world_seed=300960)
