@@ -153,6 +153,7 @@ target_link_libraries(person_scenes ${PROJECT_NAME}_person_core ${OpenCV_LIBRARI
 
 # ---------------------------------------------------------------- teachers (rospy)
 catkin_install_python(PROGRAMS
+  scripts/ablate
   scripts/baxter_face
   scripts/console_teacher
   scripts/demo_director

@@ -208,6 +208,16 @@ eval-tuning: build $(TUNING_CORPORA)
 eval-budget: build $(TUNING_CORPORA)
 	$(EVALUATE_TUNING) --scenes $(SCENES) --methods cnn,rnn,cnn_rnn --noise "" --budget-sweep $(BUDGET_SWEEP) $(TUNING_ARGS)
 
+# `make ablation` (SCENES=paper4|novel|all, ONLY=name,...): the learner's rules of
+# config/ablations.yaml removed one at a time on the tuning protocol, BALA only; results/tuning/
+# ablation<suffix>.json and .md. One run per row (the shipped learner first).
+ONLY ?=
+.PHONY: ablation
+ablation: build $(TUNING_CORPORA)
+	source $(DEVEL_SETUP) && $(PYTHON) scripts/ablate --models $(MODELS) --orders $(ORDERS) --scenes $(SCENES) \
+	  --interactive $(call commas,$(TUNING_INTERACTIVE)) --test $(call commas,$(TUNING_TEST)) --out $(TUNING_OUT) \
+	  $(if $(ONLY),--only $(ONLY))
+
 # `make eval-online`: the 4-scene protocol live through ROS (stand-in + nodes + simulated
 # cooperator) on the same clips, one order (ONLINE_ORDER, default 0, of the offline orders),
 # compared with the offline run of that order in $(EVAL_OUT)/eval.json (run `make eval` first).
