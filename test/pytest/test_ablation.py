@@ -47,11 +47,13 @@ def test_settings_become_evaluate_arguments():
 
 
 def test_table_shows_each_figure_and_its_change_from_the_shipped_learner():
-    results = {"scenes": ["a", "b"], "methods": {"bala": {"acc2": 0.9, "cost2": 3.0, "questions2": 2.5,
-                                                          "forgetting": 0.0, "novelty_auroc": 0.8,
-                                                          "stable_fraction": 1.0}}}
+    results = {"scenes": ["a", "b"], "methods": {"bala": {
+        "acc2": [0.9, 0.1], "cost2": [3.0, 0.5], "questions2": [2.5, 0.5], "forgetting": [0.0, 0.0],
+        "novelty_auroc": [0.8, 0.1], "stable_fraction": [1.0, 0.0], "unasked_error": 0.04,
+        "unasked_error_frames": 900}}}
     shipped = ablation.figures(results)
-    assert shipped["accN"] == 0.9 and shipped["costN"] == 3.0
+    assert shipped["accN"] == 0.9 and shipped["costN"] == 3.0 and shipped["unasked_error"] == 0.04
+    assert shipped["unasked_error_test"] is None
     worse = dict(shipped, accN=0.7, novelty_auroc=None)
     table = ablation.markdown([{"name": "shipped", "rule": "(the shipped learner)", "figures": shipped},
                                {"name": "x", "rule": "the x rule", "figures": worse}], ["a", "b"])

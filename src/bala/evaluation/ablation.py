@@ -24,7 +24,8 @@ SHIPPED = "shipped"
 # (key in a results file, column title, digits); N is the number of scenes of the run.
 FIGURES = (("accN", "accuracy", 2), ("costN", "human acts / scene", 2), ("questionsN", "questions / scene", 2),
            ("forgetting", "forgetting", 2), ("novelty_auroc", "novelty AUROC", 2),
-           ("stable_fraction", "steps stable", 2))
+           ("stable_fraction", "steps stable", 2), ("unasked_error", "unasked error", 3),
+           ("unasked_error_test", "unasked error (test)", 3))
 
 
 class AblationError(ValueError):
@@ -69,7 +70,10 @@ def figures(results):
     """The row's figures from one BALA results file."""
     n = len(results["scenes"])
     bala = results["methods"]["bala"]
-    return {key: bala.get(key.replace("N", str(n)) if key.endswith("N") else key) for key, _, _ in FIGURES}
+    def value(key):  # a (mean, std) pair's mean; pooled figures are plain numbers
+        found = bala.get(key[:-1] + str(n) if key.endswith("N") else key)
+        return found[0] if isinstance(found, (list, tuple)) else found
+    return {key: value(key) for key, _, _ in FIGURES}
 
 
 def markdown(rows, scenes):

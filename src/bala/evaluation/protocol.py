@@ -35,6 +35,8 @@ from bala.evaluation.metrics import clip_decision
 from bala.teachers.answers import UNKNOWN, Question
 from bala.teachers.simulated import SimulatedCooperator
 
+WAITING_ANSWER = 1  # bala/SceneBelief WAITING_ANSWER: a question is outstanding
+
 
 @dataclass
 class ProtocolParams:
@@ -71,6 +73,8 @@ class RunResult:
     novelty_positive_all_frames: list = field(default_factory=list)  # with the frames without evidence
     novelty_negative_all_frames: list = field(default_factory=list)
     novelty_positive_by_scene: dict = field(default_factory=dict)  # {unseen scene: its test frames' novelty (all frames)}
+    # Decisions made without asking (StreamPlayer.unasked): {"learning" | "test": [frames, wrong]}
+    unasked: dict = field(default_factory=dict)
 
 
 class NoveltyTrace(list):
@@ -116,6 +120,11 @@ class StreamPlayer:
         self.pending = []      # (due time, question, truth)
         self.trace = trace
         self.acts = 0          # human acts spent on answers so far
+        # Frames on which the learner decided a scene without asking (no question on the frame,
+        # none awaiting an answer), and how many of those decisions were wrong (not the clip's
+        # scene: a known scene decided on a new scene's frame is wrong too); learning: while the
+        # human answers, test: the frozen test passes.
+        self.unasked = {"learning": [0, 0], "test": [0, 0]}
 
     def play(self, clip, learning=True):
         """Plays one clip; returns (decision, asked questions, per-frame novelty after skip)."""
@@ -131,6 +140,10 @@ class StreamPlayer:
             self._deliver(learning)
             for belief in self.learner.frame(self.t, clip["nouns"][i], verbs[i], vectors[i]):
                 q = belief["question"]
+                if belief["decision"] and q is None and belief.get("waiting") != WAITING_ANSWER:
+                    counts = self.unasked["learning" if learning else "test"]
+                    counts[0] += 1
+                    counts[1] += belief["decision"] != clip["scene"]
                 if q is not None:
                     asked.append(q)
                     if learning:
@@ -264,4 +277,5 @@ def run_protocol(player, order, interactive, test, params, trace=None, test_ever
                 positives_all.extend(getattr(novelty, "all_frames", novelty))
                 positives_by_scene.setdefault(order[k + 1], []).extend(getattr(novelty, "all_frames", novelty))
     return RunResult(list(order), steps, rows, positives, negatives, trace if trace is not None else [], final,
-                     positives_all, negatives_all, positives_by_scene)
+                     positives_all, negatives_all, positives_by_scene,
+                     {k: list(v) for k, v in getattr(player, "unasked", {}).items()})

@@ -285,6 +285,21 @@ def novelty_by_group(runs, groups):
     return figures
 
 
+def unasked_figures(runs):
+    """The realised error rate of the decisions made without asking, pooled over the runs' frames:
+    unasked_error (while learning, the human answering), unasked_error_test (the frozen test
+    passes, unseen scenes' clips included), each with the count of frames so decided (..._frames)."""
+    out = {}
+    for phase, key in (("learning", "unasked_error"), ("test", "unasked_error_test")):
+        counted = [run.unasked[phase] for run in runs if phase in run.unasked]
+        if not counted:
+            continue
+        decided = sum(c[0] for c in counted)
+        out[key] = float(sum(c[1] for c in counted)) / decided if decided else None
+        out[key + "_frames"] = int(decided)
+    return out
+
+
 def _bala_entry(n, runs, noisy, groups=None):
     acc, cost, questions, forget, stable = [], [], [], [], []
     aurocs, fprs, aurocs_evidence, fprs_evidence = [], [], [], []
@@ -305,6 +320,7 @@ def _bala_entry(n, runs, noisy, groups=None):
              "novelty_auroc_with_evidence": m.mean_std(aurocs_evidence),
              "novelty_fpr95_with_evidence": m.mean_std(fprs_evidence),
              "stable_fraction": m.mean_std(stable)}
+    entry.update(unasked_figures(runs))
     for rate, accs in noisy.items():
         entry["acc%d_noise%02d" % (n, round(rate * 100))] = m.mean_std(accs)
     if groups:
@@ -561,6 +577,9 @@ def markdown_table(results):
                 + tuple(k for k in sorted(bala) if "_noise" in k):
             if key in bala:
                 lines.append("| %s | %.4f ± %.4f |" % (key, bala[key][0], bala[key][1]))
+        for key in ("unasked_error", "unasked_error_test"):  # pooled over the runs' frames
+            if bala.get(key) is not None:
+                lines.append("| %s | %.4f (of %d frames) |" % (key, bala[key], bala[key + "_frames"]))
     checks = target_checks(n, results)
     if checks:
         lines += ["", "| target (BALA) | measured | met |", "|---|---|---|"]
