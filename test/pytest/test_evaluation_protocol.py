@@ -136,3 +136,14 @@ def test_a_step_costs_every_answer_given_during_it(run):
     for step in run.steps:
         assert step.acts >= step.interactions  # every question was answered, names cost one act more
     assert sum(s.acts for s in run.steps) > sum(s.interactions for s in run.steps)  # a new scene is named
+
+
+def test_decisions_made_without_asking_are_counted_with_their_errors(run):
+    """Every frame is either asked about, waiting for an answer, undecided, or an unasked decision;
+    the test passes play every learned scene's test clips (and the next scene's), 60 frames each,
+    and decide most of their frames without asking, nearly always right on these separable words."""
+    learning, test = run.unasked["learning"], run.unasked["test"]
+    assert 0 < learning[0] and 0 <= learning[1] <= learning[0]
+    played = 60 * 3 * (sum(range(1, 5)) + 3)  # rows of 1..4 learned scenes, 3 unseen-scene passes
+    assert played // 2 < test[0] <= played
+    assert test[1] / test[0] < 0.1
