@@ -44,36 +44,24 @@ evidence_frames: 5
 # feed the novelty score (cleared when the Q matrix changes); 1 = this frame's only. With
 # knowledge_node's one-frame window this is where evidence is integrated over time: each frame
 # keeps its sharp pattern and the decision still rests on seconds of evidence (doc/learner.md,
-# "Scores and the decision"). Frames, integer >= 1. Default: 20 (2 s at 10 Hz).
+# "Scores and the decision"). A frame whose window has no activation enters the average with a
+# score of 0 for every scene (doc/learner.md, "Gaps in the evidence"). Frames, integer >= 1.
+# Default: 20 (2 s at 10 Hz).
 score_frames: 20
-# A frame whose window has no activation shows nothing. With gap_frames > 0 such a frame is not
-# averaged in (the average so far is what it publishes), and this many such frames in a row are
-# a gap in the stream (no verbs yet after the LSTM restarted, a broken camera) that starts the
-# average over. 0: such frames are averaged in as zeros. Off because it made the live end-to-end
-# runs worse, for a reason not found (doc/learner.md, "Gaps in the evidence"; doc/experiments.md).
-# Frames, integer >= 0. Default: 0.
-gap_frames: 0
 
 # --- scores and update rule (doc/learner.md, "The update rule"; include/bala/q_learner/q_learner_core.h)
-# true: a scene's score is the cosine between the window's activations and its Q column, and a
-# positive reward steps the column toward the window's pattern (Q += rate * (a_i / max a - Q));
-# false: the activation-weighted mean of the column, and every reward is the reward-prediction
-# error step Q += rate * (a_i / max a) * (reward - score). The cosine keeps a column that is high
-# on words many scenes share from scoring high on all of them. Boolean. Default: true.
-cosine_scores: true
-# Share of the prediction error (cosine: of the step toward the pattern) a YES corrects.
-# Dimensionless, in [0, 1]. Default: 0.3.
+# A scene's score is the cosine between the window's activations and its Q column, which keeps a
+# column that is high on words many scenes share from scoring high on all of them. A positive
+# reward steps the column toward the window's pattern (Q += rate * (a_i / max a - Q)); a NO is the
+# reward-prediction-error step Q += rate * (a_i / max a) * (0 - score).
+# Share of the step toward the window's pattern a YES takes (and an answer or a label naming a
+# learned scene, a follow-through, a demonstration). Dimensionless, in [0, 1]. Default: 0.3.
 learning_rate: 0.3
-# Share of the prediction error a NO (or a competitor push-down) corrects. Dimensionless, in
-# [0, 1]. Default: 0.2.
+# Share of the prediction error a NO corrects. Dimensionless, in [0, 1]. Default: 0.2.
 negative_learning_rate: 0.2
-# Share of the error the first example of a new scene corrects. Dimensionless, in [0, 1].
-# Default: 1.0.
+# Share of the step toward the pattern the first example of a new scene takes. Dimensionless, in
+# [0, 1]. Default: 1.0.
 new_scene_learning_rate: 1.0
-# On a positive reward, other scenes scoring at least this on the window are pushed toward 0;
-# above 1 nobody is pushed. Off by default: with cosine scores, scenes share most words, and the
-# push-down erases what the others have learned. Score, >= 0 (above 1: off). Default: 1.01.
-competitor_floor: 1.01
 # Q value given to a transfer prior of weight 1 in a new column (the words of the scene's name
 # seen in the stream, and their associations). Dimensionless, in [0, 1]. Default: 0.5.
 transfer_prior_scale: 0.5
@@ -100,14 +88,6 @@ decision_threshold: 0.5
 remembered_decision_threshold: 0.4
 # ... and lead the second-best by at least this. Score difference, in [0, 1]. Default: 0.15.
 decision_margin: 0.15
-# true: a frame whose LSTM verb vector lies within memory_near of a remembered vector of another,
-# stable scene (the nearest remembered vector) raises no "Is this X?" (uncertain or confirm) about
-# the best scene X: the human confirmed this look as the other scene, and the scores, averaged
-# over score_frames, still carry the last seconds (the person walking out past the door still
-# scores open_door). "This looks new" is still asked, and the decision is the scores'. Off: it
-# can also silence a lasting confusion, which then goes unasked and is decided wrong
-# (doc/learner.md, "Remembered looks"). Boolean. Default: false.
-memory_vetoes_proposal: false
 
 # --- novelty (weighted mean of unknown mass, 1 - best score, instability, far from memory;
 # doc/learner.md, "Novelty score")
@@ -129,17 +109,10 @@ novelty_weight_unstable: 0.25
 # >= 0. Default: 1.0.
 novelty_weight_memory: 1.0
 # Cosine distances of that mapping; memory_near is also the distance within which a frame counts
-# as remembered (decision, veto). Cosine distance, in [0, 2], memory_near < memory_far.
-# Defaults: 0.1, 0.3.
+# as remembered as the best scene (remembered_decision_threshold). Cosine distance, in [0, 2],
+# memory_near < memory_far. Defaults: 0.1, 0.3.
 memory_near: 0.1
 memory_far: 0.3
-# Scales the whole novelty score by 1 - memory_discount x (1 - far from memory): a vector close
-# to a remembered one lowers it. Off: on the tuning clips it did worse than "far from memory"
-# as a fourth signal (doc/experiments.md). Dimensionless, in [0, 1]. Default: 0.0.
-memory_discount: 0.0
-# How much the unknown-mass signal counts states the best scene has no weight on (1) rather than
-# states no scene has weight on (0). Dimensionless, in [0, 1]. Default: 0.0.
-novelty_unknown_top_weight: 0.0
 # Novelty at or above this means "none of the scenes I know". Novelty, in [0, 1]. Default: 0.4.
 novelty_threshold: 0.4
 
@@ -152,14 +125,9 @@ ask_enabled: true
 # Default: 30 (3 s at 10 Hz).
 ask_after_frames: 30
 # true: those frames must also share one best scene (a change of the best scene starts the count
-# again): a window whose best scene keeps changing is between scenes, not showing one. Boolean.
-# Default: true.
+# again, also in a run of "this looks new" frames, whose closest known scene it is): a window
+# whose best scene keeps changing is between scenes, not showing one. Boolean. Default: true.
 same_top_streak: true
-# true: with same_top_streak, a run of "this looks new" frames restarts too when the closest known
-# scene changes. false: it does not (the question proposes no scene), so a new scene whose best
-# guess wavers is asked about sooner; it stays true because false costs accuracy on the tuning
-# clips (doc/learner.md, "Looks that hold still"; doc/experiments.md). Boolean. Default: true.
-same_top_streak_novel: true
 # Seconds after a question is resolved (answered, refused, expired) before the next one. s, >= 0.
 # Default: 3.0.
 cooldown: 3.0
@@ -177,23 +145,15 @@ look_drift_frames: 10
 # seconds are more of the walk. s, >= 0. Default: 8.0.
 unanswered_cooldown: 8.0
 # Seconds after a YES about X during which "Is this X?" is not asked again while X stays the best
-# scene: the human just said so. s, >= 0. Default: 10.0.
+# scene: the human just said so. It follows a YES only, and holds back no "This looks new to me
+# (closest: X)". s, >= 0. Default: 10.0.
 repeat_cooldown: 10.0
-# true: the repeat cool-down also starts when the human names X (an answer "it is X"), and it
-# also holds back "This looks new to me (closest: X)" while X stays the best scene: the human
-# just said what this is, and the next seconds look new only because one answer's window covers
-# one part of the scene. false: novelty asks at any time. Off: live, the fewer early answers
-# leave the first scenes weaker. Boolean. Default: false.
-repeat_cooldown_novel: false
-# true: an answer naming a learned scene X breaks X's run of YES answers (and its stability) only
-# when the question confidently proposed another scene (it scored >= stable_confidence); an
-# unsure proposal or "what is it?" claimed nothing about X. false: whenever X is named as the
-# correction of a question. Boolean. Default: true.
-miss_needs_confident_proposal: true
-# true: an answer naming a learned scene X, when it is not a miss (above), counts as a YES toward
-# X's stability if X scored at least stable_confidence when asked ("This looks new to me
-# (closest: X)" answered "X": the human confirmed it and the learner had it high). Boolean.
-# Default: true.
+# An answer naming a learned scene X is a miss, which breaks X's run of YES answers (and its
+# stability), only when the question confidently proposed another scene (it scored >=
+# stable_confidence); an unsure proposal or "what is it?" claimed nothing about X. true: such an
+# answer, when it is not a miss, counts as a YES toward X's stability if X scored at least
+# stable_confidence when asked ("This looks new to me (closest: X)" answered "X": the human
+# confirmed it and the learner had it high). Boolean. Default: true.
 named_counts_as_yes: true
 # Confident YES answers in a row that make a scene stable (no more confirmation questions). One
 # is enough with the episodic memory, which keeps a look the human confirmed as that scene:
@@ -203,10 +163,6 @@ stable_after_yes: 1
 # A YES counts toward stability only when the scene scored at least this when asked. Score, in
 # [0, 1]. Default: 0.5.
 stable_confidence: 0.5
-# The bag-of-words window (window_end - window_start) must span at least this before asking.
-# 0: any window with activation (knowledge_node's window is one frame; no verbs arrive before the
-# LSTM's window is full, so a filling window has no activation anyway). s, >= 0. Default: 0.0.
-min_window: 0.0
 # Seconds the human has to answer (sent as AskHuman.timeout). s, >= 0. Default: 10.0.
 question_timeout: 10.0
 # Extra seconds q_learner waits for the transport before the question expires (changing

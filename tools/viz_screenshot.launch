@@ -19,7 +19,6 @@
       <param name="database_path" value=""/>
       <param name="ask_after_frames" value="6"/>
       <param name="cooldown" value="1.5"/>
-      <param name="min_window" value="0.3"/>
     </node>
   </group>
   <include file="$(find bala)/launch_xml/viz.launch"/>

@@ -23,7 +23,6 @@ QuestionKind AskingPolicy::trigger(const PolicyFrame& frame) const {
   if (frame.novelty >= settings_.novelty_threshold)  // new, and asked about once it holds still
     return frame.look_drift > settings_.max_look_drift ? QuestionKind::kNone : QuestionKind::kNovel;
   if (frame.top < 0) return QuestionKind::kNone;  // no scenes and not novel: nothing to ask
-  if (settings_.memory_vetoes_proposal && frame.other_remembered) return QuestionKind::kNone;  // remembered as another
   if (frame.top_score < decisionThreshold(frame.top_remembered) || frame.margin < settings_.decision_margin)
     return QuestionKind::kUncertain;
   if (!frame.top_stable) return QuestionKind::kConfirm;
@@ -40,15 +39,11 @@ PolicyDecision AskingPolicy::step(const PolicyFrame& frame) {
     return out;
   }
   out.trigger = trigger(frame);
-  if ((out.trigger == QuestionKind::kUncertain || out.trigger == QuestionKind::kConfirm ||
-       (settings_.repeat_cooldown_novel && out.trigger == QuestionKind::kNovel)) &&
+  if ((out.trigger == QuestionKind::kUncertain || out.trigger == QuestionKind::kConfirm) &&
       frame.top == confirmed_column_ && frame.now_s < confirmed_until_)
     out.trigger = QuestionKind::kNone;  // just confirmed by the human: not a doubt
-  const bool novel_run = out.trigger == QuestionKind::kNovel && streak_trigger_ == QuestionKind::kNovel;
-  if (settings_.same_top_streak && frame.top != streak_top_ && (settings_.same_top_streak_novel || !novel_run))
-    streak_ = 0;
+  if (settings_.same_top_streak && frame.top != streak_top_) streak_ = 0;
   streak_top_ = frame.top;
-  streak_trigger_ = out.trigger;
   streak_ = out.trigger == QuestionKind::kNone ? 0 : streak_ + 1;
   out.streak = streak_;
   if (frame.now_s < cooldown_until_) {

@@ -9,12 +9,12 @@ void NoveltyMonitor::configure(const NoveltySettings& settings) {
   while (static_cast<int>(history_.size()) > std::max(1, settings_.history_frames)) history_.pop_front();
 }
 
-float NoveltyMonitor::unknownMass(const QMatrix& q, const std::vector<ActiveState>& window, int column) const {
+float NoveltyMonitor::unknownMass(const QMatrix& q, const std::vector<ActiveState>& window) const {
   double mass = 0.0, unknown = 0.0;
   const float level = std::max(settings_.familiar_level, 1e-6f);
   for (const ActiveState& state : window) {
     mass += state.activation;
-    const float known = column < 0 ? q.rowMax(state.id) : q.value(state.id, static_cast<std::size_t>(column));
+    const float known = q.rowMax(state.id);  // familiarity to any scene
     const float familiarity = std::clamp(known / level, 0.0f, 1.0f);
     unknown += state.activation * (1.0f - familiarity);
   }
@@ -52,14 +52,8 @@ NoveltyParts NoveltyMonitor::update(const QMatrix& q, const std::vector<ActiveSt
   while (static_cast<int>(history_.size()) > std::max(1, settings_.history_frames)) history_.pop_front();
 
   NoveltyParts parts;
-  const auto best_it = std::max_element(scores.begin(), scores.end());
-  const float best = scores.empty() ? 0.0f : *best_it;
+  const float best = scores.empty() ? 0.0f : *std::max_element(scores.begin(), scores.end());
   parts.unknown_mass = unknownMass(q, window);
-  const float w_top = std::clamp(settings_.unknown_top_weight, 0.0f, 1.0f);
-  if (w_top > 0.0f && !scores.empty() && best > 0.0f) {
-    const int top = static_cast<int>(best_it - scores.begin());
-    parts.unknown_mass = (1.0f - w_top) * parts.unknown_mass + w_top * unknownMass(q, window, top);
-  }
   parts.low_score = 1.0f - std::clamp(best, 0.0f, 1.0f);
   parts.instability = instability();
   parts.far_from_memory = farFromMemory(memory_distance);
@@ -71,8 +65,6 @@ NoveltyParts NoveltyMonitor::update(const QMatrix& q, const std::vector<ActiveSt
                    settings_.weight_unstable * parts.instability + w_memory * std::max(parts.far_from_memory, 0.0f)) /
                   total;
   }
-  if (parts.far_from_memory >= 0.0f)
-    parts.score *= 1.0f - std::clamp(settings_.memory_discount, 0.0f, 1.0f) * (1.0f - parts.far_from_memory);
   parts.score = std::clamp(parts.score, 0.0f, 1.0f);
   return parts;
 }

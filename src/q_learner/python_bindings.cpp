@@ -73,7 +73,6 @@ class PyQLearner {
     d["memory_distance"] = decision.novelty.memory_distance;
     d["evidence"] = decision.evidence;
     d["top_remembered"] = decision.top_remembered;
-    d["other_remembered"] = decision.other_remembered;
     d["look_drift"] = decision.look_drift;
     d["verb_vector_mismatch"] = decision.verb_vector_mismatch;
     d["waiting"] = static_cast<int>(decision.waiting);

@@ -14,7 +14,7 @@ namespace {
 Outcome refuse(const std::string& why) { return Outcome{false, why}; }
 Outcome done(const std::string& what) { return Outcome{true, what}; }
 
-// Prototype values below this are stored as 0 (cosine_scores), so decayed states leave the column.
+// Prototype values below this are stored as 0, so decayed states leave the column.
 constexpr float kDropValue = 1e-3f;
 
 std::uint64_t cellKey(std::uint32_t id, std::size_t column) {
@@ -39,7 +39,6 @@ class QLearnerCore::ChangeBuilder {
   explicit ChangeBuilder(const QLearnerCore& core)
       : counters(core.counters_), core_(core), records_(core.scenes_) {}
 
-  std::size_t columns() const { return records_.size(); }
   bool has(const std::string& name) const { return columnOf(name) >= 0; }
   int columnOf(const std::string& name) const {
     for (std::size_t c = 0; c < records_.size(); ++c)
@@ -85,10 +84,9 @@ class QLearnerCore::ChangeBuilder {
   }
 
   float score(const std::vector<ActiveState>& window, std::size_t column) const {
-    const bool cosine = core_.settings_.cosine_scores;
     double dot = 0.0;
     for (const ActiveState& s : window) dot += static_cast<double>(s.activation) * value(s.id, column);
-    return QMatrix::score(dot, QMatrix::windowMass(window, cosine), cosine ? columnNorm2(column) : 0.0, cosine);
+    return QMatrix::score(dot, QMatrix::windowMass(window), columnNorm2(column));
   }
 
   // The reward update of one column toward target on window (the rule: q_learner_core.h).
@@ -97,7 +95,7 @@ class QLearnerCore::ChangeBuilder {
     float strongest = 0.0f;
     for (const ActiveState& s : window) strongest = std::max(strongest, s.activation);
     if (strongest <= 0.0f) return;
-    if (core_.settings_.cosine_scores && target > 0.0f) {
+    if (target > 0.0f) {
       // Prototype step: the column moves toward the window's pattern (strongest state = 1),
       // so states the window lacks decay; values this small are dropped to keep rows sparse.
       std::unordered_map<std::uint32_t, float> pattern;
@@ -117,6 +115,7 @@ class QLearnerCore::ChangeBuilder {
       }
       return;
     }
+    // A negative reward: the reward-prediction-error step, the cosine score as the prediction.
     const float error = target - score(window, column);
     for (const ActiveState& s : window)
       set(s.id, column, value(s.id, column) + rate * (s.activation / strongest) * error);
@@ -319,19 +318,9 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   for (const ActiveState& s : window) q_.ensureRow(s.id);  // rows are allocated the first time an id is seen
   double mass = 0.0;
   for (const ActiveState& s : window) mass += s.activation;
-  // With gap_frames > 0, a window without activation shows nothing, which is no evidence of any
-  // score: it is not averaged in (the average so far stands). gap_frames of them in a row are a gap
-  // in the stream (no verbs yet after the LSTM restarted, a broken camera): what came before is not
-  // this scene's evidence, so the average starts over. Off by default (doc/learner.md, "Gaps in the evidence").
-  const std::vector<float> raw_scores = q_.scores(window, settings_.cosine_scores);
-  std::vector<float> scores;
-  if (mass <= 0.0 && settings_.gap_frames > 0) {
-    if (++empty_run_ >= settings_.gap_frames) clearScoreHistory();
-    scores = heldScores(raw_scores);
-  } else {
-    empty_run_ = 0;
-    scores = smoothScores(raw_scores);
-  }
+  // A window without activation enters the average with a score of 0 for every scene
+  // (doc/learner.md, "Gaps in the evidence").
+  const std::vector<float> scores = smoothScores(q_.scores(window));
   const EpisodicMemory::Vector unit = unitVerbVector(frame);
   float memory_distance = -1.0f;
   std::size_t memory_column = EpisodicMemory::kNotStored;
@@ -354,13 +343,11 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   const float top_score = top >= 0 ? scores[order[0]] : 0.0f;
   const float margin = order.size() >= 2 ? top_score - scores[order[1]] : top_score;
   const AskingSettings& ask = settings_.asking;
-  // The nearest remembered vector is close enough to count as familiar: it is one of the best
-  // scene's, or one of another, stable scene's.
+  // The nearest remembered vector is close enough to count as familiar, and it is one of the best scene's.
   const bool remembered = top >= 0 && memory_distance >= 0.0f && memory_column < scenes_.size() &&
                           memory_distance <= settings_.novelty.memory_near;
   const bool top_remembered = remembered && memory_column == order[0];
   out->top_remembered = top_remembered;
-  out->other_remembered = remembered && memory_column != order[0] && scenes_[memory_column].stable;
   if (top >= 0 && top_score >= policy_.decisionThreshold(top_remembered) && margin >= ask.decision_margin &&
       novelty.score < ask.novelty_threshold) {
     out->decision = scenes_[order[0]].name;
@@ -402,7 +389,7 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
 
   PolicyFrame policy_frame;
   policy_frame.now_s = now_s;
-  policy_frame.window_ready = mass > 0.0 && frame.window_end_s - frame.window_start_s >= ask.min_window_s;
+  policy_frame.window_ready = mass > 0.0;
   policy_frame.question_outstanding = pending_.has_value();
   policy_frame.demonstrating = demonstration_.has_value();
   policy_frame.novelty = novelty.score;
@@ -411,7 +398,6 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
   policy_frame.margin = margin;
   policy_frame.top_stable = top >= 0 && scenes_[order[0]].stable;
   policy_frame.top_remembered = top_remembered;
-  policy_frame.other_remembered = out->other_remembered;
   policy_frame.look_drift = look_drift;
   out->look_drift = look_drift;
   const PolicyDecision decision = policy_.step(policy_frame);
@@ -502,24 +488,19 @@ std::optional<Question> QLearnerCore::outstandingQuestion() const {
   return pending_->question;
 }
 
-// Positive reward for `name` (a new column if it is new) on window, competitors pushed down.
+// Positive reward for `name` (a new column if it is new) on window.
 // correction: the learner had not recognised this (known) scene, which breaks its YES streak.
 void QLearnerCore::learnNamed(ChangeBuilder* change, const std::string& name, const std::vector<ActiveState>& window,
                               const TransferPriors& priors, bool correction, std::size_t* column_out) {
   int column = change->columnOf(name);
   if (column < 0) {
     column = static_cast<int>(change->addScene(name));
-    if (settings_.cosine_scores) {
-      // The prototype step would decay priors that the window lacks: they go in after it,
-      // where they do not lower a state the window already has.
-      change->reward(window, column, 1.0f, settings_.new_scene_learning_rate);
-      for (const auto& prior : priors)
-        change->set(prior.first, column,
-                    std::max(change->value(prior.first, column), settings_.transfer_prior_scale * prior.second));
-    } else {
-      for (const auto& prior : priors) change->set(prior.first, column, settings_.transfer_prior_scale * prior.second);
-      change->reward(window, column, 1.0f, settings_.new_scene_learning_rate);
-    }
+    // The prototype step would decay priors that the window lacks: they go in after it,
+    // where they do not lower a state the window already has.
+    change->reward(window, column, 1.0f, settings_.new_scene_learning_rate);
+    for (const auto& prior : priors)
+      change->set(prior.first, column,
+                  std::max(change->value(prior.first, column), settings_.transfer_prior_scale * prior.second));
     change->event(SceneChange::kLearned, name, window);
   } else {
     change->reward(window, column, 1.0f, settings_.learning_rate);
@@ -527,18 +508,7 @@ void QLearnerCore::learnNamed(ChangeBuilder* change, const std::string& name, co
     if (correction) policy_.recordMiss(&change->record(column));
   }
   ++change->record(column).positives;
-  pushCompetitors(change, window, {static_cast<std::size_t>(column)});
   if (column_out) *column_out = static_cast<std::size_t>(column);
-}
-
-void QLearnerCore::pushCompetitors(ChangeBuilder* change, const std::vector<ActiveState>& window,
-                                   const std::vector<std::size_t>& exclude) {
-  if (settings_.competitor_floor > 1.0f) return;  // off: no score can reach it (and no scores to compute)
-  for (std::size_t c = 0; c < change->columns(); ++c) {
-    if (std::find(exclude.begin(), exclude.end(), c) != exclude.end()) continue;
-    if (change->score(window, c) >= settings_.competitor_floor)
-      change->reward(window, c, 0.0f, settings_.negative_learning_rate);
-  }
 }
 
 Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& priors, double now_s) {
@@ -589,7 +559,6 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
       ++record.positives;
       policy_.recordYes(&record, pending.scores[column]);
       policy_.noteConfirmed(static_cast<int>(column), now_s);
-      pushCompetitors(&change, pending.window, {column});
       change.event(SceneChange::kReinforced, proposed, pending.window);
       positive_scene = proposed;
       message << "YES: reinforced '" << proposed << "'" << (record.stable ? " (stable)" : "");
@@ -603,11 +572,10 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
   if (!name.empty()) {
     const bool known = change.has(name);
     std::size_t column = 0;
-    // Named as the correction of a question: X was missed. Unless miss_needs_confident_proposal
-    // asks for more: a wrong confident proposal (an unsure one, or "what is it?", claims nothing).
-    bool missed = known;
-    if (missed && settings_.asking.miss_needs_confident_proposal)
-      missed = !proposed.empty() && pending.scores[column_of_.at(proposed)] >= settings_.asking.stable_confidence;
+    // Named as the correction of a question that confidently proposed another scene: X was
+    // missed. An unsure proposal, or "what is it?", claimed nothing about X.
+    const bool missed = known && !proposed.empty() &&
+                        pending.scores[column_of_.at(proposed)] >= settings_.asking.stable_confidence;
     learnNamed(&change, name, pending.window, priors, missed, &column);
     if (known && !missed && settings_.asking.named_counts_as_yes)
       policy_.recordYes(&change.record(column), pending.scores[column_of_.at(name)]);
@@ -615,8 +583,7 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
     positive_scene = name;
     message << (message.tellp() > 0 ? "; " : "") << (known ? "reinforced '" : "learned new scene '") << name << "'";
   } else if (proposed.empty() && yes) {
-    pushCompetitors(&change, pending.window, {});  // "yes, it is none of them"
-    message << "YES: this window is none of the learned scenes";
+    message << "YES: this window is none of the learned scenes";  // nothing to learn
   } else if (proposed.empty()) {
     message << "NO without a scene name: nothing to learn";
   }
@@ -633,8 +600,6 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
   } else if (!positive_scene.empty() && settings_.follow_through_s > 0.0) {
     follow_ = GatheredFrames{positive_scene, now_s + settings_.follow_through_s, {}, 0, {}};
   }
-  if (!name.empty() && settings_.asking.repeat_cooldown_novel)
-    policy_.noteConfirmed(static_cast<int>(column_of_.at(name)), now_s);  // the human just named it
   return done(message.str());
 }
 
@@ -705,7 +670,6 @@ void QLearnerCore::finishFollowThrough() {
   const std::vector<ActiveState> window = follow.mean();
   ChangeBuilder change(*this);
   change.reward(window, it->second, 1.0f, settings_.learning_rate);
-  pushCompetitors(&change, window, {it->second});
   change.remember(static_cast<int>(it->second), follow.vectors);
   change.event(SceneChange::kReinforced, follow.scene, window);
   std::string error;

@@ -81,7 +81,7 @@ bool QLearnerNode::start(std::string* error) {
   for (const std::string& name : qLearnerSettingNames()) {
     double value = 0.0;
     if (!pnh_.getParam(name, value)) {
-      bool flag = false;  // the on/off settings (cosine_scores) are YAML booleans
+      bool flag = false;  // the on/off settings (same_top_streak) are YAML booleans
       if (!pnh_.getParam(name, flag)) continue;  // absent: the documented default
       value = flag ? 1.0 : 0.0;
     }

@@ -66,21 +66,18 @@ float QMatrix::rowMax(std::uint32_t id) const {
   return *std::max_element(row->begin(), row->end());
 }
 
-double QMatrix::windowMass(const std::vector<ActiveState>& window, bool cosine) {
+double QMatrix::windowMass(const std::vector<ActiveState>& window) {
   double mass = 0.0;
-  for (const ActiveState& state : window)
-    mass += cosine ? static_cast<double>(state.activation) * state.activation : state.activation;
+  for (const ActiveState& state : window) mass += static_cast<double>(state.activation) * state.activation;
   return mass;
 }
 
-float QMatrix::score(double dot, double window_mass, double column_norm2, bool cosine) {
-  if (window_mass <= 0.0) return 0.0f;
-  if (!cosine) return static_cast<float>(dot / window_mass);
-  if (column_norm2 <= 0.0) return 0.0f;
+float QMatrix::score(double dot, double window_mass, double column_norm2) {
+  if (window_mass <= 0.0 || column_norm2 <= 0.0) return 0.0f;
   return static_cast<float>(std::clamp(dot / std::sqrt(window_mass * column_norm2), 0.0, 1.0));
 }
 
-std::vector<float> QMatrix::scores(const std::vector<ActiveState>& window, bool cosine) const {
+std::vector<float> QMatrix::scores(const std::vector<ActiveState>& window) const {
   std::vector<double> sums(columns_, 0.0);
   for (const ActiveState& state : window) {
     const std::vector<float>* row = rowOf(state.id);
@@ -88,9 +85,9 @@ std::vector<float> QMatrix::scores(const std::vector<ActiveState>& window, bool 
     const std::size_t n = std::min(row->size(), columns_);
     for (std::size_t c = 0; c < n; ++c) sums[c] += static_cast<double>(state.activation) * (*row)[c];
   }
-  const double mass = windowMass(window, cosine);
+  const double mass = windowMass(window);
   std::vector<float> out(columns_, 0.0f);
-  for (std::size_t c = 0; c < columns_; ++c) out[c] = score(sums[c], mass, norm2_[c], cosine);
+  for (std::size_t c = 0; c < columns_; ++c) out[c] = score(sums[c], mass, norm2_[c]);
   return out;
 }
 

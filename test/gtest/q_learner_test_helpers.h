@@ -110,20 +110,17 @@ inline QLearnerSettings testSettings() {
   s.asking.cooldown_s = 1.0;
   s.score_frames = 1;  // the rules below are stated on one frame's scores (smoothing: its own test)
   s.follow_through_s = 0.0;  // an update is the answer's or the label's only (follow-through: its own test)
-  s.asking.repeat_cooldown_novel = false;  // its own tests
   return s;
 }
 
-// The mean rule (cosine_scores false) with every kind and the competitor push-down on: the
-// update rule's formulas as q_learner_core.h states them.
-inline QLearnerSettings meanRuleSettings() {
+// The update rule with every kind counted and larger steps: the formulas of q_learner_core.h on
+// synthetic windows of nouns, verbs and associated states.
+inline QLearnerSettings updateRuleSettings() {
   QLearnerSettings s = testSettings();
-  s.cosine_scores = false;
   s.noun_factor = 1.0f;
   s.associated_factor = 0.5f;
   s.learning_rate = 0.5f;
   s.negative_learning_rate = 0.5f;
-  s.competitor_floor = 0.2f;
   return s;
 }
 
@@ -189,7 +186,7 @@ class UpdateRule : public ::testing::Test {
   void stream(const WordsFrame& window, int frames) {
     for (int i = 0; i < frames; ++i) feed(&core, window, 1, &now);
   }
-  virtual QLearnerSettings rule() const { return meanRuleSettings(); }
+  virtual QLearnerSettings rule() const { return updateRuleSettings(); }
   QLearnerSettings settings;
   QLearnerCore core;
   OpenReport report;

@@ -59,7 +59,6 @@ TEST(AskingPolicy, NoRepeatedQuestionAboutAJustConfirmedScene) {
   s.ask_after_frames = 1;
   s.cooldown_s = 0.0;
   s.repeat_cooldown_s = 10.0;
-  s.repeat_cooldown_novel = false;  // on: the next test
   AskingPolicy policy(s);
   PolicyFrame f;
   f.window_ready = true;
@@ -75,43 +74,13 @@ TEST(AskingPolicy, NoRepeatedQuestionAboutAJustConfirmedScene) {
   EXPECT_TRUE(policy.step(f).ask) << "another scene on top is a new doubt";
   f.top = 0;
   f.novelty = 0.9f;
-  EXPECT_TRUE(policy.step(f).ask) << "novelty still asks";
+  EXPECT_TRUE(policy.step(f).ask) << "novelty still asks, also about a look closest to scene 0";
   f.novelty = 0.0f;
   f.now_s = 11.5;
   EXPECT_TRUE(policy.step(f).ask) << "after repeat_cooldown_s the doubt is asked again";
   policy.noteConfirmed(0, f.now_s);
   policy.scenesChanged();
   EXPECT_TRUE(policy.step(f).ask) << "columns changed: the confirmation is forgotten";
-}
-
-TEST(AskingPolicy, RepeatCooldownNovelAlsoHoldsBackTheNoveltyQuestionAboutTheNamedScene) {
-  AskingSettings s;
-  s.ask_after_frames = 1;
-  s.cooldown_s = 0.0;
-  s.repeat_cooldown_s = 10.0;
-  s.repeat_cooldown_novel = true;
-  AskingPolicy policy(s);
-  PolicyFrame f;
-  f.window_ready = true;
-  f.top = 0;
-  f.top_score = 0.3f;
-  f.novelty = 0.9f;  // "this looks new to me (closest: scene 0)"
-  f.now_s = 1.0;
-  ASSERT_TRUE(policy.step(f).ask);
-  policy.questionResolved(f.now_s);
-  policy.noteConfirmed(0, f.now_s);  // the human named scene 0
-  f.now_s = 2.0;
-  EXPECT_FALSE(policy.step(f).ask) << "the human just said it is scene 0";
-  EXPECT_EQ(policy.step(f).trigger, QuestionKind::kNone);
-  f.top = 1;
-  EXPECT_TRUE(policy.step(f).ask) << "new with another scene closest is another doubt";
-  f.top = 0;
-  f.now_s = 11.5;
-  EXPECT_TRUE(policy.step(f).ask) << "after repeat_cooldown_s it is asked again";
-  s.repeat_cooldown_novel = false;
-  policy.configure(s);
-  policy.noteConfirmed(0, f.now_s);
-  EXPECT_TRUE(policy.step(f).ask) << "off: novelty asks during the repeat cool-down";
 }
 
 TEST(AskingPolicy, TheStreakNeedsOneBestScene) {
@@ -194,39 +163,35 @@ TEST(AskingPolicy, TriggersFollowTheThresholds) {
   EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "no scenes and not novel";
 }
 
-// A "what is it?" whose answer names a stable scene X leaves X stable (the learner claimed nothing
-// about X); with miss_needs_confident_proposal false (the rule until 2026-12-22) it breaks X's run.
-TEST(AskingPolicy, ANoveltyQuestionNamingAStableSceneKeepsItStableUnlessEveryMissCounts) {
-  for (const bool confident_only : {true, false}) {
-    QLearnerSettings s = testSettings();
-    s.asking.miss_needs_confident_proposal = confident_only;
-    QLearnerCore core(s);
-    openOrFail(&core, "");
-    double now = 0.0;
-    labelScene(&core, "wipe_table", &now);
-    labelScene(&core, "do_nothing", &now);
-    now += 15.0;  // a question asked while do_nothing was new has expired ...
-    core.tick(now);
-    now += 10.0;  // ... and its unanswered cool-down has passed
-    FrameDecision d = feed(&core, frameOf(kScenes.at("wipe_table")), 40, &now);
-    ASSERT_TRUE(d.question.has_value()) << "decision '" << d.decision << "' trigger " << questionKindName(d.trigger)
-                                        << " waiting " << static_cast<int>(d.waiting) << " novelty " << d.novelty.score
-                                        << " conf " << (d.confidences.empty() ? -1.f : d.confidences[0]);
-    ASSERT_EQ(d.question->proposed_scene, "wipe_table");
-    ASSERT_TRUE(core.answer(teacherAnswer(*d.question, "wipe_table"), {}, now).ok);
-    auto stable = [&](const std::string& name) {
-      for (const SceneSummary& scene : core.scenes())
-        if (scene.name == name) return scene.stable;
-      return false;
-    };
-    ASSERT_TRUE(stable("wipe_table")) << "one confident YES (stable_after_yes 1)";
-    now += 15.0;
-    d = feed(&core, frameOf(kScenes.at("open_door")), 40, &now);  // words no scene knows
-    ASSERT_TRUE(d.question.has_value());
-    ASSERT_EQ(d.question->kind, QuestionKind::kNovel);
-    ASSERT_TRUE(core.answer(teacherAnswer(*d.question, "wipe_table"), {}, now).ok);
-    EXPECT_EQ(stable("wipe_table"), confident_only);
-  }
+// A "what is it?" whose answer names a stable scene X leaves X stable: the learner claimed nothing
+// about X.
+TEST(AskingPolicy, ANoveltyQuestionNamingAStableSceneKeepsItStable) {
+  QLearnerCore core(testSettings());
+  openOrFail(&core, "");
+  double now = 0.0;
+  labelScene(&core, "wipe_table", &now);
+  labelScene(&core, "do_nothing", &now);
+  now += 15.0;  // a question asked while do_nothing was new has expired ...
+  core.tick(now);
+  now += 10.0;  // ... and its unanswered cool-down has passed
+  FrameDecision d = feed(&core, frameOf(kScenes.at("wipe_table")), 40, &now);
+  ASSERT_TRUE(d.question.has_value()) << "decision '" << d.decision << "' trigger " << questionKindName(d.trigger)
+                                      << " waiting " << static_cast<int>(d.waiting) << " novelty " << d.novelty.score
+                                      << " conf " << (d.confidences.empty() ? -1.f : d.confidences[0]);
+  ASSERT_EQ(d.question->proposed_scene, "wipe_table");
+  ASSERT_TRUE(core.answer(teacherAnswer(*d.question, "wipe_table"), {}, now).ok);
+  auto stable = [&](const std::string& name) {
+    for (const SceneSummary& scene : core.scenes())
+      if (scene.name == name) return scene.stable;
+    return false;
+  };
+  ASSERT_TRUE(stable("wipe_table")) << "one confident YES (stable_after_yes 1)";
+  now += 15.0;
+  d = feed(&core, frameOf(kScenes.at("open_door")), 40, &now);  // words no scene knows
+  ASSERT_TRUE(d.question.has_value());
+  ASSERT_EQ(d.question->kind, QuestionKind::kNovel);
+  ASSERT_TRUE(core.answer(teacherAnswer(*d.question, "wipe_table"), {}, now).ok);
+  EXPECT_TRUE(stable("wipe_table"));
 }
 
 TEST(AskingPolicy, StoppingRuleNeedsConsecutiveConfidentYes) {
@@ -273,35 +238,6 @@ TEST(AskingPolicy, ARememberedBestSceneIsDoubtedOnlyBelowTheRememberedThreshold)
   EXPECT_FLOAT_EQ(policy.decisionThreshold(true), 0.5f);
 }
 
-// A frame the episodic memory remembers as another scene than the best one proposes nothing:
-// no "Is this X?", uncertain or confirm; "this looks new" is still asked, and the rule can be off.
-TEST(AskingPolicy, AFrameRememberedAsAnotherSceneProposesNothing) {
-  AskingSettings settings;
-  settings.memory_vetoes_proposal = true;
-  AskingPolicy policy(settings);
-  PolicyFrame f = readyFrame(0.45f, 0.3f, true);
-  ASSERT_EQ(policy.trigger(f), QuestionKind::kUncertain);
-  f.other_remembered = true;
-  EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "the memory contradicts the proposal";
-  f.top_score = 0.8f;
-  f.top_stable = false;
-  EXPECT_EQ(policy.trigger(f), QuestionKind::kNone) << "no confirmation either";
-  f.novelty = 0.9f;
-  EXPECT_EQ(policy.trigger(f), QuestionKind::kNovel) << "a novel frame is still asked about";
-  f.novelty = 0.0f;
-  settings.memory_vetoes_proposal = false;
-  policy.configure(settings);
-  EXPECT_EQ(policy.trigger(f), QuestionKind::kConfirm) << "off: the rule before";
-  // A streak of such frames never asks.
-  settings.memory_vetoes_proposal = true;
-  settings.ask_after_frames = 3;
-  policy.configure(settings);
-  for (int i = 0; i < 10; ++i) {
-    f.now_s = 0.1 * i;
-    EXPECT_FALSE(policy.step(f).ask);
-  }
-}
-
 // "This looks new" waits while the look keeps changing (max_look_drift): a new scene is asked
 // about once its verb vector holds still; proposals and the rule off are as before.
 TEST(AskingPolicy, ANovelLookIsAskedAboutOnceItHoldsStill) {
@@ -325,34 +261,26 @@ TEST(AskingPolicy, ANovelLookIsAskedAboutOnceItHoldsStill) {
   EXPECT_EQ(policy.trigger(f), QuestionKind::kNovel) << "off: the rule before";
 }
 
-// A run of "this looks new" frames is not restarted when the closest known scene changes
-// (same_top_streak_novel false): the question proposes no scene. A run of doubts about a best
-// scene that keeps changing still is, and so is the novel run with same_top_streak_novel.
-TEST(AskingPolicy, ARunOfNovelFramesSurvivesAChangeOfTheClosestScene) {
-  for (const bool novel_too : {false, true}) {
-    SCOPED_TRACE(novel_too ? "same_top_streak_novel" : "default");
-    AskingSettings settings;
-    settings.ask_after_frames = 4;
-    settings.same_top_streak_novel = novel_too;
-    AskingPolicy policy(settings);
-    PolicyFrame f = readyFrame(0.2f, 0.1f, false);
-    f.novelty = 0.9f;
-    bool asked = false;
-    int frames = 0;
-    for (; frames < 12 && !asked; ++frames) {
-      f.now_s = 0.1 * frames;
-      f.top = frames % 2;  // the closest scene alternates
-      asked = policy.step(f).ask;
-    }
-    if (novel_too) {
-      EXPECT_FALSE(asked);
-    } else {
-      EXPECT_TRUE(asked);
-      EXPECT_EQ(frames, settings.ask_after_frames);
-    }
+// A run of "this looks new" frames restarts when the closest known scene changes, as a run of
+// doubts about a best scene that keeps changing does (same_top_streak).
+TEST(AskingPolicy, ARunOfNovelFramesNeedsOneClosestScene) {
+  AskingSettings settings;
+  settings.ask_after_frames = 4;
+  AskingPolicy novel(settings);
+  PolicyFrame f = readyFrame(0.2f, 0.1f, false);
+  f.novelty = 0.9f;
+  for (int i = 0; i < 12; ++i) {
+    f.now_s = 0.1 * i;
+    f.top = i % 2;  // the closest scene alternates
+    EXPECT_FALSE(novel.step(f).ask) << i;
+  }
+  f.top = 0;  // the last frame's was 1
+  for (int i = 1; i <= settings.ask_after_frames; ++i) {
+    f.now_s += 0.1;
+    EXPECT_EQ(novel.step(f).ask, i == settings.ask_after_frames) << "frame " << i << " with one closest scene";
   }
   AskingPolicy policy;  // uncertain frames whose best scene alternates never ask
-  PolicyFrame f = readyFrame(0.45f, 0.05f, false);
+  f = readyFrame(0.45f, 0.05f, false);
   for (int i = 0; i < 100; ++i) {
     f.now_s = 0.1 * i;
     f.top = i % 2;

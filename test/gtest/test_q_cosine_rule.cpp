@@ -1,6 +1,6 @@
-// gtest of the shipped update rule (cosine scores, prototype steps; q_learner_core.h): the stored
-// pattern, score averaging over frames and gaps, the follow-through after a label, and the repeat
-// cool-down after a named answer.
+// gtest of the update rule's cosine scores and prototype steps (q_learner_core.h): the stored
+// pattern, score averaging over frames and empty windows, the follow-through after a label, and
+// no repeat cool-down after a named answer.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,7 +15,7 @@ using namespace bala::q_test;  // q_learner_test_helpers.h
 
 namespace {
 
-// The shipped rule: cosine scores, prototype steps on positive rewards.
+// Cosine scores, prototype steps on positive rewards, on windows of nouns.
 class CosineRule : public UpdateRule {
  protected:
   QLearnerSettings rule() const override {
@@ -36,14 +36,14 @@ TEST_F(CosineRule, LabelStoresTheWindowsPatternAndYesStepsTowardTheNewOne) {
   EXPECT_NEAR(q(core, 1, "wipe_table"), 1.0f, 1e-6);
   EXPECT_NEAR(q(core, 2, "wipe_table"), 0.5f * (1.0f - rate), 1e-6);  // not in the window: decays
   EXPECT_NEAR(q(core, 3, "wipe_table"), rate, 1e-6);
-  const float cosine = core.matrix().scores({{1, 1.0f}, {3, 1.0f}}, true)[0];
+  const float cosine = core.matrix().scores({{1, 1.0f}, {3, 1.0f}})[0];
   EXPECT_NEAR(cosine, (1.0f + rate) / std::sqrt(2.0f * (1.0f + std::pow(0.5f * (1.0f - rate), 2.0f) + rate * rate)),
               1e-5);
 }
 
 TEST_F(CosineRule, AColumnHighOnSharedWordsDoesNotWinEveryWindow) {
-  // scene_b's windows hold scene_a's words and more: under the mean rule scene_b would score 1 on
-  // scene_a's window too; with cosines scene_a keeps it.
+  // scene_b's windows hold scene_a's words and more: an activation-weighted mean of scene_b's
+  // column would score 1 on scene_a's window too; the cosine leaves it to scene_a.
   const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
   const WordsFrame b = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}, {3, kKindNoun, 1.0f}, {4, kKindNoun, 1.0f}});
   show(a);
@@ -52,7 +52,7 @@ TEST_F(CosineRule, AColumnHighOnSharedWordsDoesNotWinEveryWindow) {
   ASSERT_TRUE(core.label("scene_b", {}, now).ok);
   FrameDecision d = feed(&core, a, 1, &now);
   EXPECT_GT(d.confidences[core.column("scene_a")], d.confidences[core.column("scene_b")]);
-  EXPECT_NEAR(q(core, 1, "scene_a"), 1.0f, 1e-6);  // no competitor push-down (competitor_floor > 1)
+  EXPECT_NEAR(q(core, 1, "scene_a"), 1.0f, 1e-6);  // scene_b's label changed scene_b's column only
   d = feed(&core, b, 1, &now);
   EXPECT_GT(d.confidences[core.column("scene_b")], d.confidences[core.column("scene_a")]);
 }
@@ -66,10 +66,10 @@ TEST_F(CosineRule, NoLowersTheProposalsScoreOnTheWindow) {
   const WordsFrame other = frameOf({{1, kKindNoun, 1.0f}, {30, kKindNoun, 1.0f}});
   const Question question = askAbout(other);
   ASSERT_EQ(question.proposed_scene, "wipe_table");
-  const float before = core.matrix().scores(core.evidence(), true)[0];
+  const float before = core.matrix().scores(core.evidence())[0];
   const float q2 = q(core, 2, "wipe_table");
   ASSERT_TRUE(core.answer(HumanAnswer{question.id, AnswerValue::kNo, "", false}, {}, now).ok);
-  EXPECT_LT(core.matrix().scores(core.evidence(), true)[0], before);
+  EXPECT_LT(core.matrix().scores(core.evidence())[0], before);
   EXPECT_FLOAT_EQ(q(core, 2, "wipe_table"), q2);  // a NO touches the window's states only
 }
 
@@ -78,7 +78,7 @@ TEST_F(CosineRule, TransferPriorsSurviveTheFirstStep) {
   ASSERT_TRUE(core.label("clean_floor", {{10, 0.8f}, {41, 0.2f}}, now).ok);
   EXPECT_NEAR(q(core, 10, "clean_floor"), settings.transfer_prior_scale * 0.8f, 1e-6);
   EXPECT_NEAR(q(core, 41, "clean_floor"), 1.0f, 1e-6);  // a prior never lowers a seen state
-  EXPECT_GT(core.matrix().scores({{10, 1.0f}}, true)[core.column("clean_floor")], 0.0f);
+  EXPECT_GT(core.matrix().scores({{10, 1.0f}})[core.column("clean_floor")], 0.0f);
 }
 
 TEST_F(CosineRule, ScoresAreAveragedOverScoreFramesAndStartAfreshAfterAnUpdate) {
@@ -90,8 +90,8 @@ TEST_F(CosineRule, ScoresAreAveragedOverScoreFramesAndStartAfreshAfterAnUpdate) 
   ASSERT_TRUE(core.label("scene_b", {}, now).ok);
   settings.score_frames = 3;
   core.configure(settings);
-  const std::vector<float> raw_a = core.matrix().scores({{1, 1.0f}, {2, 1.0f}}, true);
-  const std::vector<float> raw_b = core.matrix().scores({{3, 1.0f}, {2, 0.5f}}, true);
+  const std::vector<float> raw_a = core.matrix().scores({{1, 1.0f}, {2, 1.0f}});
+  const std::vector<float> raw_b = core.matrix().scores({{3, 1.0f}, {2, 0.5f}});
   ASSERT_GT(raw_a[core.column("scene_a")], raw_b[core.column("scene_a")]);
   FrameDecision d = feed(&core, a, 1, &now);  // the label cleared the history: this frame only
   for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(d.confidences[c], raw_a[c], 1e-6);
@@ -104,12 +104,12 @@ TEST_F(CosineRule, ScoresAreAveragedOverScoreFramesAndStartAfreshAfterAnUpdate) 
   EXPECT_EQ(d.decision, "scene_b");
   feed(&core, a, 1, &now);
   ASSERT_TRUE(core.label("scene_a", {}, now).ok);  // an update: old scores no longer compare
-  const std::vector<float> after = core.matrix().scores({{3, 1.0f}, {2, 0.5f}}, true);
+  const std::vector<float> after = core.matrix().scores({{3, 1.0f}, {2, 0.5f}});
   d = feed(&core, b, 1, &now);
   for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(d.confidences[c], after[c], 1e-6);
 }
 
-TEST_F(CosineRule, WindowsWithoutActivationAreNotAveragedInAndAGapStartsTheAverageAfresh) {
+TEST_F(CosineRule, WindowsWithoutActivationAreAveragedInAsZeros) {
   const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
   const WordsFrame b = frameOf({{3, kKindNoun, 1.0f}, {2, kKindNoun, 0.5f}});
   const WordsFrame empty = frameOf({});
@@ -118,33 +118,17 @@ TEST_F(CosineRule, WindowsWithoutActivationAreNotAveragedInAndAGapStartsTheAvera
   show(b);
   ASSERT_TRUE(core.label("scene_b", {}, now).ok);
   settings.score_frames = 5;
-  settings.gap_frames = 3;
   settings.asking.ask_after_frames = 1000;  // no questions: this is about the scores
   core.configure(settings);
-  const std::vector<float> raw_a = core.matrix().scores({{1, 1.0f}, {2, 1.0f}}, true);
-  const std::vector<float> raw_b = core.matrix().scores({{3, 1.0f}, {2, 0.5f}}, true);
-  auto expectScores = [&](const FrameDecision& d, float share_a, const char* what) {
-    for (std::size_t c = 0; c < 2; ++c)
-      EXPECT_NEAR(d.confidences[c], share_a * raw_a[c] + (1.0f - share_a) * raw_b[c], 1e-6) << what << ", column " << c;
-  };
+  const std::vector<float> raw_a = core.matrix().scores({{1, 1.0f}, {2, 1.0f}});
+  const std::vector<float> raw_b = core.matrix().scores({{3, 1.0f}, {2, 0.5f}});
   feed(&core, a, 5, &now);
-  FrameDecision d = feed(&core, empty, 2, &now);  // shorter than a gap: the average so far stands
+  FrameDecision d = feed(&core, empty, 2, &now);
   EXPECT_FALSE(d.evidence) << "nothing seen: no evidence";
-  expectScores(d, 1.0f, "held through two empty windows");
+  for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(d.confidences[c], 3.0f * raw_a[c] / 5.0f, 1e-6);
+  feed(&core, empty, 1, &now);
   d = feed(&core, b, 1, &now);
   EXPECT_TRUE(d.evidence);
-  expectScores(d, 0.8f, "b's frame with four of a's, no zeros");
-  feed(&core, a, 5, &now);
-  d = feed(&core, empty, 3, &now);  // a gap
-  d = feed(&core, b, 1, &now);
-  expectScores(d, 0.0f, "after a gap, b's frame is judged on its own");
-  EXPECT_EQ(d.decision, "scene_b");
-
-  settings.gap_frames = 0;  // the rule until 2026-12-23: empty windows are averaged in as zeros
-  core.configure(settings);
-  feed(&core, a, 5, &now);
-  feed(&core, empty, 3, &now);
-  d = feed(&core, b, 1, &now);
   for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(d.confidences[c], (raw_a[c] + raw_b[c]) / 5.0f, 1e-6);
 }
 
@@ -229,41 +213,29 @@ TEST_F(CosineRule, FollowThroughNoveltyCeilingSetsWhichNovelFrameEndsIt) {
   EXPECT_GT(q(core, 30, "scene_a"), 0.0f) << "above 1 the novel frame is followed as the labelled scene";
 }
 
-TEST_F(CosineRule, WithRepeatCooldownNovelANamedAnswerStartsTheRepeatCooldown) {
+TEST_F(CosineRule, ANamedAnswerHoldsBackNoNoveltyQuestion) {
   // One scene learned; an unknown window is asked about as new and named as that scene. The
-  // window stays novel (the answer's step is switched off), but the human just named it: with
-  // the option it is not asked about again within repeat_cooldown_s; without it, it is.
+  // window stays novel (the answer's step is switched off); the repeat cool-down follows a YES to
+  // "Is this X?" only, so the window is asked about again once the cool-down has passed.
   const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
   const WordsFrame odd = frameOf({{1, kKindNoun, 0.2f}, {30, kKindNoun, 1.0f}, {31, kKindNoun, 1.0f}});
-  for (bool hold : {false, true}) {
-    SCOPED_TRACE(hold ? "repeat_cooldown_novel" : "without it");
-    QLearnerSettings with = settings;
-    with.asking.repeat_cooldown_s = 10.0;
-    with.asking.repeat_cooldown_novel = hold;
-    core = QLearnerCore(with);
-    ASSERT_TRUE(core.open("", &report, &error));
-    show(a);
-    ASSERT_TRUE(core.label("scene_a", {}, now).ok);
-    with.learning_rate = 0.0f;  // the named answer below changes no column
-    core.configure(with);
-    const Question q = askAbout(odd);
-    ASSERT_EQ(q.proposed_scene, "") << q.text;
-    HumanAnswer named;
-    named.question_id = q.id;
-    named.answer = AnswerValue::kNo;
-    named.scene_name = "scene_a";
-    const Outcome o = core.answer(named, {}, now);
-    ASSERT_TRUE(o.ok) << o.message;
-    const double answered = now;
-    FrameDecision d = feed(&core, odd, 50, &now);  // 5 s, past the 1-s cool-down
-    EXPECT_EQ(d.question.has_value(), !hold);
-    if (hold) {
-      EXPECT_GT(d.novelty.score, with.asking.novelty_threshold) << "still novel, held back";
-      d = feed(&core, odd, 70, &now);
-      ASSERT_TRUE(d.question.has_value()) << "after repeat_cooldown_s it is asked again";
-      EXPECT_GE(now - answered, with.asking.repeat_cooldown_s);
-    }
-  }
+  settings.asking.repeat_cooldown_s = 10.0;
+  core.configure(settings);
+  show(a);
+  ASSERT_TRUE(core.label("scene_a", {}, now).ok);
+  settings.learning_rate = 0.0f;  // the named answer below changes no column
+  core.configure(settings);
+  const Question q = askAbout(odd);
+  ASSERT_EQ(q.proposed_scene, "") << q.text;
+  HumanAnswer named;
+  named.question_id = q.id;
+  named.answer = AnswerValue::kNo;
+  named.scene_name = "scene_a";
+  const Outcome o = core.answer(named, {}, now);
+  ASSERT_TRUE(o.ok) << o.message;
+  const FrameDecision d = feed(&core, odd, 50, &now);  // 5 s, past the 1-s cool-down
+  ASSERT_TRUE(d.question.has_value());
+  EXPECT_EQ(d.question->kind, QuestionKind::kNovel);
 }
 
 }  // namespace

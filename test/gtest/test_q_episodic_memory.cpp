@@ -154,13 +154,11 @@ TEST(EpisodicMemory, AFrameRememberedAsTheBestSceneIsDecidedAtTheLowerThreshold)
   const FrameDecision other = feed(&core, frameWithVector("wipe_table", axis(8, 1, 0.1f)), 20, &now);
   ASSERT_GE(other.confidences.at(0), 0.5f);
   EXPECT_FALSE(other.top_remembered);
-  EXPECT_FALSE(other.other_remembered) << "do_nothing is not stable: its memory vetoes nothing yet";
   EXPECT_EQ(other.decision, "");
   EXPECT_EQ(other.trigger, QuestionKind::kUncertain);
   // Far from every remembered vector.
   const FrameDecision far = feed(&core, frameWithVector("wipe_table", axis(8, 5)), 20, &now);
   EXPECT_FALSE(far.top_remembered);
-  EXPECT_FALSE(far.other_remembered);
   EXPECT_EQ(far.decision, "");
   // Without a vector.
   const FrameDecision none = feed(&core, frameOf(kScenes.at("wipe_table")), 20, &now);
@@ -168,44 +166,31 @@ TEST(EpisodicMemory, AFrameRememberedAsTheBestSceneIsDecidedAtTheLowerThreshold)
   EXPECT_EQ(none.decision, "");
 }
 
-// A frame remembered as a stable scene other than the best one raises no "Is this <best>?"
-// (memory_vetoes_proposal); off, the confirmation is asked.
-TEST(EpisodicMemory, AFrameRememberedAsAnotherStableSceneIsNotAskedAbout) {
-  for (bool veto : {true, false}) {
-    SCOPED_TRACE(veto ? "veto on" : "veto off");
-    QLearnerSettings s = memorySettings();
-    s.asking.ask_after_frames = kEvidence + 3;  // the frames before a label ask nothing
-    s.asking.cooldown_s = 0.0;
-    s.asking.memory_vetoes_proposal = veto;
-    QLearnerCore core(s);
-    openOrFail(&core, "");
-    double now = 0.0;
-    labelLook(&core, "do_nothing", axis(8, 1), &now);
-    now += 20.0;  // past the repeat cool-down the label starts
-    const FrameDecision confirm = feed(&core, frameWithVector("do_nothing", axis(8, 1)), 20, &now);
-    ASSERT_TRUE(confirm.question.has_value());
-    ASSERT_EQ(confirm.question->kind, QuestionKind::kConfirm);
-    ASSERT_TRUE(core.answer(teacherAnswer(*confirm.question, "do_nothing"), {}, now).ok);
-    ASSERT_TRUE(core.scenes().at(0).stable);
-    labelLook(&core, "wipe_table", axis(8, 0), &now);
-    ASSERT_FALSE(core.scenes().at(1).stable);
-    now += 20.0;  // past every cool-down
-    // wipe_table's words, decided wipe_table, but the vector is do_nothing's remembered one.
-    const FrameDecision d = feed(&core, frameWithVector("wipe_table", axis(8, 1, 0.1f)), 20, &now);
-    EXPECT_EQ(d.decision, "wipe_table") << "the decision is still the scores'";
-    if (veto) {
-      EXPECT_TRUE(d.other_remembered);
-      EXPECT_FALSE(d.question.has_value()) << "remembered as the stable do_nothing: no \"Is this wipe_table?\"";
-      // Its own look: wipe_table is confirmed as before.
-      const FrameDecision own = feed(&core, frameWithVector("wipe_table", axis(8, 0, 0.1f)), 20, &now);
-      EXPECT_FALSE(own.other_remembered);
-      ASSERT_TRUE(own.question.has_value());
-      EXPECT_EQ(own.question->kind, QuestionKind::kConfirm);
-    } else {
-      ASSERT_TRUE(d.question.has_value());
-      EXPECT_EQ(d.question->kind, QuestionKind::kConfirm);
-    }
-  }
+// A frame remembered as a stable scene other than the best one vetoes nothing: the decision is
+// the scores', and the best scene, not yet stable, is confirmed.
+TEST(EpisodicMemory, AFrameRememberedAsAnotherStableSceneIsStillConfirmed) {
+  QLearnerSettings s = memorySettings();
+  s.asking.ask_after_frames = kEvidence + 3;  // the frames before a label ask nothing
+  s.asking.cooldown_s = 0.0;
+  QLearnerCore core(s);
+  openOrFail(&core, "");
+  double now = 0.0;
+  labelLook(&core, "do_nothing", axis(8, 1), &now);
+  now += 20.0;  // past the repeat cool-down the label starts
+  const FrameDecision confirm = feed(&core, frameWithVector("do_nothing", axis(8, 1)), 20, &now);
+  ASSERT_TRUE(confirm.question.has_value());
+  ASSERT_EQ(confirm.question->kind, QuestionKind::kConfirm);
+  ASSERT_TRUE(core.answer(teacherAnswer(*confirm.question, "do_nothing"), {}, now).ok);
+  ASSERT_TRUE(core.scenes().at(0).stable);
+  labelLook(&core, "wipe_table", axis(8, 0), &now);
+  ASSERT_FALSE(core.scenes().at(1).stable);
+  now += 20.0;  // past every cool-down
+  // wipe_table's words, decided wipe_table, but the vector is do_nothing's remembered one.
+  const FrameDecision d = feed(&core, frameWithVector("wipe_table", axis(8, 1, 0.1f)), 20, &now);
+  EXPECT_EQ(d.decision, "wipe_table") << "the decision is the scores'";
+  EXPECT_FALSE(d.top_remembered);
+  ASSERT_TRUE(d.question.has_value());
+  EXPECT_EQ(d.question->kind, QuestionKind::kConfirm);
 }
 
 // In the core: a new scene whose verb vector turns every frame is not asked about; once the

@@ -1,5 +1,5 @@
-// gtest of the Q matrix (q_matrix.h): columns that grow and shrink, sparse rows, the mean and
-// cosine scores with their column norms, and the row limit.
+// gtest of the Q matrix (q_matrix.h): columns that grow and shrink, sparse rows, the cosine
+// scores with their column norms, and the row limit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,14 +30,17 @@ TEST(QMatrix, ColumnsGrowAndShrinkRowsAreSparse) {
   EXPECT_FALSE(m.set(42, 5, 0.1f));         // no such column
 }
 
-TEST(QMatrix, ScoresAreActivationWeightedMeansWithUnknownStatesDiluting) {
+TEST(QMatrix, ScoresAreCosinesWithUnknownStatesDiluting) {
   QMatrix m;
   m.addColumn();
   m.set(1, 0, 1.0f);
   m.set(2, 0, 0.5f);
   const std::vector<float> s = m.scores({{1, 1.0f}, {2, 0.5f}, {3, 0.5f}});  // 3 has no row
   ASSERT_EQ(s.size(), 1u);
-  EXPECT_NEAR(s[0], (1.0 * 1.0 + 0.5 * 0.5 + 0.5 * 0.0) / 2.0, 1e-6);
+  const double dot = 1.0 * 1.0 + 0.5 * 0.5 + 0.5 * 0.0;
+  EXPECT_NEAR(s[0], dot / std::sqrt((1.0 + 0.25 + 0.25) * (1.0 + 0.25)), 1e-6);
+  EXPECT_NEAR(m.scores({{1, 1.0f}, {2, 0.5f}})[0], 1.0, 1e-6) << "the column's own pattern";
+  EXPECT_FLOAT_EQ(m.scores({})[0], 0.0f) << "an empty window scores 0";
 }
 
 TEST(QMatrix, CosineScoresCompareThePatternAndTrackTheColumnNorms) {
@@ -52,11 +55,8 @@ TEST(QMatrix, CosineScoresCompareThePatternAndTrackTheColumnNorms) {
   m.set(4, 1, 1.0f);  // column 1: words 1 to 4
   EXPECT_NEAR(m.columnNorm2(1), 4.0, 1e-9);
   const std::vector<ActiveState> window = {{1, 1.0f}, {2, 1.0f}};
-  // The mean rule scores both columns 1 on window {1, 2}; the cosine prefers the matching one.
-  const std::vector<float> mean = m.scores(window);
-  EXPECT_FLOAT_EQ(mean[0], 1.0f);
-  EXPECT_FLOAT_EQ(mean[1], 1.0f);
-  const std::vector<float> cosine = m.scores(window, true);
+  // Column 1 holds all of window {1, 2}, and more: the cosine prefers the matching column 0.
+  const std::vector<float> cosine = m.scores(window);
   EXPECT_NEAR(cosine[0], 1.0, 1e-6);
   EXPECT_NEAR(cosine[1], 2.0 / std::sqrt(2.0 * 4.0), 1e-6);
   m.set(4, 1, 0.0f);
@@ -65,7 +65,7 @@ TEST(QMatrix, CosineScoresCompareThePatternAndTrackTheColumnNorms) {
   EXPECT_NEAR(m.columnNorm2(0), 3.0, 1e-9);  // the norms shift with the columns
   EXPECT_EQ(m.idsInColumn(0).size(), 3u);
   m.addColumn();
-  EXPECT_FLOAT_EQ(m.scores(window, true)[1], 0.0f);  // an all-zero column scores 0
+  EXPECT_FLOAT_EQ(m.scores(window)[1], 0.0f);  // an all-zero column scores 0
 }
 
 TEST(QMatrix, RowLimitBoundsMemory) {

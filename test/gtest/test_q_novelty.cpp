@@ -1,5 +1,5 @@
-// gtest of the novelty monitor (novelty.h): the unknown mass, overall and relative to the best
-// scene, the instability of the confidences, and known versus unlearned scenes in the core.
+// gtest of the novelty monitor (novelty.h): the unknown mass, the instability of the
+// confidences, and known versus unlearned scenes in the core.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -25,26 +25,9 @@ TEST(Novelty, UnknownMassCountsStatesNoSceneKnows) {
   EXPECT_NEAR(monitor.unknownMass(m, {{3, 1.0f}}), 1.0f, 1e-6);
   EXPECT_NEAR(monitor.unknownMass(m, {{1, 1.0f}, {3, 1.0f}}), 0.5f, 1e-6);
   EXPECT_NEAR(monitor.unknownMass(m, {{2, 1.0f}}), 1.0f - 0.1f / 0.25f, 1e-6);
-}
-
-TEST(Novelty, UnknownMassRelativeToTheBestSceneCountsOtherScenesWords) {
-  QMatrix m;
   m.addColumn();
-  m.addColumn();
-  m.set(1, 0, 1.0f);  // state 1 belongs to scene 0 ...
-  m.set(2, 1, 1.0f);  // ... state 2 to scene 1
-  const std::vector<ActiveState> window = {{1, 1.0f}, {2, 3.0f}};
-  NoveltySettings settings;
-  NoveltyMonitor any(settings);
-  EXPECT_NEAR(any.unknownMass(m, window), 0.0f, 1e-6) << "every state is known to some scene";
-  EXPECT_NEAR(any.unknownMass(m, window, 0), 0.75f, 1e-6) << "scene 0 knows a quarter of the mass";
-  EXPECT_NEAR(any.unknownMass(m, window, 1), 0.25f, 1e-6);
-  EXPECT_NEAR(any.update(m, window, {0.9f, 0.1f}).unknown_mass, 0.0f, 1e-6) << "weight 0: the old signal";
-  settings.unknown_top_weight = 0.5f;
-  NoveltyMonitor blended(settings);
-  EXPECT_NEAR(blended.update(m, window, {0.9f, 0.1f}).unknown_mass, 0.375f, 1e-6) << "half of 0.75 (best: 0)";
-  EXPECT_NEAR(blended.update(m, window, {0.1f, 0.9f}).unknown_mass, 0.125f, 1e-6) << "half of 0.25 (best: 1)";
-  EXPECT_NEAR(blended.update(m, {{3, 1.0f}}, {0.0f, 0.0f}).unknown_mass, 1.0f, 1e-6) << "no best: the old signal";
+  m.set(4, 1, 1.0f);  // known to the second scene only
+  EXPECT_NEAR(monitor.unknownMass(m, {{1, 1.0f}, {4, 3.0f}}), 0.0f, 1e-6) << "known to some scene is known";
 }
 
 TEST(Novelty, OscillatingConfidencesAreUnstableARampIsNot) {

@@ -1,8 +1,9 @@
-// gtest of the update rule under the mean scores (UpdateRule fixture, q_learner_core.h): labels,
-// YES and NO steps, the competitor push-down, transfer priors, kind factors, answers out of turn,
-// time-outs and demonstrations.
+// gtest of the update rule (UpdateRule fixture, q_learner_core.h) with every kind counted: labels,
+// YES and NO steps, transfer priors, kind factors, answers out of turn, time-outs and
+// demonstrations.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -21,18 +22,19 @@ TEST_F(UpdateRule, LabelGrowsAColumnAtTheNewSceneRate) {
   ASSERT_TRUE(o.ok) << o.message;
   ASSERT_EQ(core.scenes().size(), 1u);
   EXPECT_EQ(core.matrix().columns(), 1u);
-  // new_scene_learning_rate 1, score 0: Q = rate * (a_i / max a) * (1 - 0).
+  // new_scene_learning_rate 1: the column is the window's pattern a_i / max a.
   EXPECT_NEAR(q(core, 1, "wipe_table"), 1.0f, 1e-6);
   EXPECT_NEAR(q(core, 10, "wipe_table"), 0.5f, 1e-6);
   EXPECT_EQ(core.scenes()[0].positives, 1u);
   show(wipe);
   ASSERT_TRUE(core.label("do_nothing", {}, now).ok);
   EXPECT_EQ(core.matrix().columns(), 2u);
-  // The label of do_nothing on the same window pushed wipe_table (a competitor) down.
-  EXPECT_LT(q(core, 1, "wipe_table"), 1.0f);
+  // A reward changes one column: the label of do_nothing on the same window leaves wipe_table as it is.
+  EXPECT_FLOAT_EQ(q(core, 1, "wipe_table"), 1.0f);
+  EXPECT_FLOAT_EQ(q(core, 10, "wipe_table"), 0.5f);
 }
 
-TEST_F(UpdateRule, YesMovesTheScoreByTheLearningRateShareOfTheError) {
+TEST_F(UpdateRule, YesStepsTheColumnTowardTheWindowsPattern) {
   const WordsFrame window = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
   show(window);
   settings.new_scene_learning_rate = 0.4f;  // start low, so that the learner is unsure
@@ -42,55 +44,34 @@ TEST_F(UpdateRule, YesMovesTheScoreByTheLearningRateShareOfTheError) {
   EXPECT_NEAR(before, 0.4f, 1e-6);
   const Question question = askAbout(window);
   ASSERT_EQ(question.proposed_scene, "wipe_table");
-  EXPECT_EQ(question.kind, QuestionKind::kUncertain);
+  EXPECT_EQ(question.kind, QuestionKind::kConfirm) << "the cosine of a uniform column is 1: decided, not yet stable";
   HumanAnswer yes{question.id, AnswerValue::kYes, "", false};
   const Outcome o = core.answer(yes, {}, now);
   ASSERT_TRUE(o.ok) << o.message;
-  // Uniform window: score' = score + learning_rate * (1 - score).
+  // Uniform window, pattern 1: Q' = Q + learning_rate * (1 - Q).
   EXPECT_NEAR(q(core, 1, "wipe_table"), before + settings.learning_rate * (1.0f - before), 1e-6);
   EXPECT_EQ(core.scenes()[0].positives, 2u);
   EXPECT_EQ(core.scenes()[0].interactions, 1u);
   EXPECT_EQ(core.counters().interactions, 1u);
 }
 
-TEST_F(UpdateRule, NoPushesTheProposalDownAndTheNamedSceneUp) {
+TEST_F(UpdateRule, NoStepsTheProposalDownAndTheNamedSceneUp) {
   const WordsFrame shared = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}});
   show(shared);
   ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
-  // A window half made of unknown words: wipe_table scores 0.5, uncertain or novel.
+  // A window half made of words wipe_table lacks: it scores the cosine 1 / (sqrt 2 sqrt 2) = 0.5.
   const WordsFrame other = frameOf({{1, kKindNoun, 1.0f}, {30, kKindVerb, 1.0f}});
   const Question question = askAbout(other);
-  ASSERT_TRUE(question.id != 0);
+  ASSERT_EQ(question.proposed_scene, "wipe_table");
   const float wipe_before = q(core, 1, "wipe_table");
-  HumanAnswer no{question.id, AnswerValue::kNo, "do_nothing", false};
-  if (question.proposed_scene.empty()) no.answer = AnswerValue::kYes;  // "yes, it is new: do_nothing"
-  const Outcome o = core.answer(no, {}, now);
+  const Outcome o = core.answer(HumanAnswer{question.id, AnswerValue::kNo, "do_nothing", false}, {}, now);
   ASSERT_TRUE(o.ok) << o.message;
   ASSERT_TRUE(core.hasScene("do_nothing"));
-  EXPECT_LT(q(core, 1, "wipe_table"), wipe_before);  // pushed down (as proposal or as competitor)
-  EXPECT_GT(q(core, 30, "do_nothing"), 0.9f);
+  // The error step with the cosine score as the prediction: Q += rate * (a_i / max a) * (0 - 0.5).
+  EXPECT_NEAR(q(core, 1, "wipe_table"), wipe_before - settings.negative_learning_rate * 0.5f, 1e-6);
+  EXPECT_FLOAT_EQ(q(core, 30, "wipe_table"), 0.0f);  // clamped at 0
   EXPECT_FLOAT_EQ(q(core, 2, "wipe_table"), 1.0f);  // not in the answered window: untouched
-}
-
-TEST_F(UpdateRule, YesPushesDownOnlyCompetitorsAboveTheFloor) {
-  const WordsFrame a = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}, {3, kKindNoun, 1.0f}});
-  const WordsFrame b = frameOf({{4, kKindNoun, 1.0f}, {5, kKindNoun, 1.0f}, {6, kKindNoun, 1.0f}});
-  const WordsFrame c = frameOf({{1, kKindNoun, 1.0f}, {2, kKindNoun, 1.0f}, {6, kKindNoun, 1.0f},
-                                {7, kKindNoun, 1.0f}, {8, kKindNoun, 1.0f}, {9, kKindNoun, 1.0f}});
-  show(a);
-  ASSERT_TRUE(core.label("scene_a", {}, now).ok);
-  show(b);
-  ASSERT_TRUE(core.label("scene_b", {}, now).ok);
-  show(c);
-  // On scene_c's window scene_a scores 2/6 (>= floor 0.2), scene_b 1/6 (< floor).
-  const std::vector<float> scores = core.matrix().scores(core.evidence());
-  ASSERT_NEAR(scores[core.column("scene_a")], 2.0f / 6.0f, 1e-6);
-  ASSERT_NEAR(scores[core.column("scene_b")], 1.0f / 6.0f, 1e-6);
-  ASSERT_TRUE(core.label("scene_c", {}, now).ok);
-  EXPECT_LT(q(core, 1, "scene_a"), 1.0f);
-  EXPECT_LT(q(core, 2, "scene_a"), 1.0f);
-  EXPECT_FLOAT_EQ(q(core, 3, "scene_a"), 1.0f);  // not in the window
-  EXPECT_FLOAT_EQ(q(core, 6, "scene_b"), 1.0f);  // below the floor: left alone
+  EXPECT_NEAR(q(core, 30, "do_nothing"), 1.0f, 1e-6);  // the named new scene: the window's pattern
 }
 
 TEST_F(UpdateRule, TransferPriorsInitialiseTheNewColumn) {
@@ -99,9 +80,10 @@ TEST_F(UpdateRule, TransferPriorsInitialiseTheNewColumn) {
   show(floor_window);
   ASSERT_TRUE(core.label("clean_floor", {{10, 0.8f}}, now).ok);
   EXPECT_NEAR(q(core, 10, "clean_floor"), settings.transfer_prior_scale * 0.8f, 1e-6);
-  // A window with the associated word only already scores for clean_floor; without priors it would be 0.
+  // A window with the associated word only already scores for clean_floor (the cosine with the
+  // column 40: 1, 41: 1, 10: 0.4); without priors it would be 0.
   const std::vector<float> scores = core.matrix().scores({{10, 1.0f}});
-  EXPECT_NEAR(scores[core.column("clean_floor")], 0.4f, 1e-6);
+  EXPECT_NEAR(scores[core.column("clean_floor")], 0.4f / std::sqrt(2.16f), 1e-6);
   const Outcome bad = core.label("x", {{1, 1.5f}}, now);
   EXPECT_FALSE(bad.ok);
 }

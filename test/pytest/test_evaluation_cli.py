@@ -8,9 +8,9 @@ from bala.evaluation import cli
 
 
 def test_q_settings_parse_numbers_and_booleans():
-    assert cli.parse_q_settings(["cosine_scores=false", "learning_rate=0.3", "noun_factor = 1"]) == {
-        "cosine_scores": 0.0, "learning_rate": 0.3, "noun_factor": 1.0}
-    assert cli.parse_q_settings(["cosine_scores=TRUE"]) == {"cosine_scores": 1.0}
+    assert cli.parse_q_settings(["same_top_streak=false", "learning_rate=0.3", "noun_factor = 1"]) == {
+        "same_top_streak": 0.0, "learning_rate": 0.3, "noun_factor": 1.0}
+    assert cli.parse_q_settings(["same_top_streak=TRUE"]) == {"same_top_streak": 1.0}
     assert cli.parse_q_settings([]) == {}
 
 

@@ -59,7 +59,7 @@ def test_extract_runs_the_nodes_stream_code_and_caches(models, bag, tmp_path):
 def test_replay_answers_from_ground_truth_and_nothing_during_walks(models, bag, tmp_path):
     from bala.evaluation.live_replay import extract, replay
     data = extract(bag, models, str(tmp_path / "cache"))
-    eager = {"ask_after_frames": 1, "cooldown": 0.5, "unanswered_cooldown": 0.5, "min_window": 0.0}
+    eager = {"ask_after_frames": 1, "cooldown": 0.5, "unanswered_cooldown": 0.5}
     run = replay(data, os.path.join(MODELS, "knowledge.db"), str(tmp_path / "work"), eager)
     walk = [q for q in run["question_list"] if q[2] == "transition"]
     scene = [q for q in run["question_list"] if q[2] == "stand"]

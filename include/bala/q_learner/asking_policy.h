@@ -4,26 +4,23 @@
 //    margin over the second below decision_margin); ask to confirm a confident decision only
 //    until the scene is stable (stable_after_yes confident YES answers in a row), then stop;
 //    a frame the episodic memory remembers as the best scene (within memory_near of one of its
-//    vectors) is doubted only below remembered_decision_threshold, and a frame it remembers as
-//    another, stable scene raises no "Is this X?" at all: the memory contradicts the proposal,
-//    which comes from scores averaged over the last seconds (doc/learner.md, "Remembered looks");
+//    vectors) is doubted only below remembered_decision_threshold (doc/learner.md, "Remembered looks");
 //  * open-set recognition: ask "what is this?" when the novelty score passes its threshold,
 //    instead of forcing the window onto a known scene, once the look holds still (the verb
 //    vector's drift over look_drift_frames at most max_look_drift): a person on the move is not
 //    yet showing a scene, and nobody can name a walk.
 // Questions stay few: some trigger must hold for ask_after_frames frames in a row with the same
 // best scene (a sliding window between two known scenes is briefly uncertain, and a stream whose
-// best scene keeps changing is moving between scenes, not showing one: same_top_streak; the
+// best scene keeps changing is moving between scenes, not showing one: same_top_streak; this
+// holds for a run of "this looks new" frames too, whose closest scene must stay the same; the
 // question asked is the one of the last frame, since doubt often alternates between "uncertain"
 // and "novel"), never while a question is outstanding, never within cooldown_s of the last one
 // (unanswered_cooldown_s after one the human could not answer: live, those are asked while the
-// person walks between scenes, and the next seconds are more of the walk), never while the window is filling, and
-// not "Is this X?" again within repeat_cooldown_s of a YES about X while X is still the best
-// scene (the human just said so; without it, live on the stand-in, the learner asks "Is this
-// wipe_table?" again and again within one performance); with repeat_cooldown_novel, not
-// "This looks new to me (closest: X)" either, and an answer naming X starts that cool-down
-// too (live, the learner asked "what is it?" again seconds after being told, because one
-// answer's window covers one part of the scene).
+// person walks between scenes, and the next seconds are more of the walk), never while the window
+// has no activation, and not "Is this X?" again within repeat_cooldown_s of a YES about X while X
+// is still the best scene (the human just said so; without it, live on the stand-in, the learner
+// asks "Is this wipe_table?" again and again within one performance). "This looks new to me
+// (closest: X)" is not held back by that cool-down.
 #pragma once
 
 #include <cstdint>
@@ -57,27 +54,13 @@ struct AskingSettings {
   double unanswered_cooldown_s = 8.0;  // ... after one the human could not answer (UNKNOWN, or expired)
   int stable_after_yes = 1;         // confident YES answers in a row that make a scene stable
   float stable_confidence = 0.5f;   // a YES counts toward stability only at or above this score
-  double min_window_s = 0.0;        // the bag-of-words window must span at least this (seconds; 0: any)
   double repeat_cooldown_s = 10.0;  // no "Is this X?" within this of a YES about X while X is on top
-  bool same_top_streak = true;      // the streak restarts when the best scene changes
-  // false: ... except within a run of "this looks new" frames, which proposes no scene: the
-  // closest known one may change while the look holds still (live: a new scene's best guess
-  // wavered once and its first clip went unasked). Not the default: it costs the tuning and
-  // test clips a little accuracy (doc/learner.md, "Looks that hold still"; doc/experiments.md)
-  bool same_top_streak_novel = true;
-  bool repeat_cooldown_novel = false;  // the repeat cool-down also holds back "this looks new (closest: X)", and starts when the human names X
-  // true: an answer naming a known X breaks X's run only when the question confidently proposed
-  // another scene (score >= stable_confidence); false: whenever X is named as a correction
-  bool miss_needs_confident_proposal = true;
+  // The streak restarts when the best scene changes, also within a run of "this looks new"
+  // frames (their closest scene)
+  bool same_top_streak = true;
   // true: an answer naming a learned scene X that was not a miss counts as a YES for X's run when
   // X scored >= stable_confidence when asked (the human confirmed X; the learner had it high)
   bool named_counts_as_yes = true;
-  // true: a frame whose verb vector lies within memory_near of another, stable scene's exemplar
-  // (the nearest one) raises no "Is this X?" (uncertain or confirm) about the best scene X: the
-  // human confirmed this look as the other scene, and the averaged scores still carry the last
-  // seconds (live: the person walking out past the door, scored open_door, the room then empty).
-  // Off by default: live it can also silence a lasting confusion (doc/learner.md, "Remembered looks")
-  bool memory_vetoes_proposal = false;
   // A novel look is asked about only while it holds still: the cosine distance between the
   // frame's LSTM verb vector and the one look_drift_frames frames earlier must be at most
   // max_look_drift. A look that keeps changing is a person on the move (in recorded live
@@ -90,7 +73,7 @@ struct AskingSettings {
 // One frame as the policy sees it.
 struct PolicyFrame {
   double now_s = 0.0;
-  bool window_ready = false;  // the window spans min_window_s and has activation
+  bool window_ready = false;  // the window has activation
   bool question_outstanding = false;
   bool demonstrating = false;
   float novelty = 0.0f;
@@ -99,7 +82,6 @@ struct PolicyFrame {
   float margin = 0.0f;     // top score - second score (the top score when there is one scene)
   bool top_stable = false;
   bool top_remembered = false;  // the frame's verb vector is within memory_near of one of the best scene's exemplars
-  bool other_remembered = false;  // ... of another, stable scene's exemplar (the nearest one), not the best scene's
   float look_drift = -1.0f;  // cosine distance of the verb vector to the one look_drift_frames frames earlier (-1: none)
 };
 
@@ -127,10 +109,7 @@ class AskingPolicy {
   // (unanswered_cooldown_s when answered == false: the human could not tell, or was not there).
   void questionResolved(double now_s, bool answered = true);
   // Drops the run of triggering frames (a question was resolved, or the policy waited).
-  void clearStreak() {
-    streak_ = 0;
-    streak_trigger_ = QuestionKind::kNone;
-  }
+  void clearStreak() { streak_ = 0; }
   // Starts over after the scenes changed under the policy: no streak, no recent confirmation.
   void scenesChanged() {
     clearStreak();
@@ -149,9 +128,8 @@ class AskingPolicy {
   // proposal (score >= stable_confidence) breaks the run and the stability: stability claims
   // that confident recognitions are right. A NO to an unsure proposal (a new scene that looks
   // a bit like X) only pushes X down. Being named as the correction of a confident proposal of
-  // another scene means X was missed: that breaks its run too (recordMiss); with
-  // miss_needs_confident_proposal false, so does being named after an unsure proposal or "what
-  // is it?".
+  // another scene means X was missed: that breaks its run too (recordMiss); being named after an
+  // unsure proposal or "what is it?" does not.
   void recordYes(SceneRecord* scene, float score_when_asked) const;
   void recordNo(SceneRecord* scene, float score_when_asked) const;
   void recordMiss(SceneRecord* scene) const;
@@ -160,7 +138,6 @@ class AskingPolicy {
   AskingSettings settings_;
   int streak_ = 0;
   int streak_top_ = -1;
-  QuestionKind streak_trigger_ = QuestionKind::kNone;  // the last frame's trigger
   double cooldown_until_ = -1e300;
   int confirmed_column_ = -1;
   double confirmed_until_ = -1e300;

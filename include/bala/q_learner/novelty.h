@@ -1,11 +1,7 @@
 // Novelty score: "this window is none of the scenes I know", in [0, 1].
 // Four signals, each in [0, 1], combined as a weighted mean:
 //   unknown mass  the share of the window's activation on states that no learned scene
-//                 has weight on (open-set: evidence the learned columns cannot explain),
-//                 blended by unknown_top_weight with the share the best scene has no weight
-//                 on: an unlearned scene sharing the room with learned ones (open_door next to
-//                 wipe_table, as seen live) is mostly "known to some scene", yet its words are
-//                 not the winner's;
+//                 has weight on (open-set: evidence the learned columns cannot explain);
 //   low score     1 - the best scene's score (open-set's max-score rejection);
 //   instability   the paper's Fig. 9: on an unknown scene the learned scenes' confidence
 //                 lines keep crossing. Measured as the rate at which the top scene changes
@@ -31,14 +27,12 @@ struct NoveltySettings {
   float familiar_level = 0.25f;   // a state whose best Q value reaches this counts as known
   int history_frames = 10;        // frames of score history for the instability signal
   float flip_rate_ref = 0.3f;     // top-scene changes per frame that count as fully unstable
-  float weight_unknown = 0.5f;    // weights of the three signals (normalised by their sum)
+  float weight_unknown = 0.5f;    // weights of the signals (normalised by the sum of those present)
   float weight_low_score = 0.25f;
   float weight_unstable = 0.25f;
-  float unknown_top_weight = 0.0f;  // 0: unknown to every scene; 1: unknown to the best scene
   float weight_memory = 1.0f;       // weight of the verb vector's distance from the episodic memory
   float memory_near = 0.1f;        // cosine distance (1 - cos) that still counts as remembered
   float memory_far = 0.3f;         // cosine distance that counts as fully unfamiliar
-  float memory_discount = 0.0f;    // the score is scaled by 1 - memory_discount x (1 - far from memory)
 };
 
 struct NoveltyParts {
@@ -65,8 +59,7 @@ class NoveltyMonitor {
   void clearHistory() { history_.clear(); }
 
   // The pieces, exposed for tests.
-  // column < 0: familiarity to any scene (the row maximum); else to that column only.
-  float unknownMass(const QMatrix& q, const std::vector<ActiveState>& window, int column = -1) const;
+  float unknownMass(const QMatrix& q, const std::vector<ActiveState>& window) const;
   float instability() const;
 
  private:

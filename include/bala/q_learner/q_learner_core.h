@@ -2,46 +2,41 @@
 // novelty score every frame, the asking policy, reward updates from the human's answers,
 // labels, forgetting, and SQLite persistence (one transaction per update).
 //
-// Scores. For window activations a_i (SceneWords weight x kind factor) and column c:
-//   cosine_scores (the default):  score_c = sum_i a_i Q[i][c] / (|a| |Q[.][c]|)
-//   otherwise (the mean rule):    score_c = sum_i a_i Q[i][c] / sum_i a_i
+// Scores. For window activations a_i (SceneWords weight x kind factor) and column c, the score
+// is the cosine between the window and the column:
+//   score_c = sum_i a_i Q[i][c] / (|a| |Q[.][c]|)   (0 for an empty window or an all-zero column)
 // Q in [0, 1], so score_c in [0, 1]. The cosine compares the window's pattern of words with
-// the column's: with many scenes sharing words (take, pick, ...) the mean rule lets a column
-// that is high on the shared words score high on every such window; the cosine does not
-// (doc/learner.md, "Scores and the decision").
+// the column's: with many scenes sharing words (take, pick, ...) a column that is high on the
+// shared words does not score high on every such window (doc/learner.md, "Scores and the decision").
 // The scores a frame reports, decides, asks and judges novelty by are the mean of the last
-// score_frames frames' scores (cleared whenever the Q matrix changes; with gap_frames > 0, windows
-// without activation are not averaged in and gap_frames of them in a row clear it: nothing seen is
-// no evidence of a score of 0; doc/learner.md, "Gaps in the evidence"): with one frame of words per
-// window (knowledge_node's default), the mean of the frames' cosines keeps each frame's sharp
-// pattern and still decides on seconds of evidence, which beat the cosine of one blurred 3-s
-// window on the tuning clips (doc/learner.md, "Scores and the decision").
+// score_frames frames' scores (cleared whenever the Q matrix changes; a window without activation
+// enters the mean with a score of 0 for every scene): with one frame of words per window
+// (knowledge_node's default), the mean of the frames' cosines keeps each frame's sharp pattern and
+// still decides on seconds of evidence, which beat the cosine of one blurred 3-s window on the
+// tuning clips (doc/learner.md, "Scores and the decision").
 // The decision is the best scene when its score >= decision_threshold, it leads the second by
 // >= decision_margin and the novelty is below novelty_threshold; otherwise none (""). When the
 // frame's verb vector lies within memory_near of one of the best scene's remembered vectors, the
 // score needs only remembered_decision_threshold (when lower; doc/learner.md, "Remembered looks").
 //
-// Update (Rescorla-Wagner / reward-prediction-error, the basal-ganglia reading of the paper):
-// a reward r in {0, 1} for column c on window a moves every active state's value by
-//   Q[i][c] <- clamp(Q[i][c] + rate * (a_i / max_j a_j) * (r - score_c), 0, 1)
-// so the whole window's prediction error is shared by its states in proportion to their
-// activation; states already predicting the scene (distinctive words) absorb the error
-// and shared background words are not over-credited.
-// With cosine_scores a positive reward (r = 1) is a prototype step instead: the column moves
-// toward the window's pattern p_i = a_i / max_j a_j, over the window's states and the
-// column's own,
-//   Q[i][c] <- Q[i][c] + rate * (p_i - Q[i][c])   (p_i = 0 for a state the window lacks),
-// so the column is a running average of the windows confirmed as the scene; values below
-// 1e-3 are dropped. Rewards r = 0 keep the rule above (with the cosine score as prediction).
-//   YES on X        r = 1 for X (learning_rate); every other scene scoring >= competitor_floor
-//                   on the window gets r = 0 (negative_learning_rate): scenes are exclusive.
+// Update. A reward r in {0, 1} for column c on window a:
+//   r = 1 is a prototype step: the column moves toward the window's pattern p_i = a_i / max_j a_j,
+//   over the window's states and the column's own,
+//     Q[i][c] <- Q[i][c] + rate * (p_i - Q[i][c])   (p_i = 0 for a state the window lacks),
+//   so the column is a running average of the windows confirmed as the scene; values below
+//   1e-3 are dropped.
+//   r = 0 is the reward-prediction-error step (Rescorla-Wagner, the basal-ganglia reading of the
+//   paper), with the cosine score as the prediction:
+//     Q[i][c] <- clamp(Q[i][c] + rate * (a_i / max_j a_j) * (0 - score_c), 0, 1)
+//   so the window's prediction error is shared by its states in proportion to their activation.
+//   YES on X        r = 1 for X (learning_rate).
 //   NO on X         r = 0 for X (negative_learning_rate); if the human names Y, r = 1 for Y
-//                   (new column if Y is new) with the same competitor push-down.
-//   label Y         as a named Y: r = 1 for Y, competitors pushed down.
-//   new column Y    starts at transfer_prior_scale * w for each transfer prior (id, w) (the
-//                   knowledge-graph associations of Y's words), then gets r = 1 on the window
-//                   at new_scene_learning_rate (cosine_scores: the step first, then each
-//                   prior raises its state to transfer_prior_scale * w if it is lower).
+//                   (new column if Y is new).
+//   label Y         as a named Y: r = 1 for Y.
+//   new column Y    gets r = 1 on the window at new_scene_learning_rate, then each transfer prior
+//                   (id, w) (the knowledge-graph associations of Y's words) raises its state to
+//                   transfer_prior_scale * w if it is lower.
+//   Other scenes are left as they are: a reward changes one column.
 // The rewarded evidence is the mean activation over the last evidence_frames windows (for an
 // answer: those before the question was asked), which removes per-frame word flicker.
 // Follow-through: after a YES, an answer naming a scene, or a label, the frames that follow are
@@ -80,14 +75,11 @@ struct QLearnerSettings {
   float associated_factor = 0.0f;  // reached through the knowledge graph, not seen (doc/learner.md)
   int evidence_frames = 5;         // windows averaged into the evidence an answer or label rewards
   int score_frames = 20;           // frames whose scene scores are averaged (decision, questions, novelty)
-  int gap_frames = 0;  // > 0: windows without activation are not averaged in, and this many in a row clear the average
   // Update rule.
-  float learning_rate = 0.3f;             // share of the error (or the step to the pattern) a YES corrects
-  float negative_learning_rate = 0.2f;    // share a NO (or a competitor push-down) corrects
+  float learning_rate = 0.3f;             // share of the step toward the window's pattern a YES takes
+  float negative_learning_rate = 0.2f;    // share of the prediction error a NO corrects
   float new_scene_learning_rate = 1.0f;   // share the first example of a new scene corrects
-  float competitor_floor = 1.01f;         // on a positive reward, other scenes scoring >= this go toward 0 (> 1: off)
   float transfer_prior_scale = 0.5f;      // Q value of a transfer prior with weight 1
-  bool cosine_scores = true;              // score = cosine, positive rewards = prototype steps (above)
   // Questions.
   double question_timeout_s = 10.0;  // time the human has (sent with the question)
   double answer_grace_s = 2.0;       // extra wait for the transport before the question expires
@@ -120,7 +112,6 @@ struct FrameDecision {
   NoveltyParts novelty;
   bool evidence = false;  // the window had activation; false: nothing seen to judge
   bool top_remembered = false;  // the verb vector is within memory_near of one of the best scene's exemplars
-  bool other_remembered = false;  // ... of another, stable scene's exemplar, the nearest one (memory_vetoes_proposal)
   float look_drift = -1.0f;  // cosine distance of the verb vector to the one look_drift_frames frames earlier (-1: none; max_look_drift)
   bool verb_vector_mismatch = false;  // the frame's verb vector is not the remembered vectors' length: not used
   Waiting waiting = Waiting::kNothing;
@@ -227,14 +218,12 @@ class QLearnerCore {
   bool commit(const MemoryChange& change, std::string* error);
   void learnNamed(ChangeBuilder* change, const std::string& name, const std::vector<ActiveState>& window,
                   const TransferPriors& priors, bool correction, std::size_t* column_out);
-  void pushCompetitors(ChangeBuilder* change, const std::vector<ActiveState>& window,
-                       const std::vector<std::size_t>& exclude);
   void resolveQuestion(double now_s, bool answered = true);
   // The mean of the last score_frames frames' scores, raw appended (history cleared when the columns changed).
   std::vector<float> smoothScores(const std::vector<float>& raw);
   // The mean of the scores in the history (raw when it is empty or the columns changed).
   std::vector<float> heldScores(const std::vector<float>& raw) const;
-  // After the Q matrix changed (old scores no longer compare) or a gap in the stream.
+  // After the Q matrix changed (old scores no longer compare).
   void clearScoreHistory();
   void finishDemonstration(double now_s);
   // Learns the frames gathered since the answer as the confirmed scene (prototype step at learning_rate).
@@ -259,7 +248,6 @@ class QLearnerCore {
   std::deque<EpisodicMemory::Vector> recent_vectors_;
   EpisodicMemory episodes_;
   std::deque<std::vector<float>> score_history_;  // the last score_frames frames' raw scores
-  int empty_run_ = 0;  // windows without activation in a row (gap_frames)
   std::string last_decision_;
   std::vector<SceneChange> events_;
 };

@@ -45,18 +45,16 @@ class QMatrix {
   // Largest value of the row over all columns (0 without a row): "does any scene know this state".
   float rowMax(std::uint32_t id) const;
 
-  // Per-column activation-weighted mean of the Q values over the window:
-  //   score[c] = sum_i a_i Q[i][c] / sum_i a_i.
-  // States without a row count in the denominator (unknown states dilute every score).
-  // cosine: the cosine between the window and the column instead,
-  //   score[c] = sum_i a_i Q[i][c] / (|a| |Q[.][c]|)   (0 for an all-zero column),
-  // which compares the window's pattern with the column's and ignores their scales.
-  std::vector<float> scores(const std::vector<ActiveState>& window, bool cosine = false) const;
+  // Per-column cosine between the window and the column:
+  //   score[c] = sum_i a_i Q[i][c] / (|a| |Q[.][c]|)   (0 for an empty window or an all-zero column),
+  // which compares the window's pattern with the column's and ignores their scales. States
+  // without a row count in |a| (unknown states dilute every score).
+  std::vector<float> scores(const std::vector<ActiveState>& window) const;
   // The two halves of one score, shared with the learner's pending changes: the window's part of
-  // the denominator (sum_i a_i, or sum_i a_i^2 for the cosine), and the score from the dot product
-  // sum_i a_i Q[i][c] (0 when the window or, for the cosine, the column is empty).
-  static double windowMass(const std::vector<ActiveState>& window, bool cosine);
-  static float score(double dot, double window_mass, double column_norm2, bool cosine);
+  // the denominator (sum_i a_i^2), and the score from the dot product sum_i a_i Q[i][c] with the
+  // column's sum of squares (0 when the window or the column is empty).
+  static double windowMass(const std::vector<ActiveState>& window);
+  static float score(double dot, double window_mass, double column_norm2);
   // Sum of squares of column `column` (kept up to date by set()).
   double columnNorm2(std::size_t column) const { return column < norm2_.size() ? norm2_[column] : 0.0; }
   // Ids with a non-zero value in column `column`.
