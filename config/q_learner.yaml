@@ -2,8 +2,9 @@
 # range and default. The memory, scores, update rule, novelty score and asking policy are
 # described in doc/learner.md and include/bala/q_learner/q_learner_core.h; why each default is
 # what it is, in doc/experiments.md ("Learner rules and asking policy"). The node refuses to start
-# on a value below a key's range (a negative rate, a frame count below 1) and on a private key
-# that is not listed here (a misspelling), naming it.
+# on a value outside a key's range (a negative rate, a rate above 1, a frame count below 1), on a
+# Boolean key given as a number or a number given as a Boolean, and on a private key that is not
+# listed here (a misspelling), naming it.
 
 # --- memory
 # SQLite file of the Q matrix, scene names, counters and episodic memory (WAL, one transaction

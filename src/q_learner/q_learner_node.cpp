@@ -79,12 +79,22 @@ bool QLearnerNode::start(std::string* error) {
   }
   QLearnerSettings s;
   for (const std::string& name : qLearnerSettingNames()) {
+    if (!pnh_.hasParam(name)) continue;  // absent: the documented default
+    SettingKind kind = SettingKind::kNumber;
+    qLearnerSettingKind(name, &kind);
+    // The on/off settings are YAML booleans (true / false) and the others numbers: a value of the
+    // other type (1 for true, true for 1) is refused rather than converted.
     double value = 0.0;
-    if (!pnh_.getParam(name, value)) {
-      bool flag = false;  // the on/off settings (same_top_streak) are YAML booleans
-      if (!pnh_.getParam(name, flag)) continue;  // absent: the documented default
-      value = flag ? 1.0 : 0.0;
+    bool flag = false;
+    const bool read = kind == SettingKind::kBoolean ? pnh_.getParam(name, flag) : pnh_.getParam(name, value);
+    if (!read) {
+      *error = "~" + name +
+               (kind == SettingKind::kBoolean ? " must be a boolean, true or false (not a number or a string)"
+                                              : " must be " + qLearnerSettingRange(name) + " (not a boolean or a string)") +
+               " (see config/q_learner.yaml)";
+      return false;
     }
+    if (kind == SettingKind::kBoolean) value = flag ? 1.0 : 0.0;
     std::string problem;
     if (!setQLearnerSetting(&s, name, value, &problem)) {
       *error = problem + " (~" + name + ", see config/q_learner.yaml)";

@@ -1,5 +1,6 @@
 // gtest of the validation refusals (validation.h, and the core that applies them): scene names,
-// frames with NaN, Inf or bad shapes, bad labels, and bad verb vectors change nothing.
+// frames with NaN, Inf or bad shapes, bad labels, and bad verb vectors change nothing; settings
+// out of their range or of the wrong kind (settings_table.h) and unknown parameters are refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "bala/q_learner/q_learner_core.h"
+#include "bala/q_learner/settings_table.h"
 #include "bala/q_learner/validation.h"
 #include "q_learner_test_helpers.h"
 
@@ -124,6 +126,71 @@ TEST(Validation, VerbVectorAlone) {
 }
 
 }  // namespace
+
+// The settings table (settings_table.h, what the node and the Python binding set): every key has
+// a kind and a range; a value outside it, or a boolean other than 0 and 1, is refused naming the
+// key and its range, and the settings stay as they were.
+TEST(Validation, SettingsOutOfRangeOrNotBooleanAreRefusedNamingTheKeyAndItsRange) {
+  const QLearnerSettings defaults;
+  for (const std::string& name : qLearnerSettingNames()) {
+    SettingKind kind;
+    ASSERT_TRUE(qLearnerSettingKind(name, &kind)) << name;
+    EXPECT_FALSE(qLearnerSettingRange(name).empty()) << name;
+    double value = 0.0;
+    ASSERT_TRUE(getQLearnerSetting(defaults, name, &value)) << name;
+    QLearnerSettings s;
+    std::string error;
+    EXPECT_TRUE(setQLearnerSetting(&s, name, value, &error)) << "the default is in its range: " << error;
+  }
+  auto refused = [](const std::string& name, double value, const std::string& range) {
+    QLearnerSettings s;
+    s.learning_rate = 0.25f;
+    s.asking.same_top_streak = true;
+    std::string error;
+    EXPECT_FALSE(setQLearnerSetting(&s, name, value, &error)) << name << " = " << value;
+    EXPECT_NE(error.find("'" + name + "'"), std::string::npos) << error;
+    EXPECT_NE(error.find(range), std::string::npos) << error;
+    EXPECT_FLOAT_EQ(s.learning_rate, 0.25f) << "unchanged";
+    EXPECT_TRUE(s.asking.same_top_streak) << "unchanged";
+  };
+  // Maximum bounds.
+  refused("learning_rate", 1.5, "a number in [0, 1]");
+  refused("decision_threshold", 1.01, "[0, 1]");
+  refused("memory_near", 2.5, "[0, 2]");
+  refused("max_look_drift", 2.01, "[0, 2]");
+  refused("ask_after_frames", 3e9, "an integer >= 1");
+  // Minimum bounds, open ones too.
+  refused("learning_rate", -0.1, "[0, 1]");
+  refused("ask_after_frames", 0.0, "an integer >= 1");
+  refused("cooldown", -1.0, "a number >= 0");
+  refused("familiar_level", 0.0, "(0, 1]");
+  refused("flip_rate_ref", 0.0, "a number > 0");
+  refused("learning_rate", std::nan(""), "[0, 1]");
+  // A boolean is 0 or 1.
+  SettingKind kind;
+  ASSERT_TRUE(qLearnerSettingKind("same_top_streak", &kind));
+  EXPECT_EQ(kind, SettingKind::kBoolean);
+  ASSERT_TRUE(qLearnerSettingKind("learning_rate", &kind));
+  EXPECT_EQ(kind, SettingKind::kNumber);
+  for (double value : {0.5, 2.0, -1.0}) {
+    refused("same_top_streak", value, "a boolean: 0 (false) or 1 (true)");
+    refused("named_counts_as_yes", value, "boolean");
+  }
+  QLearnerSettings s;
+  std::string error;
+  ASSERT_TRUE(setQLearnerSetting(&s, "same_top_streak", 0.0, &error)) << error;
+  EXPECT_FALSE(s.asking.same_top_streak);
+  ASSERT_TRUE(setQLearnerSetting(&s, "same_top_streak", 1.0, &error)) << error;
+  EXPECT_TRUE(s.asking.same_top_streak);
+  // In range: accepted, integers rounded.
+  ASSERT_TRUE(setQLearnerSetting(&s, "learning_rate", 1.0, &error)) << error;
+  EXPECT_FLOAT_EQ(s.learning_rate, 1.0f);
+  ASSERT_TRUE(setQLearnerSetting(&s, "ask_after_frames", 2.6, &error)) << error;
+  EXPECT_EQ(s.asking.ask_after_frames, 3);
+  ASSERT_TRUE(setQLearnerSetting(&s, "follow_through_novelty", 1.01, &error)) << "above 1: off, " << error;
+  EXPECT_FALSE(setQLearnerSetting(&s, "learnig_rate", 0.3, &error));
+  EXPECT_NE(error.find("unknown q_learner setting 'learnig_rate'"), std::string::npos) << error;
+}
 
 TEST(Validation, UnknownParametersNameTheMisspeltKeysOnly) {
   const std::vector<std::string> names = {"/bala/q_learner/learning_rate", "/bala/q_learner/learnig_rate",

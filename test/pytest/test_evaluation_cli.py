@@ -17,7 +17,9 @@ def test_q_settings_parse_numbers_and_booleans():
 @pytest.mark.parametrize("item, message", [("learning_rate", "NAME=VALUE"), ("=0.3", "NAME=VALUE"),
                                            ("learning_rate=fast", "not a number"),
                                            ("no_such_setting=1", "unknown q_learner setting"),
-                                           ("cooldown=-1", "out of range")])
+                                           ("cooldown=-1", "out of range"),
+                                           ("learning_rate=1.5", r"'learning_rate' = 1.5 .*\[0, 1\]"),
+                                           ("same_top_streak=0.5", "a boolean")])
 def test_bad_q_settings_are_refused_with_a_reason(item, message):
     with pytest.raises(SystemExit, match=message):
         cli.parse_q_settings([item])

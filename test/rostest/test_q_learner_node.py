@@ -3,7 +3,8 @@
 interactions and then stops asking; a bad /bala/label is refused and changes nothing; a teacher
 that never answers changes nothing and the beliefs keep their rate; after kill -9 the respawned
 q_learner still has every learned scene; non-finite verb vectors cost their frames' memory
-signal, not the beliefs; a misspelt private parameter stops the node with its name."""
+signal, not the beliefs; a misspelt private parameter, or a setting out of its range or of the
+wrong kind, stops the node with its name."""
 import os
 import random
 import shutil
@@ -360,6 +361,20 @@ class TestQLearner(unittest.TestCase):
             self.fail("q_learner kept running with the misspelt ~learnig_rate:\n" + output)
         self.assertNotEqual(status, 0, output)
         self.assertIn("unknown parameter ~learnig_rate", output)
+
+    def test_8_a_value_out_of_range_or_of_the_wrong_kind_stops_the_node_naming_it(self):
+        """A boolean setting given as a number, a number given as a boolean, and a rate above 1 are
+        refused with the key and its range, not converted or clamped."""
+        for name, arg, expected in [
+                ("q_learner_int_flag", "_same_top_streak:=1", "~same_top_streak must be a boolean, true or false"),
+                ("q_learner_flag_rate", "_learning_rate:=true", "~learning_rate must be a number in [0, 1]"),
+                ("q_learner_high_rate", "_learning_rate:=1.5",
+                 "'learning_rate' = 1.5 is out of range (a number in [0, 1])")]:
+            status, output = run_to_exit(["rosrun", "bala", "q_learner", "__name:=" + name, arg, "_database_path:="])
+            if status is None:
+                self.fail("q_learner kept running with %s:\n%s" % (arg, output))
+            self.assertNotEqual(status, 0, output)
+            self.assertIn(expected, output)
 
 
 if __name__ == "__main__":
