@@ -8,16 +8,18 @@ from bala.evaluation import cli
 
 
 def test_q_settings_parse_numbers_and_booleans():
-    assert cli.parse_q_settings(["cosine_scores=false", "learning_rate=0.3", "noun_factor = 1"]) == {
-        "cosine_scores": 0.0, "learning_rate": 0.3, "noun_factor": 1.0}
-    assert cli.parse_q_settings(["cosine_scores=TRUE"]) == {"cosine_scores": 1.0}
+    assert cli.parse_q_settings(["same_top_streak=false", "learning_rate=0.3", "noun_factor = 1"]) == {
+        "same_top_streak": 0.0, "learning_rate": 0.3, "noun_factor": 1.0}
+    assert cli.parse_q_settings(["same_top_streak=TRUE"]) == {"same_top_streak": 1.0}
     assert cli.parse_q_settings([]) == {}
 
 
 @pytest.mark.parametrize("item, message", [("learning_rate", "NAME=VALUE"), ("=0.3", "NAME=VALUE"),
                                            ("learning_rate=fast", "not a number"),
                                            ("no_such_setting=1", "unknown q_learner setting"),
-                                           ("cooldown=-1", "out of range")])
+                                           ("cooldown=-1", "out of range"),
+                                           ("learning_rate=1.5", r"'learning_rate' = 1.5 .*\[0, 1\]"),
+                                           ("same_top_streak=0.5", "a boolean")])
 def test_bad_q_settings_are_refused_with_a_reason(item, message):
     with pytest.raises(SystemExit, match=message):
         cli.parse_q_settings([item])
