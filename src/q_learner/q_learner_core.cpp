@@ -557,7 +557,7 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
     if (yes) {
       change.reward(pending.window, column, 1.0f, settings_.learning_rate);
       ++record.positives;
-      policy_.recordYes(&record, pending.scores[column]);
+      policy_.recordYes(&record, pending.scoreOf(column));
       policy_.noteConfirmed(static_cast<int>(column), now_s);
       change.event(SceneChange::kReinforced, proposed, pending.window);
       positive_scene = proposed;
@@ -565,7 +565,7 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
     } else {
       change.reward(pending.window, column, 0.0f, settings_.negative_learning_rate);
       ++record.negatives;
-      policy_.recordNo(&record, pending.scores[column]);
+      policy_.recordNo(&record, pending.scoreOf(column));
       message << "NO: weakened '" << proposed << "'";
     }
   }
@@ -575,10 +575,10 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
     // Named as the correction of a question that confidently proposed another scene: X was
     // missed. An unsure proposal, or "what is it?", claimed nothing about X.
     const bool missed = known && !proposed.empty() &&
-                        pending.scores[column_of_.at(proposed)] >= settings_.asking.stable_confidence;
+                        pending.scoreOf(column_of_.at(proposed)) >= settings_.asking.stable_confidence;
     learnNamed(&change, name, pending.window, priors, missed, &column);
     if (known && !missed && settings_.asking.named_counts_as_yes)
-      policy_.recordYes(&change.record(column), pending.scores[column_of_.at(name)]);
+      policy_.recordYes(&change.record(column), pending.scoreOf(column_of_.at(name)));
     ++change.record(column).interactions;
     positive_scene = name;
     message << (message.tellp() > 0 ? "; " : "") << (known ? "reinforced '" : "learned new scene '") << name << "'";

@@ -74,6 +74,20 @@ TEST_F(UpdateRule, NoStepsTheProposalDownAndTheNamedSceneUp) {
   EXPECT_NEAR(q(core, 30, "do_nothing"), 1.0f, 1e-6);  // the named new scene: the window's pattern
 }
 
+TEST_F(UpdateRule, AnAnswerNamingASceneLabelledSinceTheQuestionIsApplied) {
+  // "What is it?" outstanding (no scenes: its scores are empty), then a label grows a column;
+  // the answer naming that scene reads its score when asked as 0 (it did not exist then).
+  const WordsFrame window = frameOf(kScenes.at("wipe_table"));
+  const Question question = askAbout(window);
+  ASSERT_EQ(question.kind, QuestionKind::kNovel);
+  ASSERT_TRUE(core.label("wipe_table", {}, now).ok);
+  const Outcome o = core.answer(HumanAnswer{question.id, AnswerValue::kYes, "wipe_table", false}, {}, now);
+  ASSERT_TRUE(o.ok) << o.message;
+  EXPECT_FALSE(core.scenes()[core.column("wipe_table")].stable);  // no confident YES: not stable
+  EXPECT_EQ(core.scenes()[core.column("wipe_table")].positives, 2u);  // the label and the answer
+  EXPECT_FALSE(core.outstandingQuestion().has_value());
+}
+
 TEST_F(UpdateRule, TransferPriorsInitialiseTheNewColumn) {
   // "clean_floor" learned with the knowledge graph's associations of its words: id 10 (wipe).
   const WordsFrame floor_window = frameOf({{40, kKindNoun, 1.0f}, {41, kKindVerb, 1.0f}});

@@ -196,8 +196,10 @@ class QLearnerCore {
     Question question;
     std::vector<ActiveState> window;
     Vectors vectors;  // the verb vectors of the window's frames (the evidence)
-    std::vector<float> scores;
+    std::vector<float> scores;  // per column when asked (a scene labelled since then has none)
     double deadline_s = 0.0;
+    // The column's score when the question was asked; 0 for a scene learned after it.
+    float scoreOf(std::size_t column) const { return column < scores.size() ? scores[column] : 0.0f; }
   };
   struct GatheredFrames {  // windows gathered as one scene (a demonstration, a follow-through)
     std::string scene;
