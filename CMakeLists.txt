@@ -167,13 +167,18 @@ catkin_install_python(PROGRAMS
 # ---------------------------------------------------------------- q_learner
 # ROS-free core: dynamic Q matrix, novelty, asking policy, SQLite persistence.
 add_library(${PROJECT_NAME}_q_core
+  src/q_learner/answer_plan.cpp
   src/q_learner/asking_policy.cpp
   src/q_learner/episodic_memory.cpp
+  src/q_learner/look_drift.cpp
+  src/q_learner/memory_match.cpp
   src/q_learner/novelty.cpp
   src/q_learner/q_learner_core.cpp
   src/q_learner/q_matrix.cpp
   src/q_learner/q_matrix_view.cpp
   src/q_learner/q_store.cpp
+  src/q_learner/scene_decision.cpp
+  src/q_learner/score_average.cpp
   src/q_learner/settings_table.cpp
   src/q_learner/validation.cpp
 )
@@ -332,7 +337,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/teachers.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
 
   # The ROS-free q_learner core, one gtest per module (shared helpers: test/gtest/q_learner_test_helpers.h).
-  foreach(q_test asking_policy cosine_rule episodic_memory matrix novelty persistence session update_rule validation)
+  foreach(q_test answer_plan asking_policy cosine_rule episodic_memory look_drift matrix memory_match novelty persistence
+          scene_decision score_average session update_rule validation)
     catkin_add_gtest(test_q_${q_test} test/gtest/test_q_${q_test}.cpp)
     target_compile_options(test_q_${q_test} PRIVATE ${BALA_WARNINGS})
     target_include_directories(test_q_${q_test} SYSTEM PRIVATE ${SQLite3_INCLUDE_DIRS})

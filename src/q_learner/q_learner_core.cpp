@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <set>
 #include <sstream>
+
+#include "bala/q_learner/look_drift.h"
+#include "bala/q_learner/memory_match.h"
 
 namespace bala {
 
@@ -19,14 +21,6 @@ constexpr float kDropValue = 1e-3f;
 
 std::uint64_t cellKey(std::uint32_t id, std::size_t column) {
   return (static_cast<std::uint64_t>(column) << 32) | id;
-}
-
-// Columns by score, best first (ties: lower column first, so the order is deterministic).
-std::vector<std::size_t> ranking(const std::vector<float>& scores) {
-  std::vector<std::size_t> order(scores.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
-  return order;
 }
 
 }  // namespace
@@ -191,12 +185,17 @@ class QLearnerCore::ChangeBuilder {
 };
 
 QLearnerCore::QLearnerCore(const QLearnerSettings& settings)
-    : settings_(settings), q_(settings.max_states), novelty_(settings.novelty), policy_(settings.asking) {}
+    : settings_(settings),
+      q_(settings.max_states),
+      novelty_(settings.novelty),
+      policy_(settings.asking),
+      score_average_(settings.score_frames) {}
 
 void QLearnerCore::configure(const QLearnerSettings& settings) {
   settings_ = settings;
   novelty_.configure(settings.novelty);
   policy_.configure(settings.asking);
+  score_average_.setFrames(settings.score_frames);
 }
 
 bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string* error) {
@@ -314,54 +313,63 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
     return false;
   }
   tick(now_s);
-  std::vector<ActiveState> window = buildWindow(frame);
+  // The steps of doc/decision_rule.md, "Every frame".
+  const std::vector<ActiveState> window = buildWindow(frame);
   for (const ActiveState& s : window) q_.ensureRow(s.id);  // rows are allocated the first time an id is seen
-  double mass = 0.0;
-  for (const ActiveState& s : window) mass += s.activation;
-  // A window without activation enters the average with a score of 0 for every scene
-  // (doc/learner.md, "Gaps in the evidence").
-  const std::vector<float> scores = smoothScores(q_.scores(window));
+  const std::vector<float> scores = averagedScores(window);
+  const SceneRanking ranking = rankScenes(scores);
   const EpisodicMemory::Vector unit = unitVerbVector(frame);
-  float memory_distance = -1.0f;
-  std::size_t memory_column = EpisodicMemory::kNotStored;
-  if (!unit.empty() && episodes_.size() > 0)
-    memory_distance = std::max(0.0f, 1.0f - episodes_.nearest(unit, &memory_column));
-  const NoveltyParts novelty = novelty_.update(q_, window, scores, memory_distance);
-  const std::vector<std::size_t> order = ranking(scores);
-
-  *out = FrameDecision();
-  out->novelty = novelty;
-  out->evidence = mass > 0.0;
-  out->verb_vector_mismatch = !frame.verb_vector.empty() && settings_.exemplars_per_scene > 0 && episodes_.dim() != 0 &&
-                              episodes_.dim() != frame.verb_vector.size();
-  out->confidences = scores;
-  for (const SceneRecord& scene : scenes_) {
-    out->scenes.push_back(scene.name);
-    out->stable.push_back(scene.stable);
-  }
-  const int top = order.empty() ? -1 : static_cast<int>(order[0]);
-  const float top_score = top >= 0 ? scores[order[0]] : 0.0f;
-  const float margin = order.size() >= 2 ? top_score - scores[order[1]] : top_score;
-  const AskingSettings& ask = settings_.asking;
-  // The nearest remembered vector is close enough to count as familiar, and it is one of the best scene's.
-  const bool remembered = top >= 0 && memory_distance >= 0.0f && memory_column < scenes_.size() &&
-                          memory_distance <= settings_.novelty.memory_near;
-  const bool top_remembered = remembered && memory_column == order[0];
+  const MemoryMatch memory = matchMemory(episodes_, unit);
+  const bool top_remembered = memory.remembersAs(ranking.top, settings_.novelty.memory_near);
+  const NoveltyParts novelty = novelty_.update(q_, window, scores, memory.distance);
+  *out = reportFrame(frame, window, scores, novelty);
   out->top_remembered = top_remembered;
-  if (top >= 0 && top_score >= policy_.decisionThreshold(top_remembered) && margin >= ask.decision_margin &&
-      novelty.score < ask.novelty_threshold) {
-    out->decision = scenes_[order[0]].name;
-    out->decision_confidence = top_score;
+  const int decided = decide(ranking, novelty.score, policy_.decisionThreshold(top_remembered), settings_.asking);
+  if (decided >= 0) {
+    out->decision = scenes_[static_cast<std::size_t>(decided)].name;
+    out->decision_confidence = ranking.top_score;
   }
   last_decision_ = out->decision;
+  keepRecent(window, unit);
+  gatherFrame(window, unit, ranking.top, novelty.score, now_s);
+  out->look_drift = lookDrift(recent_vectors_, lookDriftFrames());
+  triggerAndAsk(ranking, frame.window_end_s, now_s, out);
+  out->interactions = counters_.interactions;
+  return true;
+}
+
+std::vector<float> QLearnerCore::averagedScores(const std::vector<ActiveState>& window) {
+  // A window without activation enters the average with a score of 0 for every scene
+  // (doc/learner.md, "Gaps in the evidence").
+  return score_average_.add(q_.scores(window));
+}
+
+FrameDecision QLearnerCore::reportFrame(const WordsFrame& frame, const std::vector<ActiveState>& window,
+                                        const std::vector<float>& scores, const NoveltyParts& novelty) const {
+  FrameDecision out;
+  out.novelty = novelty;
+  out.evidence = !window.empty();  // every state of a window has activation > 0
+  out.verb_vector_mismatch = !frame.verb_vector.empty() && settings_.exemplars_per_scene > 0 && episodes_.dim() != 0 &&
+                             episodes_.dim() != frame.verb_vector.size();
+  out.confidences = scores;
+  for (const SceneRecord& scene : scenes_) {
+    out.scenes.push_back(scene.name);
+    out.stable.push_back(scene.stable);
+  }
+  return out;
+}
+
+void QLearnerCore::keepRecent(const std::vector<ActiveState>& window, const EpisodicMemory::Vector& unit) {
   recent_.push_back(window);
   recent_vectors_.push_back(unit);
   while (static_cast<int>(recent_.size()) > std::max(1, settings_.evidence_frames)) recent_.pop_front();
-  const int drift_frames = std::max(1, ask.look_drift_frames);
   while (static_cast<int>(recent_vectors_.size()) >
-         std::max({1, settings_.evidence_frames, settings_.memory_frames, drift_frames + 1}))
+         std::max({1, settings_.evidence_frames, settings_.memory_frames, lookDriftFrames() + 1}))
     recent_vectors_.pop_front();
+}
 
+void QLearnerCore::gatherFrame(const std::vector<ActiveState>& window, const EpisodicMemory::Vector& unit, int top,
+                               float novelty, double now_s) {
   if (demonstration_) {
     demonstration_->add(window, unit);
     if (now_s >= demonstration_->until_s) finishDemonstration(now_s);
@@ -372,91 +380,63 @@ bool QLearnerCore::observe(const WordsFrame& frame, double now_s, FrameDecision*
     // novel frame ends it.
     const auto it = column_of_.find(follow_->scene);
     if (it != column_of_.end() && !window.empty() && top == static_cast<int>(it->second) &&
-        novelty.score < settings_.follow_through_novelty && now_s < follow_->until_s) {
+        novelty < settings_.follow_through_novelty && now_s < follow_->until_s) {
       follow_->add(window, unit);
     } else {
       finishFollowThrough();
     }
   }
+}
 
-  // How much the look changed over the last look_drift_frames frames (the asking policy's
-  // "holds still"): the cosine distance to the verb vector that many frames ago, when both exist.
-  float look_drift = -1.0f;
-  if (static_cast<int>(recent_vectors_.size()) > drift_frames && !unit.empty()) {
-    const EpisodicMemory::Vector& before = recent_vectors_[recent_vectors_.size() - 1 - drift_frames];
-    if (before.size() == unit.size()) look_drift = std::max(0.0f, 1.0f - EpisodicMemory::dot(unit, before));
-  }
-
-  PolicyFrame policy_frame;
-  policy_frame.now_s = now_s;
-  policy_frame.window_ready = mass > 0.0;
-  policy_frame.question_outstanding = pending_.has_value();
-  policy_frame.demonstrating = demonstration_.has_value();
-  policy_frame.novelty = novelty.score;
-  policy_frame.top = top;
-  policy_frame.top_score = top_score;
-  policy_frame.margin = margin;
-  policy_frame.top_stable = top >= 0 && scenes_[order[0]].stable;
-  policy_frame.top_remembered = top_remembered;
-  policy_frame.look_drift = look_drift;
-  out->look_drift = look_drift;
-  const PolicyDecision decision = policy_.step(policy_frame);
+void QLearnerCore::triggerAndAsk(const SceneRanking& ranking, double stamp_s, double now_s, FrameDecision* out) {
+  PolicyFrame frame;
+  frame.now_s = now_s;
+  frame.window_ready = out->evidence;
+  frame.question_outstanding = pending_.has_value();
+  frame.demonstrating = demonstration_.has_value();
+  frame.novelty = out->novelty.score;
+  frame.top = ranking.top;
+  frame.top_score = ranking.top_score;
+  frame.margin = ranking.margin;
+  frame.top_stable = ranking.top >= 0 && scenes_[ranking.order[0]].stable;
+  frame.top_remembered = out->top_remembered;
+  frame.look_drift = out->look_drift;
+  const PolicyDecision decision = policy_.step(frame);
   out->waiting = decision.waiting;
   out->trigger = decision.trigger;
-  if (decision.ask) {
-    Pending pending;
-    pending.question = makeQuestion(decision.trigger, top, scores, now_s);
-    pending.question.stamp_s = frame.window_end_s;  // the teacher answers about this frame
-    pending.window = evidence();
-    pending.vectors = recentVectors(std::max(settings_.evidence_frames, settings_.memory_frames));
-    pending.scores = scores;
-    pending.deadline_s = now_s + settings_.question_timeout_s + settings_.answer_grace_s;
-    out->question = pending.question;
-    out->waiting = Waiting::kAnswer;
-    pending_ = std::move(pending);
-  }
-  out->interactions = counters_.interactions;
-  return true;
-}
-
-std::vector<float> QLearnerCore::smoothScores(const std::vector<float>& raw) {
-  if (!score_history_.empty() && score_history_.back().size() != raw.size()) score_history_.clear();
-  score_history_.push_back(raw);
-  while (static_cast<int>(score_history_.size()) > std::max(1, settings_.score_frames)) score_history_.pop_front();
-  if (score_history_.size() == 1) return raw;
-  return heldScores(raw);
-}
-
-std::vector<float> QLearnerCore::heldScores(const std::vector<float>& raw) const {
-  if (score_history_.empty() || score_history_.back().size() != raw.size()) return raw;
-  std::vector<float> mean(raw.size(), 0.0f);
-  for (const std::vector<float>& frame : score_history_)
-    for (std::size_t c = 0; c < raw.size(); ++c) mean[c] += frame[c];
-  for (float& value : mean) value /= static_cast<float>(score_history_.size());
-  return mean;
+  if (!decision.ask) return;
+  Pending pending;
+  pending.question = makeQuestion(decision.trigger, ranking);
+  pending.question.stamp_s = stamp_s;  // the teacher answers about this frame
+  pending.window = evidence();
+  pending.vectors = recentVectors(std::max(settings_.evidence_frames, settings_.memory_frames));
+  pending.scores = out->confidences;
+  pending.deadline_s = now_s + settings_.question_timeout_s + settings_.answer_grace_s;
+  out->question = pending.question;
+  out->waiting = Waiting::kAnswer;
+  pending_ = std::move(pending);
 }
 
 void QLearnerCore::clearScoreHistory() {
-  score_history_.clear();
+  score_average_.clear();
   novelty_.clearHistory();
 }
 
-Question QLearnerCore::makeQuestion(QuestionKind kind, int top, const std::vector<float>& scores, double) {
+Question QLearnerCore::makeQuestion(QuestionKind kind, const SceneRanking& ranking) {
   Question question;
   question.id = counters_.next_question_id++;
   question.kind = kind;
   question.timeout_s = settings_.question_timeout_s;
-  const std::vector<std::size_t> order = ranking(scores);
   const std::size_t first_candidate = kind == QuestionKind::kNovel ? 0 : 1;
-  for (std::size_t i = first_candidate; i < order.size() && question.candidates.size() < 4; ++i)
-    question.candidates.push_back(scenes_[order[i]].name);
+  for (std::size_t i = first_candidate; i < ranking.order.size() && question.candidates.size() < 4; ++i)
+    question.candidates.push_back(scenes_[ranking.order[i]].name);
   std::ostringstream text;
   if (kind == QuestionKind::kNovel) {
     text << "This looks new to me";
-    if (top >= 0) text << " (closest: " << scenes_[static_cast<std::size_t>(top)].name << ")";
+    if (ranking.top >= 0) text << " (closest: " << scenes_[static_cast<std::size_t>(ranking.top)].name << ")";
     text << ". What is it?";
   } else {
-    question.proposed_scene = scenes_[static_cast<std::size_t>(top)].name;
+    question.proposed_scene = scenes_[static_cast<std::size_t>(ranking.top)].name;
     text << "Is this " << question.proposed_scene << "?";
     if (kind == QuestionKind::kUncertain) {
       text << " (I am not sure";
@@ -488,10 +468,8 @@ std::optional<Question> QLearnerCore::outstandingQuestion() const {
   return pending_->question;
 }
 
-// Positive reward for `name` (a new column if it is new) on window.
-// correction: the learner had not recognised this (known) scene, which breaks its YES streak.
-void QLearnerCore::learnNamed(ChangeBuilder* change, const std::string& name, const std::vector<ActiveState>& window,
-                              const TransferPriors& priors, bool correction, std::size_t* column_out) {
+std::size_t QLearnerCore::learnNamed(ChangeBuilder* change, const std::string& name,
+                                     const std::vector<ActiveState>& window, const TransferPriors& priors) {
   int column = change->columnOf(name);
   if (column < 0) {
     column = static_cast<int>(change->addScene(name));
@@ -505,10 +483,9 @@ void QLearnerCore::learnNamed(ChangeBuilder* change, const std::string& name, co
   } else {
     change->reward(window, column, 1.0f, settings_.learning_rate);
     change->event(SceneChange::kReinforced, name, window);
-    if (correction) policy_.recordMiss(&change->record(column));
   }
   ++change->record(column).positives;
-  if (column_out) *column_out = static_cast<std::size_t>(column);
+  return static_cast<std::size_t>(column);
 }
 
 Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& priors, double now_s) {
@@ -522,85 +499,82 @@ Outcome QLearnerCore::answer(const HumanAnswer& answer, const TransferPriors& pr
     return refuse("answer to question " + std::to_string(answer.question_id) +
                   " refused: the outstanding question is " + std::to_string(id));
   }
-  if (answer.answer != AnswerValue::kUnknown && answer.answer != AnswerValue::kYes &&
-      answer.answer != AnswerValue::kNo) {
-    return refuse("answer value " + std::to_string(static_cast<unsigned>(answer.answer)) +
-                  " refused (0 unknown, 1 yes, 2 no)");
-  }
   const std::string& proposed = pending.question.proposed_scene;
-  const bool yes = answer.answer == AnswerValue::kYes;
-  // YES naming the proposed scene is a plain YES.
-  const std::string name = (yes && answer.scene_name == proposed) ? std::string() : answer.scene_name;
-  std::string why;
-  if (!name.empty() && !validateSceneName(name, &why)) return refuse("answer refused: " + why);
-  if (!validatePriors(priors, &why)) return refuse("answer refused: " + why);
-  if (answer.answer == AnswerValue::kUnknown) {
+  const AnswerPlan plan = planAnswer(answer, priors, proposed, scoreWhenAsked(pending, proposed),
+                                     [this](const std::string& name) { return hasScene(name); }, settings_.asking);
+  if (!plan.refusal.empty()) return refuse(plan.refusal);
+  if (!plan.learns) {
     resolveQuestion(now_s, false);
     return done("no answer to question " + std::to_string(id) + ": nothing learned");
   }
-  if (!proposed.empty() && !name.empty()) {
-    if (yes && name != proposed)
-      return refuse("answer refused: YES confirms '" + proposed + "' but names '" + name +
-                    "' (answer YES without a name, or NO with the right name)");
-    if (!yes && name == proposed)
-      return refuse("answer refused: NO rejects '" + proposed + "' but names it as the right scene");
-  }
-
+  // The steps of doc/decision_rule.md, "Every answer".
   if (follow_) finishFollowThrough();  // what it gathered came before this answer
   ChangeBuilder change(*this);
-  std::ostringstream message;
-  std::string positive_scene;  // the scene this window is now known to be (for a demonstration)
-  if (!proposed.empty()) {
-    const std::size_t column = column_of_.at(proposed);
-    SceneRecord& record = change.record(column);
-    ++record.interactions;
-    if (yes) {
-      change.reward(pending.window, column, 1.0f, settings_.learning_rate);
-      ++record.positives;
-      policy_.recordYes(&record, pending.scoreOf(column));
-      policy_.noteConfirmed(static_cast<int>(column), now_s);
-      change.event(SceneChange::kReinforced, proposed, pending.window);
-      positive_scene = proposed;
-      message << "YES: reinforced '" << proposed << "'" << (record.stable ? " (stable)" : "");
-    } else {
-      change.reward(pending.window, column, 0.0f, settings_.negative_learning_rate);
-      ++record.negatives;
-      policy_.recordNo(&record, pending.scoreOf(column));
-      message << "NO: weakened '" << proposed << "'";
-    }
-  }
-  if (!name.empty()) {
-    const bool known = change.has(name);
-    std::size_t column = 0;
-    // Named as the correction of a question that confidently proposed another scene: X was
-    // missed. An unsure proposal, or "what is it?", claimed nothing about X.
-    const bool missed = known && !proposed.empty() &&
-                        pending.scoreOf(column_of_.at(proposed)) >= settings_.asking.stable_confidence;
-    learnNamed(&change, name, pending.window, priors, missed, &column);
-    if (known && !missed && settings_.asking.named_counts_as_yes)
-      policy_.recordYes(&change.record(column), pending.scoreOf(column_of_.at(name)));
-    ++change.record(column).interactions;
-    positive_scene = name;
-    message << (message.tellp() > 0 ? "; " : "") << (known ? "reinforced '" : "learned new scene '") << name << "'";
-  } else if (proposed.empty() && yes) {
-    message << "YES: this window is none of the learned scenes";  // nothing to learn
-  } else if (proposed.empty()) {
-    message << "NO without a scene name: nothing to learn";
-  }
-  if (!positive_scene.empty()) change.remember(change.columnOf(positive_scene), pending.vectors);
+  updateQ(&change, plan, pending, priors);
+  updateStability(&change, plan, pending, now_s);
+  const std::string& scene = plan.positiveScene();  // the scene the evidence is now known to be
+  if (!scene.empty()) change.remember(change.columnOf(scene), pending.vectors);
   ++change.counters.interactions;
   std::string error;
   if (!commit(change.build(), &error)) return refuse("answer not applied: the memory could not be saved: " + error);
   change.applyTo(this);
   resolveQuestion(now_s);
   clearScoreHistory();
-  if (answer.will_demonstrate && !positive_scene.empty()) {
-    demonstration_ = GatheredFrames{positive_scene, now_s + settings_.demonstration_s, {}, 0, {}};
-    message << "; watching the demonstration of '" << positive_scene << "' for " << settings_.demonstration_s << " s";
-  } else if (!positive_scene.empty() && settings_.follow_through_s > 0.0) {
-    follow_ = GatheredFrames{positive_scene, now_s + settings_.follow_through_s, {}, 0, {}};
+  const std::string message = plan.describe(!proposed.empty() && scenes_[column_of_.at(proposed)].stable);
+  return done(message + startFollowThrough(scene, answer.will_demonstrate, now_s));
+}
+
+float QLearnerCore::scoreWhenAsked(const Pending& pending, const std::string& scene) const {
+  const auto it = column_of_.find(scene);
+  return it == column_of_.end() ? 0.0f : pending.scoreOf(it->second);
+}
+
+void QLearnerCore::updateQ(ChangeBuilder* change, const AnswerPlan& plan, const Pending& pending,
+                           const TransferPriors& priors) {
+  if (plan.proposed_step != AnswerPlan::ProposedStep::kNone) {
+    const std::size_t column = column_of_.at(plan.proposed);
+    SceneRecord& record = change->record(column);
+    ++record.interactions;
+    if (plan.proposed_step == AnswerPlan::ProposedStep::kYes) {
+      change->reward(pending.window, column, 1.0f, settings_.learning_rate);  // the prototype step
+      ++record.positives;
+      change->event(SceneChange::kReinforced, plan.proposed, pending.window);
+    } else {
+      change->reward(pending.window, column, 0.0f, settings_.negative_learning_rate);  // the error step
+      ++record.negatives;
+    }
   }
-  return done(message.str());
+  if (!plan.name.empty()) ++change->record(learnNamed(change, plan.name, pending.window, priors)).interactions;
+}
+
+void QLearnerCore::updateStability(ChangeBuilder* change, const AnswerPlan& plan, const Pending& pending,
+                                   double now_s) {
+  if (plan.proposed_step != AnswerPlan::ProposedStep::kNone) {
+    const std::size_t column = column_of_.at(plan.proposed);
+    if (plan.proposed_step == AnswerPlan::ProposedStep::kYes) {
+      policy_.recordYes(&change->record(column), pending.scoreOf(column));
+      policy_.noteConfirmed(static_cast<int>(column), now_s);
+    } else {
+      policy_.recordNo(&change->record(column), pending.scoreOf(column));
+    }
+  }
+  if (plan.missed) policy_.recordMiss(&change->record(column_of_.at(plan.name)));
+  if (plan.counts_as_yes) {
+    const std::size_t column = column_of_.at(plan.name);
+    policy_.recordYes(&change->record(column), pending.scoreOf(column));
+  }
+}
+
+std::string QLearnerCore::startFollowThrough(const std::string& scene, bool demonstration, double now_s) {
+  if (scene.empty()) return "";
+  if (demonstration) {
+    demonstration_ = GatheredFrames{scene, now_s + settings_.demonstration_s, {}, 0, {}};
+    std::ostringstream message;
+    message << "; watching the demonstration of '" << scene << "' for " << settings_.demonstration_s << " s";
+    return message.str();
+  }
+  if (settings_.follow_through_s > 0.0) follow_ = GatheredFrames{scene, now_s + settings_.follow_through_s, {}, 0, {}};
+  return "";
 }
 
 Outcome QLearnerCore::abandonQuestion(std::uint32_t question_id, double now_s, const std::string& why) {
@@ -620,7 +594,8 @@ Outcome QLearnerCore::label(const std::string& name, const TransferPriors& prior
   if (follow_) finishFollowThrough();  // what it gathered came before this label
   ChangeBuilder change(*this);
   const bool known = change.has(name);
-  learnNamed(&change, name, window, priors, known && last_decision_ != name, nullptr);
+  const std::size_t column = learnNamed(&change, name, window, priors);
+  if (known && last_decision_ != name) policy_.recordMiss(&change.record(column));  // not recognised: a miss
   change.remember(change.columnOf(name), recentVectors(settings_.evidence_frames));
   ++change.counters.labels;
   std::string error;
@@ -628,7 +603,7 @@ Outcome QLearnerCore::label(const std::string& name, const TransferPriors& prior
   change.applyTo(this);
   clearScoreHistory();
   policy_.scenesChanged();
-  if (settings_.follow_through_s > 0.0) follow_ = GatheredFrames{name, now_s + settings_.follow_through_s, {}, 0, {}};
+  startFollowThrough(name, false, now_s);
   return done(known ? "reinforced '" + name + "' on the current window"
                     : "learned new scene '" + name + "' (column " + std::to_string(scenes_.size() - 1) + ")");
 }
@@ -653,7 +628,7 @@ void QLearnerCore::finishDemonstration(double now_s) {
   policy_.questionResolved(now_s);
   if (demo.frames == 0 || !column_of_.count(demo.scene)) return;
   ChangeBuilder change(*this);
-  learnNamed(&change, demo.scene, demo.mean(), {}, false, nullptr);
+  learnNamed(&change, demo.scene, demo.mean(), {});
   change.remember(change.columnOf(demo.scene), demo.vectors);
   std::string error;
   if (commit(change.build(), &error)) {

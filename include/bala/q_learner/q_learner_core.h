@@ -2,55 +2,15 @@
 // novelty score every frame, the asking policy, reward updates from the human's answers,
 // labels, forgetting, and SQLite persistence (one transaction per update).
 //
-// Scores. For window activations a_i (SceneWords weight x kind factor) and column c, the score
-// is the cosine between the window and the column:
-//   score_c = sum_i a_i Q[i][c] / (|a| |Q[.][c]|)   (0 for an empty window or an all-zero column)
-// Q in [0, 1], so score_c in [0, 1]. The cosine compares the window's pattern of words with
-// the column's: with many scenes sharing words (take, pick, ...) a column that is high on the
-// shared words does not score high on every such window (doc/learner.md, "Scores and the decision").
-// The scores a frame reports, decides, asks and judges novelty by are the mean of the last
-// score_frames frames' scores (cleared whenever the Q matrix changes; a window without activation
-// enters the mean with a score of 0 for every scene): with one frame of words per window
-// (knowledge_node's default), the mean of the frames' cosines keeps each frame's sharp pattern and
-// still decides on seconds of evidence, which beat the cosine of one blurred 3-s window on the
-// tuning clips (doc/learner.md, "Scores and the decision").
-// The decision is the best scene when its score >= decision_threshold, it leads the second by
-// >= decision_margin and the novelty is below novelty_threshold; otherwise none (""). When the
-// frame's verb vector lies within memory_near of one of the best scene's remembered vectors, the
-// score needs only remembered_decision_threshold (when lower; doc/learner.md, "Remembered looks").
-//
-// Update. A reward r in {0, 1} for column c on window a:
-//   r = 1 is a prototype step: the column moves toward the window's pattern p_i = a_i / max_j a_j,
-//   over the window's states and the column's own,
-//     Q[i][c] <- Q[i][c] + rate * (p_i - Q[i][c])   (p_i = 0 for a state the window lacks),
-//   so the column is a running average of the windows confirmed as the scene; values below
-//   1e-3 are dropped.
-//   r = 0 is the reward-prediction-error step (Rescorla-Wagner, the basal-ganglia reading of the
-//   paper), with the cosine score as the prediction:
-//     Q[i][c] <- clamp(Q[i][c] + rate * (a_i / max_j a_j) * (0 - score_c), 0, 1)
-//   so the window's prediction error is shared by its states in proportion to their activation.
-//   YES on X        r = 1 for X (learning_rate).
-//   NO on X         r = 0 for X (negative_learning_rate); if the human names Y, r = 1 for Y
-//                   (new column if Y is new).
-//   label Y         as a named Y: r = 1 for Y.
-//   new column Y    gets r = 1 on the window at new_scene_learning_rate, then each transfer prior
-//                   (id, w) (the knowledge-graph associations of Y's words) raises its state to
-//                   transfer_prior_scale * w if it is lower.
-//   Other scenes are left as they are: a reward changes one column.
-// The rewarded evidence is the mean activation over the last evidence_frames windows (for an
-// answer: those before the question was asked), which removes per-frame word flicker.
-// Follow-through: after a YES, an answer naming a scene, or a label, the frames that follow are
-// gathered while that scene stays the best of the scores (averaged since the answer) and the
-// novelty stays below follow_through_novelty; when they end (an empty window, another best scene, a
-// novel frame, or follow_through_s), their mean gets one r = 1 step at learning_rate. The human
-// said the scene is going on now, and its next seconds are more of it: prototypes from a few
-// answers' 5-frame evidence alone are short of examples (doc/learner.md, "The update rule").
-// Episodic memory: every positive reward above also stores the LSTM verb vectors of the frames
-// it rewards (a frame's WordsFrame::verb_vector) as examples of that scene (EpisodicMemory,
-// exemplars_per_scene at most), in the same transaction; the novelty's "far from memory"
-// signal is the distance of each new frame's vector to the nearest of them.
+// The rule it follows, frame by frame and answer by answer, is doc/decision_rule.md; the reasons
+// and measurements behind each part are in doc/learner.md. observe() and answer() run the page's
+// steps in its order; the pure ones are units of their own: ScoreAverage (score_average.h),
+// rankScenes and decide (scene_decision.h), matchMemory (memory_match.h), NoveltyMonitor
+// (novelty.h), lookDrift (look_drift.h), AskingPolicy (asking_policy.h), planAnswer
+// (answer_plan.h). An update is collected first and applied only once the store has committed it.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -59,11 +19,14 @@
 #include <unordered_map>
 #include <vector>
 
+#include "bala/q_learner/answer_plan.h"
 #include "bala/q_learner/asking_policy.h"
 #include "bala/q_learner/episodic_memory.h"
 #include "bala/q_learner/novelty.h"
 #include "bala/q_learner/q_matrix.h"
 #include "bala/q_learner/q_store.h"
+#include "bala/q_learner/scene_decision.h"
+#include "bala/q_learner/score_average.h"
 #include "bala/q_learner/validation.h"
 
 namespace bala {
@@ -118,15 +81,6 @@ struct FrameDecision {
   QuestionKind trigger = QuestionKind::kNone;
   std::uint64_t interactions = 0;
   std::optional<Question> question;  // ask this now (the learner now waits for its answer)
-};
-
-enum class AnswerValue : std::uint8_t { kUnknown = 0, kYes = 1, kNo = 2 };
-
-struct HumanAnswer {
-  std::uint32_t question_id = 0;
-  AnswerValue answer = AnswerValue::kUnknown;
-  std::string scene_name;  // the right scene, if the human names it
-  bool will_demonstrate = false;
 };
 
 struct Outcome {
@@ -212,25 +166,49 @@ class QLearnerCore {
   };
   class ChangeBuilder;
 
+  // The frame's steps (doc/decision_rule.md, "Every frame").
   std::vector<ActiveState> buildWindow(const WordsFrame& frame) const;
+  // The window's scores, averaged over the last score_frames frames.
+  std::vector<float> averagedScores(const std::vector<ActiveState>& window);
   // The frame's verb vector at unit length, or empty (none, or not the remembered vectors' length).
   EpisodicMemory::Vector unitVerbVector(const WordsFrame& frame) const;
+  // What a frame reports before its decision: the scenes, their scores and stability, the novelty.
+  FrameDecision reportFrame(const WordsFrame& frame, const std::vector<ActiveState>& window,
+                            const std::vector<float>& scores, const NoveltyParts& novelty) const;
+  // Keeps the frame's window and verb vector among the recent ones (evidence, memory, look drift).
+  void keepRecent(const std::vector<ActiveState>& window, const EpisodicMemory::Vector& unit);
+  // Adds the frame to a running demonstration or follow-through, or ends it.
+  void gatherFrame(const std::vector<ActiveState>& window, const EpisodicMemory::Vector& unit, int top, float novelty,
+                   double now_s);
+  int lookDriftFrames() const { return std::max(1, settings_.asking.look_drift_frames); }
+  // The trigger, the streak and, when due, the question (steps 6 and 7), from the frame's report.
+  void triggerAndAsk(const SceneRanking& ranking, double stamp_s, double now_s, FrameDecision* out);
+  Question makeQuestion(QuestionKind kind, const SceneRanking& ranking);
+
+  // The answer's steps (doc/decision_rule.md, "Every answer").
+  // The scene's score when the question was asked (0 for "" or a scene learned since).
+  float scoreWhenAsked(const Pending& pending, const std::string& scene) const;
+  // The Q update: a prototype (YES) or error (NO) step on the proposed scene, then the named scene.
+  void updateQ(ChangeBuilder* change, const AnswerPlan& plan, const Pending& pending, const TransferPriors& priors);
+  // The stopping rule's run of YES answers, and the repeat cool-down of a YES.
+  void updateStability(ChangeBuilder* change, const AnswerPlan& plan, const Pending& pending, double now_s);
+  // Gathers the next frames as `scene`: a demonstration when offered, else a follow-through.
+  // Returns what the answer's message adds ("" for a follow-through).
+  std::string startFollowThrough(const std::string& scene, bool demonstration, double now_s);
+
   // The unit verb vectors of the last `frames` frames (those that had one).
   Vectors recentVectors(int frames) const;
   bool commit(const MemoryChange& change, std::string* error);
-  void learnNamed(ChangeBuilder* change, const std::string& name, const std::vector<ActiveState>& window,
-                  const TransferPriors& priors, bool correction, std::size_t* column_out);
+  // A prototype step for `name` on window (a new column with its transfer priors if it is new);
+  // returns its column.
+  std::size_t learnNamed(ChangeBuilder* change, const std::string& name, const std::vector<ActiveState>& window,
+                         const TransferPriors& priors);
   void resolveQuestion(double now_s, bool answered = true);
-  // The mean of the last score_frames frames' scores, raw appended (history cleared when the columns changed).
-  std::vector<float> smoothScores(const std::vector<float>& raw);
-  // The mean of the scores in the history (raw when it is empty or the columns changed).
-  std::vector<float> heldScores(const std::vector<float>& raw) const;
   // After the Q matrix changed (old scores no longer compare).
   void clearScoreHistory();
   void finishDemonstration(double now_s);
   // Learns the frames gathered since the answer as the confirmed scene (prototype step at learning_rate).
   void finishFollowThrough();
-  Question makeQuestion(QuestionKind kind, int top, const std::vector<float>& scores, double now_s);
   std::string sceneList() const;
 
   QLearnerSettings settings_;
@@ -249,7 +227,7 @@ class QLearnerCore {
   // unit verb vectors of the last max(evidence_frames, memory_frames, look_drift_frames + 1) frames (empty: none)
   std::deque<EpisodicMemory::Vector> recent_vectors_;
   EpisodicMemory episodes_;
-  std::deque<std::vector<float>> score_history_;  // the last score_frames frames' raw scores
+  ScoreAverage score_average_;  // the last score_frames frames' raw scores
   std::string last_decision_;
   std::vector<SceneChange> events_;
 };
