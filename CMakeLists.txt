@@ -169,6 +169,7 @@ catkin_install_python(PROGRAMS
 add_library(${PROJECT_NAME}_q_core
   src/q_learner/asking_policy.cpp
   src/q_learner/episodic_memory.cpp
+  src/q_learner/memory_repair.cpp
   src/q_learner/novelty.cpp
   src/q_learner/q_learner_core.cpp
   src/q_learner/q_matrix.cpp
@@ -186,6 +187,11 @@ add_executable(q_learner src/q_learner/q_learner_main.cpp src/q_learner/q_learne
 target_compile_options(q_learner PRIVATE ${BALA_WARNINGS})
 target_link_libraries(q_learner ${PROJECT_NAME}_q_core ${catkin_LIBRARIES})
 add_dependencies(q_learner ${PROJECT_NAME}_generate_messages_cpp)
+
+# Command-line repair of a memory that fails its checks, for a stopped q_learner.
+add_executable(repair_memory src/q_learner/repair_memory_main.cpp)
+target_compile_options(repair_memory PRIVATE ${BALA_WARNINGS})
+target_link_libraries(repair_memory ${PROJECT_NAME}_q_core)
 
 # Python binding (bala._q_core): the offline evaluation runs this very core in-process.
 # (Debian's ament helpers already ran FindPython3, so pybind11 takes its FindPython3 path:
@@ -297,7 +303,7 @@ install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
 install(TARGETS baxter_standin bench_frame_capture bench_q_learner bench_standin frame_capture person_scenes q_learner
-  standin_snapshot
+  repair_memory standin_snapshot
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
@@ -332,14 +338,15 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/teachers.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
 
   # The ROS-free q_learner core, one gtest per module (shared helpers: test/gtest/q_learner_test_helpers.h).
-  foreach(q_test asking_policy cosine_rule episodic_memory matrix novelty persistence session update_rule validation)
+  foreach(q_test asking_policy cosine_rule episodic_memory matrix memory_repair novelty persistence session update_rule
+    validation)
     catkin_add_gtest(test_q_${q_test} test/gtest/test_q_${q_test}.cpp)
     target_compile_options(test_q_${q_test} PRIVATE ${BALA_WARNINGS})
     target_include_directories(test_q_${q_test} SYSTEM PRIVATE ${SQLite3_INCLUDE_DIRS})
     target_link_libraries(test_q_${q_test} ${PROJECT_NAME}_q_core ${SQLite3_LIBRARIES})
   endforeach()
 
-  add_rostest(test/rostest/q_learner.test DEPENDENCIES q_learner ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/rostest/q_learner.test DEPENDENCIES q_learner repair_memory ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/rostest/q_matrix_view.test DEPENDENCIES q_learner ${PROJECT_NAME}_generate_messages_py)
   catkin_add_gtest(test_q_matrix_view test/gtest/test_q_matrix_view.cpp)
   target_compile_options(test_q_matrix_view PRIVATE ${BALA_WARNINGS})

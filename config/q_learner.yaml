@@ -8,10 +8,17 @@
 
 # --- memory
 # SQLite file of the Q matrix, scene names, counters and episodic memory (WAL, one transaction
-# per update). A file that cannot be read as a q_learner memory is moved aside to
-# <path>.corrupt-<time>. A leading ~ is expanded. Path. Default: $ROS_HOME/bala/q_matrix.sqlite
-# (ROS_HOME defaults to ~/.ros).
+# per update). What happens to a file that fails its checks: on_corrupt_memory. A leading ~ is
+# expanded. Path. Default: $ROS_HOME/bala/q_matrix.sqlite (ROS_HOME defaults to ~/.ros).
 # database_path: ~/.ros/bala/q_matrix.sqlite
+# What to do with a memory that fails its checks (not SQLite, a failed integrity check, a Q
+# value outside [0, 1], a bad scene name, a malformed counter, ...). "refuse": leave the file
+# untouched and do not start, naming the file and the problem; "repair": keep every intact
+# scene, Q value and remembered vector, the damaged original kept as <path>.corrupt-<time>
+# (also `rosrun bala repair_memory <path>` on a stopped node); "start_empty": move the file to
+# <path>.corrupt-<time> and start an empty memory. A file another process holds locked is
+# waited for, whatever this says. One of refuse, repair, start_empty. Default: refuse.
+on_corrupt_memory: refuse
 # Rows (states) the Q matrix holds at most; past it, new state ids count as unknown. Bounds the
 # memory's size. Rows, integer >= 1. Default: 1000000.
 max_states: 1000000

@@ -199,7 +199,7 @@ void QLearnerCore::configure(const QLearnerSettings& settings) {
   policy_.configure(settings.asking);
 }
 
-bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string* error) {
+bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string* error, OnCorruptMemory on_corrupt) {
   *report = OpenReport();
   q_ = QMatrix(settings_.max_states);
   scenes_.clear();
@@ -221,7 +221,7 @@ bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string
   }
   auto store = std::make_unique<QStore>();
   StoredMemory memory;
-  if (!store->open(path, &memory, report, error)) return false;
+  if (!store->open(path, &memory, report, error, on_corrupt)) return false;
   std::unordered_map<std::int64_t, std::size_t> column_of_id;
   for (const SceneRecord& scene : memory.scenes) {
     column_of_id[scene.scene_id] = q_.addColumn();

@@ -59,7 +59,7 @@ static const std::vector<std::string>& nodeParameterNames() {
   static const std::vector<std::string> names = {
       "associate_service", "associate_wait", "ask_enabled", "max_pending_calls", "warn_throttle", "words_queue_size",
       "use_verb_vectors", "verb_vector_max_age", "tick_period", "q_matrix_rate", "q_matrix_rows", "q_matrix_order",
-      "database_path"};
+      "database_path", "on_corrupt_memory"};
   return names;
 }
 
@@ -129,17 +129,36 @@ bool QLearnerNode::start(std::string* error) {
   std::string path;
   pnh_.param<std::string>("database_path", path, defaultQDatabasePath());
   path = expandHome(path);
+  std::string on_corrupt_text;
+  pnh_.param<std::string>("on_corrupt_memory", on_corrupt_text, "refuse");
+  OnCorruptMemory on_corrupt = OnCorruptMemory::kRefuse;
+  if (!parseOnCorruptMemory(on_corrupt_text, &on_corrupt)) {
+    *error = "~on_corrupt_memory must be 'refuse', 'repair' or 'start_empty', not '" + on_corrupt_text +
+             "' (see config/q_learner.yaml)";
+    return false;
+  }
 
   core_.configure(s);
   OpenReport report;
   // A memory locked by another process is waited for, never taken for a damaged one.
-  while (!core_.open(path, &report, error)) {
+  while (!core_.open(path, &report, error, on_corrupt)) {
+    if (report.refused) {
+      *error += ". To keep every intact scene, run `rosrun bala repair_memory " + path +
+                "` while q_learner is stopped, or start it with ~on_corrupt_memory: repair; to start an empty "
+                "memory instead (the file is kept, moved aside), set ~on_corrupt_memory: start_empty "
+                "(see doc/learner.md, \"The memory\")";
+      return false;
+    }
     if (!report.locked || !ros::ok()) return false;
     ROS_WARN_THROTTLE(10.0, "q_learner: %s; waiting for the lock to be released", error->c_str());
     ros::Duration(1.0).sleep();
   }
-  if (report.moved_aside) {
-    ROS_ERROR("q_learner: the memory %s was unusable (%s); it was moved to %s and an empty memory was started",
+  if (report.repaired) {
+    ROS_WARN("q_learner: the memory %s failed its checks (%s) and was repaired: %s; the original was kept as %s",
+             path.c_str(), report.problem.c_str(), report.repair.summary().c_str(), report.moved_to.c_str());
+  } else if (report.moved_aside) {
+    ROS_ERROR("q_learner: the memory %s failed its checks (%s); it was moved to %s and an empty memory was started "
+              "(~on_corrupt_memory: start_empty)",
               path.c_str(), report.problem.c_str(), report.moved_to.c_str());
   }
   std::ostringstream scenes;

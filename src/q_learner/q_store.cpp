@@ -149,7 +149,24 @@ bool QStore::configure(std::string* error) {
   return exec("PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;", error);
 }
 
-bool QStore::open(const std::string& path, StoredMemory* memory, OpenReport* report, std::string* error) {
+bool parseOnCorruptMemory(const std::string& text, OnCorruptMemory* out) {
+  if (text == "refuse") *out = OnCorruptMemory::kRefuse;
+  else if (text == "repair") *out = OnCorruptMemory::kRepair;
+  else if (text == "start_empty") *out = OnCorruptMemory::kStartEmpty;
+  else return false;
+  return true;
+}
+
+void closeWithoutCheckpoint(sqlite3* db, bool had_wal) {
+  if (!db) return;
+  // Without a WAL of its own the file gains nothing from a checkpoint (SQLite's empty WAL and
+  // -shm are removed at close); with one, folding it in would rewrite the file.
+  if (had_wal) sqlite3_db_config(db, SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, nullptr);
+  sqlite3_close(db);
+}
+
+bool QStore::open(const std::string& path, StoredMemory* memory, OpenReport* report, std::string* error,
+                  OnCorruptMemory on_corrupt) {
   close();
   *memory = StoredMemory();
   *report = OpenReport();
@@ -161,31 +178,65 @@ bool QStore::open(const std::string& path, StoredMemory* memory, OpenReport* rep
     return false;
   }
   if (fileNonEmpty(path)) {
+    const bool had_wal = fs::exists(path + "-wal", ec);
     std::string problem;
     if (openExisting(memory, &problem)) return prepareStatements(error);
     // A lock held by another connection (past the busy timeout) is no sign of damage: the file
     // is left as it is and the caller may wait and try again.
     const int code = db_ ? (sqlite3_extended_errcode(db_) & 0xff) : SQLITE_OK;
-    close();
+    finalizeStatements();
+    closeWithoutCheckpoint(db_, had_wal);
+    db_ = nullptr;
+    *memory = StoredMemory();
     if (code == SQLITE_BUSY || code == SQLITE_LOCKED) {
-      *memory = StoredMemory();
       report->locked = true;
       if (error) *error = "the memory " + path + " is locked by another process (" + problem + "); it is left untouched";
       return false;
     }
-    *memory = StoredMemory();
-    const std::string aside = asideName(path, "corrupt");
-    fs::rename(path, aside, ec);
-    if (ec) {
-      if (error) *error = "the database " + path + " is unusable (" + problem + ") and cannot be moved aside: " + ec.message();
+    report->problem = problem;
+    if (on_corrupt == OnCorruptMemory::kStartEmpty) return moveAsideAndStartEmpty(problem, report, error);
+    if (on_corrupt == OnCorruptMemory::kRefuse) {
+      report->refused = true;
+      if (error) *error = "the memory " + path + " fails its checks (" + problem + "); it is left untouched";
       return false;
     }
-    for (const char* suffix : {"-wal", "-shm"})
-      if (fs::exists(path + suffix, ec)) fs::rename(path + suffix, aside + suffix, ec);
-    report->moved_aside = true;
-    report->moved_to = aside;
-    report->problem = problem;
+    std::string why;
+    if (!repairMemory(path, &report->repair, &why)) {
+      report->locked = report->repair.locked;  // taken between the check and the repair: wait, as above
+      report->refused = !report->locked;
+      if (error) *error = "the memory " + path + " fails its checks (" + problem + ") and cannot be repaired (" + why +
+                          "); it is left untouched";
+      return false;
+    }
+    report->repaired = true;
+    report->moved_aside = !report->repair.moved_to.empty();
+    report->moved_to = report->repair.moved_to;
+    if (openExisting(memory, &problem)) return prepareStatements(error);
+    close();
+    *memory = StoredMemory();
+    if (error) *error = "the repaired memory " + path + " still fails its checks (" + problem + ")";
+    return false;
   }
+  report->created = true;
+  if (!createFresh(error)) {
+    close();
+    return false;
+  }
+  return prepareStatements(error);
+}
+
+bool QStore::moveAsideAndStartEmpty(const std::string& problem, OpenReport* report, std::string* error) {
+  std::error_code ec;
+  const std::string aside = asideName(path_, "corrupt");
+  fs::rename(path_, aside, ec);
+  if (ec) {
+    if (error) *error = "the database " + path_ + " is unusable (" + problem + ") and cannot be moved aside: " + ec.message();
+    return false;
+  }
+  for (const char* suffix : {"-wal", "-shm"})
+    if (fs::exists(path_ + suffix, ec)) fs::rename(path_ + suffix, aside + suffix, ec);
+  report->moved_aside = true;
+  report->moved_to = aside;
   report->created = true;
   if (!createFresh(error)) {
     close();

@@ -1,16 +1,23 @@
 // Test data and helpers shared by the gtests of the ROS-free q_learner core (test_q_*.cpp):
 // synthetic scenes and a stream of their words, a simulated teacher, test settings, feeding
-// frames and labelling, the verb vectors of the episodic memory, and the UpdateRule fixture.
+// frames and labelling, the verb vectors of the episodic memory, the UpdateRule fixture, and
+// temporary folders and SQL tamperings for the persistence tests.
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <random>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "bala/q_learner/q_learner_core.h"
@@ -140,11 +147,47 @@ inline FrameDecision feed(QLearnerCore* core, const WordsFrame& frame, int frame
 }
 
 // Opens a core on path ("" = RAM only), failing the test when it cannot.
-inline void openOrFail(QLearnerCore* core, const std::string& path, OpenReport* report_out = nullptr) {
+inline void openOrFail(QLearnerCore* core, const std::string& path, OpenReport* report_out = nullptr,
+                       OnCorruptMemory on_corrupt = OnCorruptMemory::kRefuse) {
   OpenReport report;
   std::string error;
-  ASSERT_TRUE(core->open(path, &report, &error)) << error;
+  ASSERT_TRUE(core->open(path, &report, &error, on_corrupt)) << error;
   if (report_out) *report_out = report;
+}
+
+// A fresh folder per test under /tmp, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    char tmpl[] = "/tmp/bala_q_test_XXXXXX";
+    path_ = mkdtemp(tmpl);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+  std::vector<std::string> entries() const {
+    std::vector<std::string> out;
+    for (const auto& e : std::filesystem::directory_iterator(path_)) out.push_back(e.path().filename().string());
+    return out;
+  }
+
+ private:
+  std::string path_;
+};
+
+inline std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Runs sql on the database file at path (a tampering, or an old schema), outside any learner.
+inline void execSql(const std::string& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+  sqlite3_close(db);
 }
 
 // Shows a synthetic scene's window for the evidence length and labels it.

@@ -1,6 +1,6 @@
 // gtest of the SQLite persistence (q_store.h, through the core): round trip, forget, reset, corrupt
-// or inconsistent files moved aside, a SIGKILL between two updates, the remembered verb vectors and
-// the schema upgrade.
+// or inconsistent files refused or moved aside (their repair: test_q_memory_repair.cpp), a SIGKILL
+// between two updates, the remembered verb vectors and the schema upgrade.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
@@ -26,28 +26,6 @@ using namespace bala::q_test;  // q_learner_test_helpers.h
 namespace fs = std::filesystem;
 
 namespace {
-
-// A fresh folder per test under /tmp, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/bala_q_test_XXXXXX";
-    path_ = mkdtemp(tmpl);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return path_ + "/" + name; }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> out;
-    for (const auto& e : fs::directory_iterator(path_)) out.push_back(e.path().filename().string());
-    return out;
-  }
-
- private:
-  std::string path_;
-};
 
 TEST(Persistence, RoundTripKeepsValuesNamesCountersAndStability) {
   TempDir dir;
@@ -162,11 +140,6 @@ TEST(Persistence, ResetNeedsTheConfirmationAndKeepsABackup) {
   EXPECT_TRUE(reopened.scenes().empty());
 }
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 std::string movedAsideFile(const TempDir& dir) {
   for (const std::string& e : dir.entries())
     if (e.find(".corrupt-") != std::string::npos && e.find("-wal") == std::string::npos &&
@@ -210,7 +183,7 @@ TEST(Persistence, ALockedMemoryIsLeftUntouchedNotTakenForACorruptOne) {
   EXPECT_EQ(core.scenes()[0].name, "wipe_table");
 }
 
-TEST(Persistence, AGarbageFileIsMovedAsideNeverOverwritten) {
+TEST(Persistence, AGarbageFileIsMovedAsideNeverOverwrittenWhenStartingEmpty) {
   TempDir dir;
   const std::string path = dir.file("q.sqlite");
   const std::string garbage = "this is not an SQLite database, but somebody's precious file\n";
@@ -221,7 +194,7 @@ TEST(Persistence, AGarbageFileIsMovedAsideNeverOverwritten) {
   const std::string original = readAll(path);
   QLearnerCore core;
   OpenReport report;
-  openOrFail(&core, path, &report);
+  openOrFail(&core, path, &report, OnCorruptMemory::kStartEmpty);
   EXPECT_TRUE(report.moved_aside);
   EXPECT_TRUE(report.created);
   EXPECT_FALSE(report.problem.empty());
@@ -232,15 +205,8 @@ TEST(Persistence, AGarbageFileIsMovedAsideNeverOverwritten) {
   EXPECT_TRUE(core.label("wipe_table", {}, now).ok) << "the fresh database works";
 }
 
-// Runs sql on the database file at path (a tampering, or an old schema), outside any learner.
-void execSql(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sql;
-  sqlite3_close(db);
-}
-
-TEST(Persistence, InconsistentDatabasesAreMovedAside) {
+// Every tampering is refused by default (the file left as it is) and moved aside when starting empty.
+TEST(Persistence, InconsistentDatabasesAreRefusedOrMovedAside) {
   const std::vector<std::string> tamperings = {
       "UPDATE q_values SET value = 2.0",                    // Q value outside [0, 1]
       "UPDATE scenes SET name = 'Bad Name!'",               // invalid stored name
@@ -258,9 +224,21 @@ TEST(Persistence, InconsistentDatabasesAreMovedAside) {
       labelScene(&core, "wipe_table", &now);
     }
     execSql(path, sql);
+    const std::string tampered = readAll(path);
+    {
+      QLearnerCore core;
+      OpenReport report;
+      std::string error;
+      EXPECT_FALSE(core.open(path, &report, &error)) << sql;
+      EXPECT_TRUE(report.refused) << sql;
+      EXPECT_FALSE(report.moved_aside) << sql;
+      EXPECT_NE(error.find(path), std::string::npos) << error;
+      EXPECT_EQ(readAll(path), tampered) << sql;
+      EXPECT_EQ(movedAsideFile(dir), "") << sql;
+    }
     QLearnerCore core;
     OpenReport report;
-    openOrFail(&core, path, &report);
+    openOrFail(&core, path, &report, OnCorruptMemory::kStartEmpty);
     EXPECT_TRUE(report.moved_aside) << sql;
     EXPECT_TRUE(core.scenes().empty()) << sql;
     EXPECT_TRUE(fs::exists(report.moved_to)) << sql;
@@ -402,7 +380,7 @@ TEST(Persistence, ASchemaVersion1MemoryIsUpgradedInPlaceAndKeepsItsScenes) {
   EXPECT_EQ(reopened.episodes().size(), static_cast<std::size_t>(kEvidence));
 }
 
-TEST(Persistence, AMalformedRememberedVectorMovesTheMemoryAside) {
+TEST(Persistence, AMalformedRememberedVectorMovesTheMemoryAsideWhenStartingEmpty) {
   for (const char* sql : {"UPDATE exemplars SET vector = x'0000'", "UPDATE exemplars SET scene_id = 99",
                           "UPDATE exemplars SET vector = x'0000c07f0000803f'"}) {  // too short; no scene; a NaN
     TempDir dir;
@@ -416,7 +394,7 @@ TEST(Persistence, AMalformedRememberedVectorMovesTheMemoryAside) {
     execSql(path, sql);
     QLearnerCore core;
     OpenReport report;
-    openOrFail(&core, path, &report);
+    openOrFail(&core, path, &report, OnCorruptMemory::kStartEmpty);
     EXPECT_TRUE(report.moved_aside) << sql;
     EXPECT_NE(report.problem.find("exemplar"), std::string::npos) << report.problem;
     EXPECT_TRUE(fs::exists(report.moved_to)) << sql;

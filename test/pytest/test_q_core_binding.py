@@ -7,7 +7,7 @@ import yaml
 from bala import _q_core
 
 CONFIG = os.path.join(os.path.dirname(__file__), "..", "..", "config", "q_learner.yaml")
-NODE_ONLY = {"database_path", "associate_service", "associate_wait", "ask_enabled", "max_pending_calls",
+NODE_ONLY = {"database_path", "on_corrupt_memory", "associate_service", "associate_wait", "ask_enabled", "max_pending_calls",
              "warn_throttle", "words_queue_size", "tick_period", "q_matrix_rate", "q_matrix_rows", "q_matrix_order",
              "use_verb_vectors", "verb_vector_max_age"}
 

@@ -4,12 +4,16 @@ interactions and then stops asking; a bad /bala/label is refused and changes not
 that never answers changes nothing and the beliefs keep their rate; after kill -9 the respawned
 q_learner still has every learned scene; non-finite verb vectors cost their frames' memory
 signal, not the beliefs; a misspelt private parameter, or a setting out of its range or of the
-wrong kind, stops the node with its name."""
+wrong kind, stops the node with its name; a memory that fails its checks stops the node naming
+the file, is left untouched, and repair_memory then recovers every scene."""
 import os
 import random
 import shutil
 import signal
+import sqlite3
+import subprocess
 import sys
+import tempfile
 import threading
 import time
 import unittest
@@ -369,12 +373,62 @@ class TestQLearner(unittest.TestCase):
                 ("q_learner_int_flag", "_same_top_streak:=1", "~same_top_streak must be a boolean, true or false"),
                 ("q_learner_flag_rate", "_learning_rate:=true", "~learning_rate must be a number in [0, 1]"),
                 ("q_learner_high_rate", "_learning_rate:=1.5",
-                 "'learning_rate' = 1.5 is out of range (a number in [0, 1])")]:
+                 "'learning_rate' = 1.5 is out of range (a number in [0, 1])"),
+                ("q_learner_bad_policy", "_on_corrupt_memory:=sometimes",
+                 "~on_corrupt_memory must be 'refuse', 'repair' or 'start_empty', not 'sometimes'")]:
             status, output = run_to_exit(["rosrun", "bala", "q_learner", "__name:=" + name, arg, "_database_path:="])
             if status is None:
                 self.fail("q_learner kept running with %s:\n%s" % (arg, output))
             self.assertNotEqual(status, 0, output)
             self.assertIn(expected, output)
+
+    def test_9_a_corrupt_memory_stops_the_node_naming_it_and_is_left_untouched(self):
+        """A copy of the learned memory with one Q value of 5.0: q_learner refuses to start by
+        default, naming the file, the problem and the repair, and leaves the file byte for byte;
+        the repair it names then keeps every scene and drops that one cell."""
+        folder = tempfile.mkdtemp(prefix="bala_corrupt_memory_")
+        try:
+            path = os.path.join(folder, "q.sqlite")
+            source = sqlite3.connect(rospy.get_param(NODE + "/database_path"))
+            copy = sqlite3.connect(path)
+            source.backup(copy)  # a consistent snapshot of the running node's memory
+            source.close()
+            scenes = [row[0] for row in copy.execute("SELECT name FROM scenes ORDER BY column_index")]
+            self.assertIn("wipe_table", scenes)
+            copy.execute("UPDATE q_values SET value = 5.0 WHERE (state_id, scene_id) = "
+                         "(SELECT state_id, scene_id FROM q_values ORDER BY scene_id, state_id LIMIT 1)")
+            copy.commit()
+            copy.close()
+            with open(path, "rb") as f:
+                damaged = f.read()
+            status, output = run_to_exit(["rosrun", "bala", "q_learner", "__name:=q_learner_corrupt",
+                                          "_database_path:=" + path])
+            if status is None:
+                self.fail("q_learner kept running on a memory with a Q value of 5.0:\n" + output)
+            self.assertNotEqual(status, 0, output)
+            for expected in (path + " fails its checks", "value 5", "left untouched", "rosrun bala repair_memory",
+                             "on_corrupt_memory: start_empty"):
+                self.assertIn(expected, output)
+            with open(path, "rb") as f:
+                self.assertEqual(f.read(), damaged, "the refused memory was changed")
+            self.assertEqual(os.listdir(folder), ["q.sqlite"])
+
+            repair = subprocess.run(["rosrun", "bala", "repair_memory", path], stdout=subprocess.PIPE,
+                                    stderr=subprocess.STDOUT, text=True, timeout=60)
+            self.assertEqual(repair.returncode, 0, repair.stdout)
+            self.assertIn("scenes %d kept, 0 dropped" % len(scenes), repair.stdout)
+            self.assertRegex(repair.stdout, r"Q cells \d+ kept, 1 dropped")
+            repaired = sqlite3.connect(path)
+            self.assertEqual([row[0] for row in repaired.execute("SELECT name FROM scenes ORDER BY column_index")],
+                             scenes)
+            self.assertEqual(repaired.execute("SELECT count(*) FROM q_values WHERE value > 1").fetchone()[0], 0)
+            repaired.close()
+            aside = [name for name in os.listdir(folder) if ".corrupt-" in name]
+            self.assertEqual(len(aside), 1, os.listdir(folder))
+            with open(os.path.join(folder, aside[0]), "rb") as f:
+                self.assertEqual(f.read(), damaged, "the original was not kept")
+        finally:
+            shutil.rmtree(folder, ignore_errors=True)
 
 
 if __name__ == "__main__":

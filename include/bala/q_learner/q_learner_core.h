@@ -153,8 +153,10 @@ class QLearnerCore {
   explicit QLearnerCore(const QLearnerSettings& settings = QLearnerSettings());
 
   // Opens (or creates) the memory at path and loads it; "" keeps the memory in RAM only.
-  // A corrupt file is moved aside (report says where). False when no memory can be used.
-  bool open(const std::string& path, OpenReport* report, std::string* error);
+  // A file that fails its checks is refused, repaired or moved aside as on_corrupt says (report
+  // says which). False when no memory can be used, a refused one included.
+  bool open(const std::string& path, OpenReport* report, std::string* error,
+            OnCorruptMemory on_corrupt = OnCorruptMemory::kRefuse);
   void configure(const QLearnerSettings& settings);
   const QLearnerSettings& settings() const { return settings_; }
 

@@ -1,12 +1,14 @@
 // SQLite persistence of the Q matrix (WAL mode, one transaction per change).
-// A database that cannot be read as a q_learner memory is moved aside (renamed with a
-// timestamp suffix) and reported; it is never overwritten.
+// A database that fails its checks is never overwritten: by default it is left untouched and
+// open() fails; it may instead be repaired (memory_repair.h) or moved aside for an empty memory.
 #pragma once
 
 #include <cstdint>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "bala/q_learner/memory_repair.h"
 
 struct sqlite3;
 struct sqlite3_stmt;
@@ -66,12 +68,25 @@ struct MemoryChange {
   MemoryCounters counters;
 };
 
+// What open() does with a file that fails its checks (the node's ~on_corrupt_memory).
+enum class OnCorruptMemory {
+  kRefuse,     // leave it untouched and fail: no learned scene is ever thrown away unasked
+  kRepair,     // repairMemory(): keep every intact row, the original moved aside
+  kStartEmpty, // move it aside and start an empty memory
+};
+
+// "refuse", "repair", "start_empty" -> the value; false for any other text.
+bool parseOnCorruptMemory(const std::string& text, OnCorruptMemory* out);
+
 struct OpenReport {
   bool created = false;      // no usable database was there; a new one was created
-  bool moved_aside = false;  // an unusable file was renamed to moved_to
+  bool moved_aside = false;  // a file that failed its checks was renamed to moved_to
   std::string moved_to;
-  std::string problem;       // why the file was unusable (when moved_aside)
+  std::string problem;       // why the file failed its checks (refused, repaired or moved aside)
   bool locked = false;       // another connection holds the file's lock: open failed, nothing touched
+  bool refused = false;      // the file failed its checks and was left untouched: open failed
+  bool repaired = false;     // the file failed its checks and was repaired (repair says what was kept)
+  RepairReport repair;
 };
 
 class QStore {
@@ -82,9 +97,10 @@ class QStore {
   QStore& operator=(const QStore&) = delete;
 
   // Opens path (creating its folder and the database when absent) and loads it into memory.
-  // An unreadable or inconsistent file is moved aside and a fresh database is created.
-  // Returns false only when no database can be used at all (error says why).
-  bool open(const std::string& path, StoredMemory* memory, OpenReport* report, std::string* error);
+  // An unreadable or inconsistent file is handled as on_corrupt says (report says what was done).
+  // Returns false when no database can be used (error says why), a refused file included.
+  bool open(const std::string& path, StoredMemory* memory, OpenReport* report, std::string* error,
+            OnCorruptMemory on_corrupt = OnCorruptMemory::kRefuse);
   bool isOpen() const { return db_ != nullptr; }
   const std::string& path() const { return path_; }
 
@@ -100,6 +116,7 @@ class QStore {
  private:
   bool exec(const char* sql, std::string* error);
   bool openExisting(StoredMemory* memory, std::string* problem);
+  bool moveAsideAndStartEmpty(const std::string& problem, OpenReport* report, std::string* error);
   bool createFresh(std::string* error);
   bool upgradeFrom1(std::string* problem);
   bool readExemplars(const std::set<std::int64_t>& scene_ids, StoredMemory* memory, std::string* problem);
@@ -122,5 +139,9 @@ class QStore {
 
 // "<path>.corrupt-YYYYmmddTHHMMSS" (with -N appended if taken): where a bad file goes.
 std::string asideName(const std::string& path, const std::string& tag);
+
+// Closes a connection that read a file without changing it: when the file had a WAL before it
+// was opened (had_wal), the WAL is not folded into it, so the file stays byte for byte as it was.
+void closeWithoutCheckpoint(sqlite3* db, bool had_wal);
 
 }  // namespace bala
