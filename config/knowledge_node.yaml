@@ -9,6 +9,11 @@
 # SQLite file of the knowledge graph (learned scenes are written here, one transaction per
 # update). Path; "" = $ROS_HOME/bala/knowledge.db (ROS_HOME defaults to ~/.ros). Default: "".
 database: ""
+# What to do with a database that SQLite cannot read or that fails its integrity check:
+# "refuse" = leave the file untouched and do not start, naming the file and the problem;
+# "start_empty" = move it to <path>.corrupt-<time> (kept) and start an empty graph, filled from
+# initial_graph. One of refuse, start_empty. Default: refuse.
+on_corrupt_graph: refuse
 # What fills the database when it is new or empty (also after a corrupt one was moved aside):
 # a knowledge-graph .db to copy, or a corpus (folder, index.json or MSVD video_corpus.csv) to
 # build from. Path; "" = start empty (no associations until scripts/build_knowledge_graph runs).

@@ -16,7 +16,8 @@ from visualization_msgs.msg import Marker, MarkerArray
 from bala.knowledge import build
 from bala.knowledge.graph import AssociationParams
 from bala.knowledge.scene_words import ASSOCIATED, BadInput, SceneWordsCore, SceneWordsParams, node_position
-from bala.knowledge.store import NOUN, SCENE, VERB, StoreError, default_database_path
+from bala.knowledge.store import (NOUN, ON_CORRUPT, SCENE, VERB, CorruptGraphError, StoreError,
+                                  default_database_path)
 from bala.msg import SceneEvent, SceneWords, WordCandidates
 from bala.srv import (Associate, AssociateResponse, Forget, ForgetResponse, LearnScene, LearnSceneResponse,
                       ListScenes)
@@ -55,8 +56,18 @@ class KnowledgeNode:
         build_params = build.BuildParams(senses=int(_param("wordnet_senses", 3)),
                                          max_group=int(_param("wordnet_max_group", 40)))
         path = _param("database", "") or default_database_path()
+        on_corrupt = _param("on_corrupt_graph", "refuse")
+        if on_corrupt not in ON_CORRUPT:
+            raise ValueError("~on_corrupt_graph must be 'refuse' or 'start_empty', not %r "
+                             "(see config/knowledge_node.yaml)" % (on_corrupt,))
         started = time.monotonic()
-        self.graph, notes = build.open_graph(path, _param("initial_graph", ""), build_params, association)
+        try:
+            self.graph, notes = build.open_graph(path, _param("initial_graph", ""), build_params, association,
+                                                 on_corrupt=on_corrupt)
+        except CorruptGraphError as e:
+            raise StoreError("%s. To start an empty graph instead (the file is kept, moved aside to "
+                             "<path>.corrupt-<time>, and ~initial_graph fills the new one), set "
+                             "~on_corrupt_graph: start_empty (see doc/knowledge_graph.md)" % e) from None
         for level, note in notes:
             {"error": rospy.logerr, "warn": rospy.logwarn, "info": rospy.loginfo}[level]("knowledge_node: %s", note)
         counts = self.graph.counts()

@@ -1,5 +1,5 @@
 """bala.knowledge: building the graph from captions, WordNet relations, association,
-persistence, corruption recovery, learning and forgetting scenes."""
+persistence, a corrupt file refused or moved aside, learning and forgetting scenes."""
 import os
 import shutil
 import sqlite3
@@ -227,12 +227,29 @@ def test_forgetting_removes_the_scene_and_never_reuses_its_id(graph):
     reopened.close()
 
 
-def test_corrupt_database_is_moved_aside_not_overwritten(tmp_path):
+def test_corrupt_database_is_refused_untouched_by_default(tmp_path):
     path = str(tmp_path / "knowledge.db")
     garbage = b"this is not an sqlite database" * 100
     with open(path, "wb") as f:
         f.write(garbage)
-    graph_store = GraphStore(path)
+    with pytest.raises(store.CorruptGraphError, match="knowledge.db is corrupt .*left untouched") as refused:
+        GraphStore(path)
+    assert refused.value.path == path and refused.value.reason
+    with pytest.raises(store.CorruptGraphError):
+        build.open_graph(path, FIXTURES, log=lambda m: None)  # not seeded over either
+    with open(path, "rb") as f:
+        assert f.read() == garbage
+    assert os.listdir(str(tmp_path)) == ["knowledge.db"]
+    with pytest.raises(ValueError, match="on_corrupt"):
+        GraphStore(path, on_corrupt="repair")
+
+
+def test_corrupt_database_is_moved_aside_not_overwritten_when_starting_empty(tmp_path):
+    path = str(tmp_path / "knowledge.db")
+    garbage = b"this is not an sqlite database" * 100
+    with open(path, "wb") as f:
+        f.write(garbage)
+    graph_store = GraphStore(path, on_corrupt="start_empty")
     assert graph_store.recovered_from and os.path.basename(graph_store.recovered_from).startswith("knowledge.db.corrupt-")
     with open(graph_store.recovered_from, "rb") as f:
         assert f.read() == garbage  # kept as it was
@@ -251,7 +268,13 @@ def test_damaged_pages_are_detected(built_db, tmp_path):
     with open(path, "r+b") as f:  # overwrite the pages after the header with noise
         f.seek(page_size)
         f.write(os.urandom(page_size * 2))
-    graph = KnowledgeGraph.open(path)
+    with open(path, "rb") as f:
+        damaged = f.read()
+    with pytest.raises(store.CorruptGraphError):
+        KnowledgeGraph.open(path)
+    with open(path, "rb") as f:
+        assert f.read() == damaged  # refused: left byte for byte
+    graph = KnowledgeGraph.open(path, on_corrupt="start_empty")
     assert graph.store.recovered_from is not None and len(graph) == 0
     graph.close()
 
@@ -323,7 +346,7 @@ def test_open_graph_seeds_new_and_recovered_databases(tmp_path):
     graph.close()
     with open(path, "r+b") as f:
         f.write(b"garbage!" * 64)
-    graph, notes = build.open_graph(path, FIXTURES, log=lambda m: None)
+    graph, notes = build.open_graph(path, FIXTURES, log=lambda m: None, on_corrupt="start_empty")
     assert [level for level, _ in notes] == ["error", "info"]
     assert "moved it aside" in notes[0][1] and graph.lookup(VERB, "wipe") and graph.scenes() == {}
     assert any(name.startswith("knowledge.db.corrupt-") for name in os.listdir(str(tmp_path / "bala")))

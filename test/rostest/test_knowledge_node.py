@@ -1,10 +1,13 @@
 #!/usr/bin/python3
 """rostest for knowledge_node: SceneWords per frame with exact window stamps and graph
 associations, markers, bad input ignored, learn / associate / forget services; a FORGOTTEN or
-RESET scene event takes only what the learner's list_scenes no longer holds."""
+RESET scene event takes only what the learner's list_scenes no longer holds; a corrupt graph
+stops the node naming the file, and is left untouched."""
 import functools
 import os
+import shutil
 import sys
+import tempfile
 import threading
 import time
 import unittest
@@ -18,7 +21,7 @@ from bala.srv import Associate, Forget, LearnScene, ListScenes, ListScenesRespon
 
 # test/support: helpers of the tests, not in the installed bala package
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from rostest_support import wait_for as _wait_for  # noqa: E402
+from rostest_support import run_to_exit, wait_for as _wait_for  # noqa: E402
 
 wait_for = functools.partial(_wait_for, timeout=10.0, poll=0.02)  # this test's own pace
 
@@ -174,6 +177,33 @@ class KnowledgeNodeTest(unittest.TestCase):
         finally:
             service.shutdown()
             events.unregister()
+
+    def test_6_a_corrupt_graph_stops_the_node_naming_it_and_is_left_untouched(self):
+        """A graph file of garbage bytes: knowledge_node refuses to start by default, naming the
+        file and ~on_corrupt_graph, and leaves it byte for byte; an unknown value is refused."""
+        folder = tempfile.mkdtemp(prefix="bala_corrupt_graph_")
+        try:
+            path = os.path.join(folder, "knowledge.db")
+            garbage = b"this is not an SQLite database, but somebody's graph\n" * 100
+            with open(path, "wb") as f:
+                f.write(garbage)
+            for name, args, expected in [
+                    ("knowledge_corrupt", [],
+                     [path + " is corrupt", "left untouched", "on_corrupt_graph: start_empty"]),
+                    ("knowledge_bad_policy", ["_on_corrupt_graph:=repair"],
+                     ["~on_corrupt_graph must be 'refuse' or 'start_empty', not 'repair'"])]:
+                status, output = run_to_exit(["rosrun", "bala", "knowledge_node", "__name:=" + name,
+                                              "_database:=" + path] + args, timeout=60.0)
+                if status is None:
+                    self.fail("knowledge_node kept running on a corrupt graph:\n" + output)
+                self.assertNotEqual(status, 0, output)
+                for text in expected:
+                    self.assertIn(text, output)
+                with open(path, "rb") as f:
+                    self.assertEqual(f.read(), garbage, "the refused graph was changed")
+                self.assertEqual(os.listdir(folder), ["knowledge.db"])
+        finally:
+            shutil.rmtree(folder, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """The knowledge graph (the paper's prefrontal pathway), ROS-free.
 
-* store.py: SQLite persistence (WAL, one transaction per update, corrupt files moved aside);
+* store.py: SQLite persistence (WAL, one transaction per update, corrupt files refused or moved aside);
 * graph.py: the in-memory graph (CSR arrays), spreading-activation association, learning
   and forgetting scenes;
 * build.py: building it from captions (normalised PMI co-occurrence + WordNet relations);

@@ -353,14 +353,15 @@ def seed_database(path, initial_graph, params=None, log=print):
     return "built the graph from %s: %d nouns, %d verbs" % (initial_graph, summary["nouns"], summary["verbs"])
 
 
-def open_graph(path, initial_graph="", params=None, association=None, log=print):
+def open_graph(path, initial_graph="", params=None, association=None, log=print, on_corrupt="refuse"):
     """Opens the graph database at path; a new or empty one (also one that replaced a corrupt
-    file, which is moved aside) is first filled from initial_graph when that is set.
+    file, moved aside with on_corrupt="start_empty") is first filled from initial_graph when that
+    is set. A corrupt file raises store.CorruptGraphError, untouched, with on_corrupt="refuse".
 
     Returns (KnowledgeGraph, [(level, note)]) with level "error", "warn" or "info"."""
     from .graph import KnowledgeGraph
     notes = []
-    graph_store = st.GraphStore(path)
+    graph_store = st.GraphStore(path, on_corrupt)
     if graph_store.recovered_from:
         notes.append(("error", "knowledge graph database %s was corrupt: moved it aside to %s"
                       % (path, graph_store.recovered_from)))
@@ -403,7 +404,7 @@ def main(argv=None):
                          args.senses, args.max_group, args.language)
     try:
         clips = read_clips(args.corpus, args.language)
-        graph_store = st.GraphStore(args.database)
+        graph_store = st.GraphStore(args.database, on_corrupt="start_empty")  # a rebuild asked for
         if graph_store.recovered_from:
             print("build_knowledge_graph: %s was corrupt; moved aside to %s"
                   % (args.database, graph_store.recovered_from), file=sys.stderr)

@@ -80,8 +80,9 @@ class KnowledgeGraph:
         self._load()
 
     @classmethod
-    def open(cls, path=None, params=None):
-        return cls(st.GraphStore(path), params)
+    def open(cls, path=None, params=None, on_corrupt="refuse"):
+        """The graph of the database at path; on_corrupt as GraphStore's."""
+        return cls(st.GraphStore(path, on_corrupt), params)
 
     def close(self):
         self.store.close()

@@ -11,10 +11,12 @@ Schema ``bala-knowledge/1``:
   relation (co-occurrence, a WordNet relation, scene membership), weight in (0, 1].
 * ``meta(key, value)``: format, how the graph was built (corpus, parameters, time).
 
-A file that SQLite cannot read, or that fails ``PRAGMA quick_check``, is corrupt: it is
-renamed ``<name>.corrupt-YYYYmmdd-HHMMSS`` (with its -wal/-shm files), reported, and a
-fresh database is created in its place. A readable SQLite file that is not a knowledge
-graph (another program's database) is refused with an error and left untouched.
+A file that SQLite cannot read, or that fails ``PRAGMA quick_check``, is corrupt. By default
+(``on_corrupt="refuse"``) it is left untouched and opening fails with CorruptGraphError, so
+that no learned scene is thrown away unasked; with ``on_corrupt="start_empty"`` it is renamed
+``<name>.corrupt-YYYYmmdd-HHMMSS`` (with its -wal/-shm files), reported, and a fresh database
+is created in its place. A readable SQLite file that is not a knowledge graph (another
+program's database) is refused with an error and left untouched.
 """
 import contextlib
 import logging
@@ -63,8 +65,20 @@ CREATE INDEX IF NOT EXISTS edge_b ON edge(b);
 log = logging.getLogger("bala.knowledge")
 
 
+# What opening does with a corrupt file: leave it and fail, or move it aside and start empty.
+ON_CORRUPT = ("refuse", "start_empty")
+
+
 class StoreError(RuntimeError):
     """The database cannot be used (not a knowledge graph, newer format, unwritable)."""
+
+
+class CorruptGraphError(StoreError):
+    """The database is corrupt and was left untouched (on_corrupt="refuse"); path and reason say which and why."""
+
+    def __init__(self, path, reason):
+        super().__init__("knowledge graph database %s is corrupt (%s); it is left untouched" % (path, reason))
+        self.path, self.reason = path, reason
 
 
 def default_database_path():
@@ -109,16 +123,22 @@ def move_aside(path, reason):
 class GraphStore:
     """The knowledge graph's SQLite database. Not thread-safe: one owner, one thread at a time.
 
-    ``recovered_from`` is the moved-aside file when the database was found corrupt, else None.
+    ``on_corrupt``: "refuse" (raise CorruptGraphError, the file untouched) or "start_empty"
+    (move it aside, start an empty database). ``recovered_from`` is the moved-aside file when
+    the database was found corrupt, else None.
     """
 
-    def __init__(self, path=None):
+    def __init__(self, path=None, on_corrupt="refuse"):
+        if on_corrupt not in ON_CORRUPT:
+            raise ValueError("on_corrupt must be one of %s, not %r" % (", ".join(ON_CORRUPT), on_corrupt))
         self.path = path or default_database_path()
         self.recovered_from = None
         if self.path != ":memory:":
             os.makedirs(os.path.dirname(os.path.abspath(self.path)), exist_ok=True)
             if os.path.exists(self.path) and os.path.getsize(self.path) > 0:
                 reason = _is_corrupt(self.path)
+                if reason and on_corrupt == "refuse":
+                    raise CorruptGraphError(self.path, reason)
                 if reason:
                     self.recovered_from = move_aside(self.path, reason)
         try:
