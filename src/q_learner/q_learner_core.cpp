@@ -198,7 +198,7 @@ void QLearnerCore::configure(const QLearnerSettings& settings) {
   score_average_.setFrames(settings.score_frames);
 }
 
-bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string* error) {
+bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string* error, OnCorruptMemory on_corrupt) {
   *report = OpenReport();
   q_ = QMatrix(settings_.max_states);
   scenes_.clear();
@@ -220,7 +220,7 @@ bool QLearnerCore::open(const std::string& path, OpenReport* report, std::string
   }
   auto store = std::make_unique<QStore>();
   StoredMemory memory;
-  if (!store->open(path, &memory, report, error)) return false;
+  if (!store->open(path, &memory, report, error, on_corrupt)) return false;
   std::unordered_map<std::int64_t, std::size_t> column_of_id;
   for (const SceneRecord& scene : memory.scenes) {
     column_of_id[scene.scene_id] = q_.addColumn();
