@@ -211,7 +211,7 @@ target_link_libraries(bench_q_learner ${PROJECT_NAME}_q_core)
 
 # ---------------------------------------------------------------- standin
 # The Bullet stand-in for Baxter. ROS-free core: world (Bullet), robot (URDF via urdfdom),
-# renderer (bala's rasterizer), Baxter controller and camera rules.
+# renderer (bala's rasterizer), Baxter controller, camera rules and the arms' position IK.
 # Debian's BulletConfig.cmake gives paths relative to BULLET_ROOT_DIR.
 get_filename_component(BALA_BULLET_INCLUDE_DIR "${BULLET_INCLUDE_DIR}" ABSOLUTE BASE_DIR "${BULLET_ROOT_DIR}")
 include_directories(SYSTEM ${BALA_BULLET_INCLUDE_DIR} ${EIGEN3_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
@@ -223,6 +223,7 @@ add_library(${PROJECT_NAME}_standin_core
   src/standin/mesh.cpp
   src/standin/navigators.cpp
   src/standin/object_catalog.cpp
+  src/standin/position_ik.cpp
   src/standin/renderer.cpp
   src/standin/robot_model.cpp
   src/standin/texture.cpp
@@ -352,7 +353,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_q_matrix_view ${PROJECT_NAME}_q_core)
 
   # standin: core gtests (they read the URDF and world file from the source tree) and rostests.
-  foreach(standin_test controller io renderer robot_model world)
+  foreach(standin_test controller ik io renderer robot_model world)
     catkin_add_gtest(test_standin_${standin_test} test/gtest/test_standin_${standin_test}.cpp)
     target_compile_options(test_standin_${standin_test} PRIVATE ${BALA_WARNINGS})
     target_compile_definitions(test_standin_${standin_test} PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

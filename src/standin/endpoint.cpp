@@ -27,23 +27,37 @@ EndpointState EndpointKinematics::compute(const std::vector<Eigen::Isometry3d>& 
                                 std::to_string(model_.links().size()) + " links");
   EndpointState state;
   state.pose = link_poses[link_];
-  const Eigen::Vector3d tip = state.pose.translation();
-  for (const int j : chain_) {
-    const RobotJoint& joint = model_.joints()[j];
-    const double rate = qdot[joint.variable];
+  const Eigen::Matrix<double, 6, Eigen::Dynamic> j = jacobian(link_poses);
+  for (std::size_t c = 0; c < chain_.size(); ++c) {
+    const double rate = qdot[model_.joints()[chain_[c]].variable];
     if (rate == 0.0) continue;
+    state.linear += j.col(c).head<3>() * rate;
+    state.angular += j.col(c).tail<3>() * rate;
+  }
+  return state;
+}
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> EndpointKinematics::jacobian(
+    const std::vector<Eigen::Isometry3d>& link_poses) const {
+  if (link_poses.size() != model_.links().size())
+    throw std::invalid_argument("EndpointKinematics: expected the poses of all " +
+                                std::to_string(model_.links().size()) + " links");
+  Eigen::Matrix<double, 6, Eigen::Dynamic> j = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, chain_.size());
+  const Eigen::Vector3d tip = link_poses[link_].translation();
+  for (std::size_t c = 0; c < chain_.size(); ++c) {
+    const RobotJoint& joint = model_.joints()[chain_[c]];
     // The child link's frame is the joint frame moved along or about the axis, which leaves the
     // axis itself, and for a revolute joint the frame's origin, where they are.
     const Eigen::Isometry3d& frame = link_poses[joint.child_link];
     const Eigen::Vector3d axis = frame.linear() * joint.axis.normalized();
     if (joint.type == RobotJoint::Type::kPrismatic) {
-      state.linear += axis * rate;
+      j.col(c).head<3>() = axis;
     } else {
-      state.angular += axis * rate;
-      state.linear += axis.cross(tip - frame.translation()) * rate;
+      j.col(c).head<3>() = axis.cross(tip - frame.translation());
+      j.col(c).tail<3>() = axis;
     }
   }
-  return state;
+  return j;
 }
 
 EndpointState EndpointKinematics::compute(const std::vector<double>& q, const std::vector<double>& qdot) const {

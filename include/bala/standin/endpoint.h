@@ -38,6 +38,10 @@ class EndpointKinematics {
   EndpointState compute(const std::vector<Eigen::Isometry3d>& link_poses, const std::vector<double>& qdot) const;
   // Runs the forward kinematics for joint positions q first.
   EndpointState compute(const std::vector<double>& q, const std::vector<double>& qdot) const;
+  // The chain's geometric Jacobian at link poses from RobotModel::forwardKinematics(): 6 rows
+  // (linear velocity of the endpoint's origin, then angular velocity, both in the root frame),
+  // one column per chain() joint, in chain() order. compute()'s twist is this times qdot.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const std::vector<Eigen::Isometry3d>& link_poses) const;
 
  private:
   const RobotModel& model_;
