@@ -361,6 +361,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_rostest(test/rostest/standin.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/rostest/standin_camera_rate.test DEPENDENCIES baxter_standin)
+  add_rostest(test/rostest/standin_ik.test DEPENDENCIES baxter_standin)
 
   add_rostest(test/rostest/perception.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
   # viz: synthetic inputs -> the three images; rviz loads config/bala.rviz under Xvfb.

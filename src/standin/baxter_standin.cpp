@@ -172,6 +172,8 @@ bool BaxterStandin::initialise() {
   for (const char* side : {"left", "right"})  // Baxter's endpoint: the gripper frame
     endpoints_.emplace_back(side,
                             std::make_unique<standin::EndpointKinematics>(*robot_, std::string(side) + "_gripper"));
+  for (const char* side : {"left", "right"})  // Baxter's IK solves for the same frame
+    iks_.emplace_back(side, std::make_unique<standin::PositionIk>(*robot_, std::string(side) + "_gripper"));
 
   // What the robot tells about itself on the parameter server (the root namespace, like Baxter's),
   // set before anything is advertised: RobotEnable checks it before it waits for /robot/state.
@@ -269,6 +271,12 @@ bool BaxterStandin::initialise() {
   services_.push_back(nh_.advertiseService("standin/press_navigator_button", &BaxterStandin::pressNavigator, this));
   services_.push_back(nh_.advertiseService("standin/set_scene", &BaxterStandin::setScene, this));
   services_.push_back(nh_.advertiseService("standin/demonstrate", &BaxterStandin::demonstrate, this));
+  for (std::size_t arm = 0; arm < iks_.size(); ++arm)
+    services_.push_back(
+        nh_.advertiseService<baxter_core_msgs::SolvePositionIK::Request, baxter_core_msgs::SolvePositionIK::Response>(
+            "ExternalTools/" + iks_[arm].first + "/PositionKinematicsNode/IKService",
+            [this, arm](baxter_core_msgs::SolvePositionIK::Request& req,
+                        baxter_core_msgs::SolvePositionIK::Response& res) { return solvePositionIk(arm, req, res); }));
 
   sendStaticTransforms();
   std::string open_list;
@@ -556,6 +564,121 @@ bool BaxterStandin::demonstrate(bala::Demonstrate::Request& req, bala::Demonstra
              (res.start - ros::Time::now()).toSec(), end - start);
   } else {
     warnThrottled("/standin/demonstrate refused: " + res.message);
+  }
+  return true;
+}
+
+bool BaxterStandin::solvePositionIk(std::size_t arm, baxter_core_msgs::SolvePositionIK::Request& req,
+                                    baxter_core_msgs::SolvePositionIK::Response& res) {
+  const standin::PositionIk& ik = *iks_[arm].second;
+  const std::string service = "/ExternalTools/" + iks_[arm].first + "/PositionKinematicsNode/IKService";
+  // The state the request is solved against: the joint positions now, the links' poses at them
+  // (a pose may be given in any link's frame) and the robot's place in the world.
+  std::vector<double> current;
+  std::vector<Eigen::Isometry3d> links;
+  Eigen::Isometry3d base_in_world;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    current = controller_->positions();
+    base_in_world = world_->robotBasePose();
+  }
+  robot_->forwardKinematics(current, &links);
+  const std::string& root = robot_->links()[0].name;
+  std::vector<std::string> problems;
+  const bool mode_known = req.seed_mode <= baxter_core_msgs::SolvePositionIK::Request::SEED_NS_MAP;
+  if (!mode_known)
+    problems.push_back("seed_mode " + std::to_string(req.seed_mode) + " is not SEED_AUTO, SEED_USER, SEED_CURRENT or "
+                       "SEED_NS_MAP (0..3); every pose is invalid");
+  const ros::Time now = ros::Time::now();
+  for (std::size_t i = 0; i < req.pose_stamp.size(); ++i) {
+    const geometry_msgs::PoseStamped& stamped = req.pose_stamp[i];
+    const std::string where = "pose_stamp[" + std::to_string(i) + "]";
+    sensor_msgs::JointState joints;
+    joints.header.stamp = now;
+    joints.name = ik.jointNames();
+    joints.position.assign(ik.jointNames().size(), 0.0);  // zeros unless valid
+    bool valid = false;
+    std::uint8_t result_type = baxter_core_msgs::SolvePositionIK::Response::RESULT_INVALID;
+    // The target: a finite position and a non-zero finite quaternion (normalised), in the root
+    // frame (base), the world frame or any link of the robot (at the current joint positions).
+    const auto& p = stamped.pose.position;
+    const auto& o = stamped.pose.orientation;
+    const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
+    std::string frame = stamped.header.frame_id;
+    if (!frame.empty() && frame[0] == '/') frame.erase(0, 1);
+    Eigen::Isometry3d frame_pose = Eigen::Isometry3d::Identity();  // root <- frame
+    bool frame_known = true;
+    if (frame.empty() || frame == root) {
+      // as given
+    } else if (frame == world_frame_) {
+      frame_pose = base_in_world.inverse();
+    } else if (robot_->linkIndex(frame) >= 0) {
+      frame_pose = links[robot_->linkIndex(frame)];
+    } else {
+      frame_known = false;
+    }
+    if (!mode_known) {
+      // reported once above
+    } else if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(q.norm()) ||
+               q.norm() < 1e-6) {
+      problems.push_back(where + " is malformed (a position or orientation that is not finite, or a zero quaternion)");
+    } else if (!frame_known) {
+      problems.push_back(where + " is in frame '" + stamped.header.frame_id + "'; the IK service takes '" + root +
+                         "', '" + world_frame_ + "' or a link of the robot");
+    } else {
+      standin::IkRequest request;
+      Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+      target.linear() = q.normalized().toRotationMatrix();
+      target.translation() = Eigen::Vector3d(p.x, p.y, p.z);
+      request.target = frame_pose * target;
+      request.current = current;
+      request.mode = static_cast<standin::IkSeedMode>(req.seed_mode);
+      // The user's seed for this pose: seed_angles[i], by joint name (arm joints it does not name
+      // keep their current angles), or seven unnamed positions in s0..w2 order.
+      if (i < req.seed_angles.size()) {
+        const sensor_msgs::JointState& seed = req.seed_angles[i];
+        std::vector<double> angles(ik.jointNames().size());
+        for (std::size_t j = 0; j < angles.size(); ++j) angles[j] = current[ik.variables()[j]];
+        bool usable = true;
+        int named = 0;
+        if (seed.name.empty() && seed.position.size() == angles.size()) {
+          angles = seed.position;
+          named = static_cast<int>(angles.size());
+        } else if (seed.name.size() != seed.position.size()) {
+          usable = false;
+        } else {
+          for (std::size_t k = 0; k < seed.name.size(); ++k) {
+            const auto it = std::find(ik.jointNames().begin(), ik.jointNames().end(), seed.name[k]);
+            if (it == ik.jointNames().end()) continue;  // another arm's or the head's: not this arm's seed
+            angles[it - ik.jointNames().begin()] = seed.position[k];
+            ++named;
+          }
+        }
+        usable = usable && named > 0 &&
+                 std::all_of(angles.begin(), angles.end(), [](double a) { return std::isfinite(a); });
+        if (usable)
+          request.user_seed = angles;
+        else if (!seed.name.empty() || !seed.position.empty())
+          problems.push_back("seed_angles[" + std::to_string(i) + "] ignored: it needs finite positions of " +
+                             iks_[arm].first + " arm joints, one per name");
+      }
+      if (request.mode == standin::IkSeedMode::kUser && request.user_seed.empty())
+        problems.push_back(where + ": seed_mode SEED_USER without a usable seed_angles[" + std::to_string(i) + "]");
+      const standin::IkResult r = ik.solve(request);
+      valid = r.valid;
+      result_type = static_cast<std::uint8_t>(r.result_type);
+      if (valid) joints.position = r.joints;
+      ROS_DEBUG("baxter_standin: %s %s: %s (%d starts, %d steps, %.2f mm, %.4f rad)%s%s", service.c_str(),
+                where.c_str(), valid ? "valid" : "invalid", r.starts, r.iterations, r.position_error * 1e3,
+                r.orientation_error, valid ? "" : ": ", r.message.c_str());
+    }
+    res.joints.push_back(joints);
+    res.isValid.push_back(valid);
+    res.result_type.push_back(result_type);
+  }
+  if (!problems.empty()) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const std::string& problem : problems) warnThrottled(service + ": " + problem);
   }
   return true;
 }

@@ -18,6 +18,7 @@
 #include <baxter_core_msgs/JointCommand.h>
 #include <baxter_core_msgs/ListCameras.h>
 #include <baxter_core_msgs/OpenCamera.h>
+#include <baxter_core_msgs/SolvePositionIK.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -38,6 +39,7 @@
 #include "bala/standin/endpoint.h"
 #include "bala/standin/navigators.h"
 #include "bala/standin/person_stream.h"
+#include "bala/standin/position_ik.h"
 #include "bala/standin/world.h"
 
 namespace bala {
@@ -104,6 +106,10 @@ class BaxterStandin {
   bool pressNavigator(bala::PressNavigatorButton::Request& req, bala::PressNavigatorButton::Response& res);
   bool setScene(bala::SetScene::Request& req, bala::SetScene::Response& res);
   bool demonstrate(bala::Demonstrate::Request& req, bala::Demonstrate::Response& res);
+  // /ExternalTools/<side>/PositionKinematicsNode/IKService of the arm iks_[arm]. Reads the joint
+  // state under the lock and solves without it (a far pose tries every start: tens of ms).
+  bool solvePositionIk(std::size_t arm, baxter_core_msgs::SolvePositionIK::Request& req,
+                       baxter_core_msgs::SolvePositionIK::Response& res);
 
   ros::NodeHandle nh_, pnh_;
   bool ok_ = false;
@@ -116,6 +122,9 @@ class BaxterStandin {
   standin::DigitalIO digital_io_;  // its navigator buttons and lights are navigators_'s
   std::vector<std::pair<std::string, std::unique_ptr<standin::EndpointKinematics>>> endpoints_;  // left, right
   std::vector<Eigen::Isometry3d> link_poses_;  // forward kinematics buffer (base <- link)
+  // The arms' position IK (left, right; endpoints <side>_gripper as endpoints_). Const after
+  // initialise(), so the IK services use them without the lock.
+  std::vector<std::pair<std::string, std::unique_ptr<standin::PositionIk>>> iks_;
   std::map<std::string, CameraStream> baxter_streams_;  // head and hand cameras
   CameraStream chest_, observer_;
   bool chest_enabled_ = true, observer_enabled_ = true;
