@@ -172,6 +172,7 @@ add_library(${PROJECT_NAME}_q_core
   src/q_learner/episodic_memory.cpp
   src/q_learner/look_drift.cpp
   src/q_learner/memory_match.cpp
+  src/q_learner/memory_repair.cpp
   src/q_learner/novelty.cpp
   src/q_learner/q_learner_core.cpp
   src/q_learner/q_matrix.cpp
@@ -192,6 +193,11 @@ target_compile_options(q_learner PRIVATE ${BALA_WARNINGS})
 target_link_libraries(q_learner ${PROJECT_NAME}_q_core ${catkin_LIBRARIES})
 add_dependencies(q_learner ${PROJECT_NAME}_generate_messages_cpp)
 
+# Command-line repair of a memory that fails its checks, for a stopped q_learner.
+add_executable(repair_memory src/q_learner/repair_memory_main.cpp)
+target_compile_options(repair_memory PRIVATE ${BALA_WARNINGS})
+target_link_libraries(repair_memory ${PROJECT_NAME}_q_core)
+
 # Python binding (bala._q_core): the offline evaluation runs this very core in-process.
 # (Debian's ament helpers already ran FindPython3, so pybind11 takes its FindPython3 path:
 # find the development component here, where pybind11 needs python3_add_library.)
@@ -211,7 +217,7 @@ target_link_libraries(bench_q_learner ${PROJECT_NAME}_q_core)
 
 # ---------------------------------------------------------------- standin
 # The Bullet stand-in for Baxter. ROS-free core: world (Bullet), robot (URDF via urdfdom),
-# renderer (bala's rasterizer), Baxter controller and camera rules.
+# renderer (bala's rasterizer), Baxter controller, camera rules and the arms' position IK.
 # Debian's BulletConfig.cmake gives paths relative to BULLET_ROOT_DIR.
 get_filename_component(BALA_BULLET_INCLUDE_DIR "${BULLET_INCLUDE_DIR}" ABSOLUTE BASE_DIR "${BULLET_ROOT_DIR}")
 include_directories(SYSTEM ${BALA_BULLET_INCLUDE_DIR} ${EIGEN3_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
@@ -223,6 +229,7 @@ add_library(${PROJECT_NAME}_standin_core
   src/standin/mesh.cpp
   src/standin/navigators.cpp
   src/standin/object_catalog.cpp
+  src/standin/position_ik.cpp
   src/standin/renderer.cpp
   src/standin/robot_model.cpp
   src/standin/texture.cpp
@@ -302,7 +309,7 @@ install(TARGETS ${PROJECT_NAME}_frame_capture_core ${PROJECT_NAME}_frame_capture
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
 install(TARGETS baxter_standin bench_frame_capture bench_q_learner bench_standin frame_capture person_scenes q_learner
-  standin_snapshot
+  repair_memory standin_snapshot
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
@@ -337,22 +344,22 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/teachers.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
 
   # The ROS-free q_learner core, one gtest per module (shared helpers: test/gtest/q_learner_test_helpers.h).
-  foreach(q_test answer_plan asking_policy cosine_rule episodic_memory look_drift matrix memory_match novelty persistence
-          scene_decision score_average session update_rule validation)
+  foreach(q_test answer_plan asking_policy cosine_rule episodic_memory look_drift matrix memory_match memory_repair
+          novelty persistence scene_decision score_average session update_rule validation)
     catkin_add_gtest(test_q_${q_test} test/gtest/test_q_${q_test}.cpp)
     target_compile_options(test_q_${q_test} PRIVATE ${BALA_WARNINGS})
     target_include_directories(test_q_${q_test} SYSTEM PRIVATE ${SQLite3_INCLUDE_DIRS})
     target_link_libraries(test_q_${q_test} ${PROJECT_NAME}_q_core ${SQLite3_LIBRARIES})
   endforeach()
 
-  add_rostest(test/rostest/q_learner.test DEPENDENCIES q_learner ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/rostest/q_learner.test DEPENDENCIES q_learner repair_memory ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/rostest/q_matrix_view.test DEPENDENCIES q_learner ${PROJECT_NAME}_generate_messages_py)
   catkin_add_gtest(test_q_matrix_view test/gtest/test_q_matrix_view.cpp)
   target_compile_options(test_q_matrix_view PRIVATE ${BALA_WARNINGS})
   target_link_libraries(test_q_matrix_view ${PROJECT_NAME}_q_core)
 
   # standin: core gtests (they read the URDF and world file from the source tree) and rostests.
-  foreach(standin_test controller io renderer robot_model world)
+  foreach(standin_test controller ik io renderer robot_model world)
     catkin_add_gtest(test_standin_${standin_test} test/gtest/test_standin_${standin_test}.cpp)
     target_compile_options(test_standin_${standin_test} PRIVATE ${BALA_WARNINGS})
     target_compile_definitions(test_standin_${standin_test} PRIVATE BALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -360,6 +367,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_rostest(test/rostest/standin.test DEPENDENCIES baxter_standin ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/rostest/standin_camera_rate.test DEPENDENCIES baxter_standin)
+  add_rostest(test/rostest/standin_ik.test DEPENDENCIES baxter_standin)
 
   add_rostest(test/rostest/perception.test DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
   # viz: synthetic inputs -> the three images; rviz loads config/bala.rviz under Xvfb.
