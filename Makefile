@@ -268,13 +268,16 @@ demo: build
 	  memory_dir:=$(DEMO_DIR)/memory summary_file:=$(DEMO_DIR)/summary.json $(if $(VERBOSE),node_output:=screen)
 
 # `make e2e`: the end-to-end test on the stand-in (test/integration) with the paper-figure
-# thresholds too (BALA_E2E_STRICT=1: <= 10 interactions for wipe_table vs do_nothing, no question
-# about them afterwards, take_phone flagged as new), RUNS times (default 1); about 6 min a run.
+# thresholds too (BALA_E2E_STRICT=1: <= 10 interactions for the first two scenes, no question
+# about them afterwards, the fourth flagged as new), RUNS times (default 1); about 6 min a run.
+# STORY=paper (the paper's four scenes, default), novel (four other scenes, novel types among
+# them, another world) or a story file.
 RUNS ?= 1
+STORY ?= paper
 .PHONY: e2e
 e2e: build
 	@[ -f $(MODELS)/manifest.json ] || { echo "make e2e: no trained models in $(MODELS)/ (make pretrain trains them)" >&2; exit 2; }
 	@source $(DEVEL_SETUP) && failed=0; for i in $$(seq $(RUNS)); do \
-	  echo "== e2e run $$i of $(RUNS)"; BALA_E2E_STRICT=1 BALA_MODEL_DIR=$(abspath $(MODELS)) \
+	  echo "== e2e run $$i of $(RUNS) ($(STORY))"; BALA_E2E_STRICT=1 BALA_E2E_STORY=$(STORY) BALA_MODEL_DIR=$(abspath $(MODELS)) \
 	  $(PYTHON) -m pytest -q -rA -p no:cacheprovider test/integration || failed=$$((failed + 1)); done; \
 	  echo "e2e: $$failed of $(RUNS) runs had a failure"; [ $$failed -eq 0 ]
