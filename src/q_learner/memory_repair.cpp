@@ -16,6 +16,7 @@
 #include <system_error>
 
 #include "bala/q_learner/q_store.h"
+#include "bala/q_learner/sqlite_util.h"
 #include "bala/q_learner/validation.h"
 
 namespace bala {
@@ -26,35 +27,6 @@ namespace {
 
 // Notes kept per table: enough to see what went wrong without a line per bad row.
 constexpr std::size_t kNotesPerTable = 5;
-
-// RAII for a prepared statement (ok() false when the table cannot be read at all).
-class Query {
- public:
-  Query(sqlite3* db, const char* sql) { rc_ = sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr); }
-  ~Query() { sqlite3_finalize(stmt_); }
-  bool ok() const { return rc_ == SQLITE_OK; }
-  sqlite3_stmt* get() const { return stmt_; }
-
- private:
-  sqlite3_stmt* stmt_ = nullptr;
-  int rc_ = SQLITE_ERROR;
-};
-
-bool isBusy(sqlite3* db) {
-  const int code = sqlite3_extended_errcode(db) & 0xff;
-  return code == SQLITE_BUSY || code == SQLITE_LOCKED;
-}
-
-bool parseCounter(const std::string& text, std::uint64_t max, std::uint64_t* out) {
-  if (text.empty() || text.size() > 20) return false;
-  for (char c : text)
-    if (c < '0' || c > '9') return false;
-  errno = 0;
-  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
-  if (errno != 0 || v > max) return false;
-  *out = v;
-  return true;
-}
 
 // An integer column in [low, high] (a text or real value is damage, not converted).
 bool integerIn(sqlite3_stmt* row, int column, std::int64_t low, std::int64_t high, std::int64_t* out) {
@@ -87,7 +59,7 @@ class Reader {
   // After a row loop: SQLITE_DONE, or a table that stops part way (its later rows are lost).
   bool finished(int rc, const std::string& table, std::size_t rows, Recovered* out) {
     if (rc == SQLITE_DONE) return true;
-    if (isBusy(db_)) {
+    if (sqliteBusy(db_)) {
       report_->locked = true;
       return false;
     }
@@ -100,11 +72,11 @@ class Reader {
   std::int64_t maxSceneId() const { return max_scene_id_; }
 
   bool readScenes(Recovered* out, std::string* error) {
-    Query read(db_,
+    SqliteStatement read(db_,
                "SELECT scene_id, name, column_index, interactions, positives, negatives, consecutive_yes, stable "
                "FROM scenes");
     if (!read.ok()) {
-      if (isBusy(db_)) report_->locked = true;
+      if (sqliteBusy(db_)) report_->locked = true;
       *error = "no readable scenes table (" + std::string(sqlite3_errmsg(db_)) + "): not a q_learner memory";
       return false;
     }
@@ -176,9 +148,9 @@ class Reader {
   }
 
   bool readCells(Recovered* out) {
-    Query read(db_, "SELECT state_id, scene_id, value FROM q_values");
+    SqliteStatement read(db_, "SELECT state_id, scene_id, value FROM q_values");
     if (!read.ok()) {
-      if (isBusy(db_)) {
+      if (sqliteBusy(db_)) {
         report_->locked = true;
         return false;
       }
@@ -220,9 +192,9 @@ class Reader {
 
   // Version-2 memories only (a version-1 file has no exemplars table).
   bool readExemplars(Recovered* out) {
-    Query read(db_, "SELECT scene_id, slot, vector FROM exemplars");
+    SqliteStatement read(db_, "SELECT scene_id, slot, vector FROM exemplars");
     if (!read.ok()) {
-      if (isBusy(db_)) {
+      if (sqliteBusy(db_)) {
         report_->locked = true;
         return false;
       }
@@ -304,7 +276,7 @@ void repairCounters(const std::map<std::string, std::string>& meta, std::int64_t
                     RepairReport* report) {
   auto stored = [&](const char* key, std::uint64_t max, std::uint64_t* value) {
     const auto it = meta.find(key);
-    return it != meta.end() && parseCounter(it->second, max, value);
+    return it != meta.end() && parseUnsigned(it->second, max, value);
   };
   MemoryCounters& counters = out->memory.counters;
   std::uint64_t v = 0;
@@ -404,9 +376,9 @@ bool repairMemory(const std::string& path, RepairReport* report, std::string* er
   };
   std::string integrity;
   {
-    Query check(db, "PRAGMA quick_check");
+    SqliteStatement check(db, "PRAGMA quick_check");
     if (!check.ok() || sqlite3_step(check.get()) != SQLITE_ROW) {
-      if (isBusy(db)) {
+      if (sqliteBusy(db)) {
         report->locked = true;
         return give_up("the memory is locked by another process; nothing was changed");
       }
@@ -421,7 +393,7 @@ bool repairMemory(const std::string& path, RepairReport* report, std::string* er
 
   std::map<std::string, std::string> meta;
   {
-    Query read(db, "SELECT key, value FROM meta");
+    SqliteStatement read(db, "SELECT key, value FROM meta");
     int rc = SQLITE_DONE;
     if (read.ok()) {
       while ((rc = sqlite3_step(read.get())) == SQLITE_ROW) {
@@ -430,14 +402,14 @@ bool repairMemory(const std::string& path, RepairReport* report, std::string* er
         if (k && v) meta[reinterpret_cast<const char*>(k)] = reinterpret_cast<const char*>(v);
       }
     }
-    if (isBusy(db)) {
+    if (sqliteBusy(db)) {
       report->locked = true;
       return give_up("the memory is locked by another process; nothing was changed");
     }
     if (!read.ok() || rc != SQLITE_DONE) reader.note("meta", std::string("unreadable (") + sqlite3_errmsg(db) + ")");
   }
   std::uint64_t version = static_cast<std::uint64_t>(kQStoreSchemaVersion);
-  if (!parseCounter(meta["schema_version"], 1000000, &version)) {
+  if (!parseUnsigned(meta["schema_version"], 1000000, &version)) {
     version = static_cast<std::uint64_t>(kQStoreSchemaVersion);
     report->repaired_counters.push_back("schema_version");
   } else if (version > static_cast<std::uint64_t>(kQStoreSchemaVersion) || version == 0) {

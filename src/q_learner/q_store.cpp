@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "bala/q_learner/sqlite_util.h"
 #include "bala/q_learner/validation.h"
 
 namespace bala {
@@ -57,18 +58,6 @@ const char* const kUpgrade1To2 =
 // Longest verb vector a stored exemplar may have (the LSTM's is 80-d).
 constexpr std::size_t kMaxExemplarDim = 65536;
 
-// RAII for a prepared statement used once.
-class Statement {
- public:
-  Statement(sqlite3* db, const char* sql) { rc_ = sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr); }
-  ~Statement() { sqlite3_finalize(stmt_); }
-  bool ok() const { return rc_ == SQLITE_OK; }
-  sqlite3_stmt* get() const { return stmt_; }
-
- private:
-  sqlite3_stmt* stmt_ = nullptr;
-  int rc_ = SQLITE_ERROR;
-};
 
 std::string timestampTag() {
   const std::time_t now = std::time(nullptr);
@@ -82,17 +71,6 @@ std::string timestampTag() {
 bool fileNonEmpty(const std::string& path) {
   std::error_code ec;
   return fs::exists(path, ec) && fs::file_size(path, ec) > 0;
-}
-
-bool parseUnsigned(const std::string& text, std::uint64_t max, std::uint64_t* out) {
-  if (text.empty() || text.size() > 20) return false;
-  for (char c : text)
-    if (c < '0' || c > '9') return false;
-  errno = 0;
-  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
-  if (errno != 0 || v > max) return false;
-  *out = v;
-  return true;
 }
 
 // Binds interactions, positives, negatives, consecutive_yes, stable from parameter `first` on.
@@ -136,7 +114,7 @@ bool QStore::exec(const char* sql, std::string* error) {
 bool QStore::configure(std::string* error) {
   // WAL + synchronous=FULL: every committed transaction survives a process kill and a power cut.
   sqlite3_busy_timeout(db_, 2000);
-  Statement wal(db_, "PRAGMA journal_mode=WAL");
+  SqliteStatement wal(db_, "PRAGMA journal_mode=WAL");
   if (!wal.ok() || sqlite3_step(wal.get()) != SQLITE_ROW) {
     if (error) *error = "cannot switch to WAL mode: " + lastError();
     return false;
@@ -183,12 +161,12 @@ bool QStore::open(const std::string& path, StoredMemory* memory, OpenReport* rep
     if (openExisting(memory, &problem)) return prepareStatements(error);
     // A lock held by another connection (past the busy timeout) is no sign of damage: the file
     // is left as it is and the caller may wait and try again.
-    const int code = db_ ? (sqlite3_extended_errcode(db_) & 0xff) : SQLITE_OK;
+    const bool busy = db_ && sqliteBusy(db_);
     finalizeStatements();
     closeWithoutCheckpoint(db_, had_wal);
     db_ = nullptr;
     *memory = StoredMemory();
-    if (code == SQLITE_BUSY || code == SQLITE_LOCKED) {
+    if (busy) {
       report->locked = true;
       if (error) *error = "the memory " + path + " is locked by another process (" + problem + "); it is left untouched";
       return false;
@@ -271,7 +249,7 @@ bool QStore::openExisting(StoredMemory* memory, std::string* problem) {
   }
   sqlite3_busy_timeout(db_, 2000);
   {
-    Statement check(db_, "PRAGMA quick_check");
+    SqliteStatement check(db_, "PRAGMA quick_check");
     if (!check.ok() || sqlite3_step(check.get()) != SQLITE_ROW) {
       *problem = "not a readable SQLite database: " + lastError();
       return false;
@@ -284,7 +262,7 @@ bool QStore::openExisting(StoredMemory* memory, std::string* problem) {
   }
   std::map<std::string, std::string> meta;
   {
-    Statement read(db_, "SELECT key, value FROM meta");
+    SqliteStatement read(db_, "SELECT key, value FROM meta");
     if (!read.ok()) {
       *problem = "not a q_learner database (no meta table): " + lastError();
       return false;
@@ -319,7 +297,7 @@ bool QStore::openExisting(StoredMemory* memory, std::string* problem) {
 
   std::set<std::int64_t> scene_ids;
   {
-    Statement read(db_,
+    SqliteStatement read(db_,
                    "SELECT scene_id, name, column_index, interactions, positives, negatives, consecutive_yes, stable "
                    "FROM scenes ORDER BY column_index");
     if (!read.ok()) {
@@ -367,7 +345,7 @@ bool QStore::openExisting(StoredMemory* memory, std::string* problem) {
     }
   }
   {
-    Statement read(db_, "SELECT state_id, scene_id, value FROM q_values");
+    SqliteStatement read(db_, "SELECT state_id, scene_id, value FROM q_values");
     if (!read.ok()) {
       *problem = "cannot read the q_values table: " + lastError();
       return false;
@@ -421,7 +399,7 @@ bool QStore::upgradeFrom1(std::string* problem) {
 }
 
 bool QStore::readExemplars(const std::set<std::int64_t>& scene_ids, StoredMemory* memory, std::string* problem) {
-  Statement read(db_, "SELECT scene_id, slot, vector FROM exemplars ORDER BY scene_id, slot");
+  SqliteStatement read(db_, "SELECT scene_id, slot, vector FROM exemplars ORDER BY scene_id, slot");
   if (!read.ok()) {
     *problem = "cannot read the exemplars table: " + lastError();
     return false;
@@ -582,7 +560,7 @@ bool QStore::forgetScene(std::int64_t scene_id, const MemoryCounters& counters, 
     return false;
   }
   if (!exec("BEGIN IMMEDIATE", error)) return false;
-  Statement column(db_, "SELECT column_index FROM scenes WHERE scene_id = ?1");
+  SqliteStatement column(db_, "SELECT column_index FROM scenes WHERE scene_id = ?1");
   sqlite3_bind_int64(column.get(), 1, scene_id);
   if (!column.ok() || sqlite3_step(column.get()) != SQLITE_ROW) {
     if (error) *error = "scene " + std::to_string(scene_id) + " is not in the database";
@@ -610,7 +588,7 @@ bool QStore::eraseAll(const std::string& backup_path, const MemoryCounters& coun
     return false;
   }
   {
-    Statement backup(db_, "VACUUM INTO ?1");
+    SqliteStatement backup(db_, "VACUUM INTO ?1");
     sqlite3_bind_text(backup.get(), 1, backup_path.c_str(), -1, SQLITE_TRANSIENT);
     if (!backup.ok() || sqlite3_step(backup.get()) != SQLITE_DONE) {
       if (error) *error = "cannot write the backup " + backup_path + ": " + lastError();
