@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """rostest of baxter_standin's IK services (see standin_ik.test)."""
 import math
+import os
+import sys
 import struct
-import threading
 import time
 import unittest
 
@@ -14,6 +15,10 @@ from geometry_msgs.msg import Point, Pose, PoseStamped, Quaternion
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool, Header
+
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from rostest_support import Latest  # noqa: E402
 
 SIDES = ("left", "right")
 JOINTS = ("s0", "s1", "e0", "e1", "w0", "w1", "w2")
@@ -38,28 +43,6 @@ def angle_between(a, b):
 
 def distance(a, b):
     return math.sqrt((a.x - b.x) ** 2 + (a.y - b.y) ** 2 + (a.z - b.z) ** 2)
-
-
-class Latest:
-    def __init__(self, topic, kind, keep=False, **kwargs):
-        self.msg, self.all, self.lock, self.keep = None, [], threading.Lock(), keep
-        self.sub = rospy.Subscriber(topic, kind, self._cb, **kwargs)
-
-    def _cb(self, msg):
-        with self.lock:
-            self.msg = msg
-            if self.keep:
-                self.all.append(msg)
-
-    def get(self, timeout=10.0, predicate=None):
-        end = time.monotonic() + timeout
-        while time.monotonic() < end and not rospy.is_shutdown():
-            with self.lock:
-                msg = self.msg
-            if msg is not None and (predicate is None or predicate(msg)):
-                return msg
-            time.sleep(0.02)
-        raise AssertionError("no (matching) message on %s within %.1f s" % (self.sub.name, timeout))
 
 
 class StandinIk(unittest.TestCase):

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """rostest of baxter_standin's Baxter SDK interface (see standin.test)."""
 import math
+import os
 import re
+import sys
 import threading
 import time
 import unittest
@@ -20,31 +22,11 @@ from std_msgs.msg import Bool, Empty
 
 from bala.srv import Demonstrate, PressNavigatorButton, SetScene
 
+# test/support: helpers of the tests, not in the installed bala package
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from rostest_support import Latest  # noqa: E402
+
 BUFF = 16 * 1024 * 1024
-
-
-class Latest:
-    """Keeps the latest message of a topic (and optionally all of them)."""
-
-    def __init__(self, topic, kind, keep=False, **kwargs):
-        self.msg, self.all, self.lock, self.keep = None, [], threading.Lock(), keep
-        self.sub = rospy.Subscriber(topic, kind, self._cb, **kwargs)
-
-    def _cb(self, msg):
-        with self.lock:
-            self.msg = msg
-            if self.keep:
-                self.all.append(msg)
-
-    def get(self, timeout=10.0, predicate=None):
-        end = time.monotonic() + timeout
-        while time.monotonic() < end and not rospy.is_shutdown():
-            with self.lock:
-                msg = self.msg
-            if msg is not None and (predicate is None or predicate(msg)):
-                return msg
-            time.sleep(0.02)
-        raise AssertionError("no (matching) message on %s within %.1f s" % (self.sub.name, timeout))
 
 
 def joint(msg, name):

@@ -112,3 +112,27 @@ def assert_same_plan(test, truth, reference):
     test.assertEqual(truth.clip_id, reference.clip_id)
     test.assertAlmostEqual((truth.end - truth.start).to_sec(), (reference.end - reference.start).to_sec(), delta=1e-3)
     test.assertLess(abs((truth.start - reference.start).to_sec()), 1.0, (truth.start, reference.start))
+
+
+class Latest:
+    """Keeps the latest message of a topic (and optionally all of them)."""
+
+    def __init__(self, topic, kind, keep=False, **kwargs):
+        self.msg, self.all, self.lock, self.keep = None, [], threading.Lock(), keep
+        self.sub = rospy.Subscriber(topic, kind, self._cb, **kwargs)
+
+    def _cb(self, msg):
+        with self.lock:
+            self.msg = msg
+            if self.keep:
+                self.all.append(msg)
+
+    def get(self, timeout=10.0, predicate=None):
+        end = time.monotonic() + timeout
+        while time.monotonic() < end and not rospy.is_shutdown():
+            with self.lock:
+                msg = self.msg
+            if msg is not None and (predicate is None or predicate(msg)):
+                return msg
+            time.sleep(0.02)
+        raise AssertionError("no (matching) message on %s within %.1f s" % (self.sub.name, timeout))
