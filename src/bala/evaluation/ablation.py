@@ -142,8 +142,7 @@ def main(argv=None):
     finally:
         shutil.rmtree(work, ignore_errors=True)
     scenes = results["scenes"]
-    suffix = args.suffix if args.suffix is not None else \
-        "" if args.scenes == "paper4" else "_full" if args.scenes == "all" else "_" + args.scenes
+    suffix = args.suffix if args.suffix is not None else cli.results_suffix(args.scenes, len(scenes))
     os.makedirs(args.out, exist_ok=True)
     record = {"ablations_file": os.path.relpath(os.path.abspath(args.ablations), PACKAGE_ROOT),
               "scenes": scenes, "command": "ablate " + " ".join(sys.argv[1:] if argv is None else argv),

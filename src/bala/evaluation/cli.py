@@ -159,6 +159,16 @@ def world_features(worlds, scenes, names, extractor, args, tqdm):
     return clips
 
 
+def results_suffix(scenes_arg, count):
+    """The results files' suffix for --scenes: "" (paper4), "_full" (all), "_familiar" /
+    "_novel", or "_<count>" for a list of scenes."""
+    if scenes_arg == "paper4":
+        return ""
+    if scenes_arg == "all":
+        return "_full"
+    return "_" + scenes_arg if scenes_arg in ("familiar", "novel") else "_%d" % count
+
+
 def opaque_names(scenes):
     """{scene: id without words}: scene_01, scene_02, ... in the scenes' sorted order."""
     return {scene: "scene_%02d" % (i + 1) for i, scene in enumerate(sorted(scenes))}
@@ -280,9 +290,7 @@ def main(argv=None):
     missing = [s for s in scenes if s not in available]
     if missing:
         raise SystemExit("evaluate: scenes %s have no clips in both corpora" % ", ".join(missing))
-    suffix = args.suffix if args.suffix is not None else \
-        "" if args.scenes == "paper4" else "_full" if args.scenes == "all" else \
-        "_" + args.scenes if args.scenes in ("familiar", "novel") else "_%d" % len(scenes)
+    suffix = args.suffix if args.suffix is not None else results_suffix(args.scenes, len(scenes))
 
     extractor = FeatureExtractor(models, top_k=args.top_k, cache_dir=args.cache)
     names = opaque_names(scenes) if args.names == "opaque" else {s: s for s in scenes}
